@@ -1,0 +1,58 @@
+// `sim_demo bench [--suite smoke|standard] [--out DIR]`: DIR/bench.json (CONTRACTS.md §6),
+// DIR/report.md and its plots.
+#include <filesystem>
+#include <iostream>
+
+#include "cloudlayer/Errors.h"
+
+#include "BenchHarness.h"
+#include "Commands.h"
+#include "FrameIO.h"
+#include "Plots.h"
+
+namespace sim_demo
+{
+
+namespace fs = std::filesystem;
+
+int benchCommand(const Args& args)
+{
+  const CommandSpec spec{ "bench", "sim_demo bench [--suite smoke|standard] [--out DIR]",
+    "Run a benchmark suite headless and write DIR/bench.json, DIR/report.md and plots.\n"
+    "smoke finishes within a minute (part of the tests); standard within 10 minutes.",
+    { { "--suite", "NAME", "smoke|standard (default standard)" },
+      { "--out", "DIR", "output folder (default out/bench-<suite>)" }, backendOption() },
+    0, "" };
+  const ParsedArgs parsed = parseCommandLine(spec, args);
+  if (parsed.has("--help"))
+  {
+    std::cout << helpText(spec);
+    return 0;
+  }
+  const std::string suiteName = parsed.value("--suite").value_or("standard");
+  const std::optional<BenchSuite> suite = makeSuite(suiteName);
+  if (!suite)
+  {
+    throw cloudlayer::InputError(
+      "sim_demo bench: --suite: expected smoke or standard, found '" + suiteName + "'");
+  }
+  const fs::path out = parsed.value("--out").value_or("out/bench-" + suiteName);
+  const cloudlayer::BackendChoice backend = chooseBackend(parsed, false);
+  makeDirectories(out);
+
+  const auto bench = runSuite(*suite, backend,
+    [](const std::string& line) { std::cout << "sim_demo bench: " << line << std::endl; });
+  writeText((out / "bench.json").string(), bench.dump(2) + "\n");
+  const PlotResult plots = makePlots("bench", out / "bench.json", out);
+  if (!plots.problem.empty())
+  {
+    std::cerr << "warning: " << plots.problem << "\n";
+  }
+  writeText((out / "report.md").string(), benchReportMarkdown(bench, plots.files, plots.problem));
+  std::cout << "sim_demo bench: " << suiteName << " suite on " << bench["renderer"].get<std::string>()
+            << " in " << bench["suite_seconds"].get<double>() << " s -> " << (out / "bench.json").string()
+            << "\n";
+  return 0;
+}
+
+} // namespace sim_demo

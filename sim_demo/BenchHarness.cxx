@@ -1,0 +1,338 @@
+#include "BenchHarness.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <iomanip>
+#include <map>
+#include <sstream>
+
+#include "cloudlayer/Errors.h"
+#include "cloudlayer/FrameStatistics.h"
+#include "cloudlayer/ImageMetrics.h"
+#include "cloudlayer/vtk/RenderContext.h"
+
+#include "FrameIO.h"
+#include "PlaceholderScene.h"
+
+namespace sim_demo
+{
+
+using nlohmann::ordered_json;
+
+namespace
+{
+class PlaceholderBenchScene : public BenchScene
+{
+public:
+  PlaceholderBenchScene(vtkRenderWindow* window, const PlaceholderSettings& settings)
+    : mScene(window, settings)
+  {
+  }
+  void update(double simTimeS) override { mScene.update(simTimeS); }
+  cloudlayer::FlightSegment segmentAt(double simTimeS) const override
+  {
+    return mScene.segmentAt(simTimeS);
+  }
+  int clouds() const override { return static_cast<int>(mScene.blobs().size()); }
+  long long particles() const override { return 0; }
+
+private:
+  PlaceholderScene mScene;
+};
+
+BenchCase placeholderCase(const std::string& name, std::optional<std::string> reference,
+  PlaceholderSettings settings, double stepS, int measured, int multiSamples)
+{
+  BenchCase c;
+  c.name = name;
+  c.reference = std::move(reference);
+  c.simStepS = stepS;
+  c.measuredFrames = measured;
+  c.multiSamples = multiSamples;
+  c.makeScene = [settings](vtkRenderWindow* window) {
+    return std::make_unique<PlaceholderBenchScene>(window, settings);
+  };
+  return c;
+}
+
+ordered_json summaryJson(const std::vector<double>& ms)
+{
+  if (ms.empty())
+  {
+    return nullptr;
+  }
+  const cloudlayer::FrameTimeSummary s = cloudlayer::summarizeFrameTimes(ms);
+  return ordered_json{ { "mean", s.mean }, { "p50", s.p50 }, { "p95", s.p95 }, { "p99", s.p99 },
+    { "max", s.max } };
+}
+
+ordered_json meanOrNull(const std::vector<double>& values)
+{
+  if (values.empty())
+  {
+    return nullptr;
+  }
+  double sum = 0.0;
+  for (double v : values)
+  {
+    sum += v;
+  }
+  return sum / double(values.size());
+}
+
+struct SegmentData
+{
+  std::vector<double> ms;
+  std::vector<double> psnr;
+};
+} // namespace
+
+std::optional<BenchSuite> makeSuite(const std::string& name)
+{
+  // Two settings of the placeholder scene: fine tessellation is the reference, coarse trades
+  // accuracy for time; the standard suite adds 4x MSAA to show what it costs on llvmpipe.
+  const PlaceholderSettings fine{ 48, 128 };
+  const PlaceholderSettings coarse{ 10, 24 };
+  BenchSuite suite;
+  suite.name = name;
+  if (name == "smoke")
+  {
+    // 60 measured frames at a 1/6 s step fly the same 10 s of path as the standard suite.
+    suite.width = 640;
+    suite.height = 360;
+    suite.cases = { placeholderCase("placeholder_fine", std::nullopt, fine, 1.0 / 6.0, 60, 0),
+      placeholderCase("placeholder_coarse", "placeholder_fine", coarse, 1.0 / 6.0, 60, 0) };
+    for (BenchCase& c : suite.cases)
+    {
+      c.referenceEvery = 5;
+    }
+    return suite;
+  }
+  if (name == "standard")
+  {
+    suite.width = 1280;
+    suite.height = 720;
+    suite.cases = { placeholderCase("placeholder_fine", std::nullopt, fine, 1.0 / 30.0, 300, 0),
+      placeholderCase("placeholder_coarse", "placeholder_fine", coarse, 1.0 / 30.0, 300, 0),
+      placeholderCase("placeholder_fine_msaa4", "placeholder_fine", fine, 1.0 / 30.0, 300, 4) };
+    return suite;
+  }
+  return std::nullopt;
+}
+
+ordered_json runSuite(const BenchSuite& suite, const cloudlayer::BackendChoice& backend,
+  const std::function<void(const std::string&)>& progress)
+{
+  ordered_json out;
+  out["suite"] = suite.name;
+  out["renderer"] = nullptr;
+  out["gl_version"] = nullptr;
+  out["width"] = suite.width;
+  out["height"] = suite.height;
+  out["cases"] = ordered_json::array();
+  out["shading"] = ordered_json::array();
+
+  // Reference frames by case name, then by measured-frame index.
+  std::map<std::string, std::map<int, Frame>> referenceFrames;
+  const auto suiteStart = std::chrono::steady_clock::now();
+
+  for (const BenchCase& benchCase : suite.cases)
+  {
+    cloudlayer::vtk::RenderContextOptions options;
+    options.width = suite.width;
+    options.height = suite.height;
+    options.multiSamples = benchCase.multiSamples;
+    auto context = cloudlayer::vtk::RenderContext::open(backend, options);
+    if (out["renderer"].is_null())
+    {
+      const auto& info = context->glInfo();
+      out["renderer"] = info.renderer;
+      out["gl_version"] = info.version;
+      out["vendor"] = info.vendor;
+      out["backend"] = std::string(cloudlayer::backendName(context->backend()));
+      out["platform"] = info.platform;
+    }
+    std::unique_ptr<BenchScene> scene = benchCase.makeScene(context->renderWindow());
+
+    const std::map<int, Frame>* reference = nullptr;
+    if (benchCase.reference)
+    {
+      const auto it = referenceFrames.find(*benchCase.reference);
+      if (it == referenceFrames.end())
+      {
+        throw cloudlayer::RuntimeFailure("bench case " + benchCase.name + ": reference case " +
+          *benchCase.reference + " has not run before it");
+      }
+      reference = &it->second;
+    }
+    // Is some later case compared with this one? Then keep its frames.
+    bool isReference = false;
+    for (const BenchCase& other : suite.cases)
+    {
+      isReference = isReference || (other.reference && *other.reference == benchCase.name);
+    }
+
+    std::vector<double> measuredMs;
+    std::vector<double> psnrs;
+    std::map<cloudlayer::FlightSegment, SegmentData> segments;
+    const int total = benchCase.warmupFrames + benchCase.measuredFrames;
+    for (int i = 0; i < total; ++i)
+    {
+      // Warm-up frames render the path's first frame; measured frames fly the whole path.
+      const int measuredIndex = i - benchCase.warmupFrames;
+      const double simTime = std::max(0, measuredIndex) * benchCase.simStepS;
+      scene->update(simTime);
+      const double ms = renderTimedMs(*context);
+      if (measuredIndex < 0)
+      {
+        continue;
+      }
+      const cloudlayer::FlightSegment segment = scene->segmentAt(simTime);
+      measuredMs.push_back(ms);
+      segments[segment].ms.push_back(ms);
+      if (measuredIndex % benchCase.referenceEvery != 0)
+      {
+        continue;
+      }
+      if (isReference)
+      {
+        referenceFrames[benchCase.name][measuredIndex] = readFrame(*context);
+      }
+      if (reference)
+      {
+        const auto it = reference->find(measuredIndex);
+        if (it != reference->end())
+        {
+          const Frame frame = readFrame(*context);
+          const double psnr = cloudlayer::psnrDb(frame.view(), it->second.view());
+          psnrs.push_back(psnr);
+          segments[segment].psnr.push_back(psnr);
+        }
+      }
+    }
+
+    ordered_json c;
+    c["name"] = benchCase.name;
+    c["reference"] = benchCase.reference ? ordered_json(*benchCase.reference) : ordered_json(nullptr);
+    c["frames"] = benchCase.measuredFrames;
+    c["frame_ms"] = summaryJson(measuredMs);
+    ordered_json segs = ordered_json::object();
+    for (cloudlayer::FlightSegment s : { cloudlayer::FlightSegment::Outside,
+           cloudlayer::FlightSegment::Approach, cloudlayer::FlightSegment::Inside })
+    {
+      const SegmentData& data = segments[s];
+      segs[std::string(cloudlayer::flightSegmentName(s))] = ordered_json{
+        { "frames", data.ms.size() }, { "frame_ms", summaryJson(data.ms) },
+        { "psnr_db", meanOrNull(data.psnr) } };
+    }
+    c["segments"] = segs;
+    c["psnr_db"] = meanOrNull(psnrs);
+    c["psnr_min_db"] =
+      psnrs.empty() ? ordered_json(nullptr) : ordered_json(*std::min_element(psnrs.begin(), psnrs.end()));
+    c["compared_frames"] = psnrs.size();
+    c["reference_every"] = benchCase.referenceEvery;
+    c["clouds"] = scene->clouds();
+    c["particles"] = scene->particles();
+    c["counters"] = scene->counters();
+    c["sim_step_s"] = benchCase.simStepS;
+    c["warmup_frames"] = benchCase.warmupFrames;
+    c["multisamples"] = benchCase.multiSamples;
+    c["frame_ms_series"] = measuredMs;
+    out["cases"].push_back(c);
+    if (progress)
+    {
+      std::ostringstream line;
+      line << std::fixed << std::setprecision(1) << benchCase.name << ": p50 "
+           << c["frame_ms"]["p50"].get<double>() << " ms";
+      if (!psnrs.empty())
+      {
+        line << ", PSNR " << c["psnr_db"].get<double>() << " dB vs " << *benchCase.reference;
+      }
+      progress(line.str());
+    }
+    scene.reset();
+    context.reset();
+  }
+  out["suite_seconds"] =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - suiteStart).count();
+  return out;
+}
+
+std::string benchReportMarkdown(const ordered_json& bench, const std::vector<std::string>& plots,
+  const std::string& plotProblem)
+{
+  std::ostringstream md;
+  md << std::fixed << std::setprecision(2);
+  md << "# Benchmark: " << bench["suite"].get<std::string>() << " suite\n\n";
+  md << "- Renderer: **" << bench["renderer"].get<std::string>() << "** ("
+     << bench["gl_version"].get<std::string>() << "), backend "
+     << bench.value("backend", std::string("?")) << ", " << bench.value("platform", std::string("?"))
+     << "\n";
+  md << "- Size: " << bench["width"] << "x" << bench["height"]
+     << "; frame time is the wall time from the start of `Render()` to the end of `glFinish()`, "
+        "warm-up frames excluded; simulation time advances by a fixed step.\n";
+  md << "- Suite wall time: " << bench["suite_seconds"].get<double>() << " s\n\n";
+  md << "| case | reference | frames | mean ms | p50 | p95 | p99 | max | PSNR dB (mean / min) |\n";
+  md << "|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto& c : bench["cases"])
+  {
+    const auto& f = c["frame_ms"];
+    md << "| " << c["name"].get<std::string>() << " | "
+       << (c["reference"].is_null() ? std::string("—") : c["reference"].get<std::string>()) << " | "
+       << c["frames"] << " | " << f["mean"].get<double>() << " | " << f["p50"].get<double>()
+       << " | " << f["p95"].get<double>() << " | " << f["p99"].get<double>() << " | "
+       << f["max"].get<double>() << " | ";
+    if (c["psnr_db"].is_null())
+    {
+      md << "— |\n";
+    }
+    else
+    {
+      md << c["psnr_db"].get<double>() << " / " << c["psnr_min_db"].get<double>() << " ("
+         << c["compared_frames"] << " frames) |\n";
+    }
+  }
+  md << "\n## Segments (p50 ms, frames)\n\n| case | outside | approach | inside |\n|---|---|---|---|\n";
+  for (const auto& c : bench["cases"])
+  {
+    md << "| " << c["name"].get<std::string>();
+    for (const char* s : { "outside", "approach", "inside" })
+    {
+      const auto& seg = c["segments"][s];
+      if (seg["frame_ms"].is_null())
+      {
+        md << " | —";
+      }
+      else
+      {
+        md << " | " << seg["frame_ms"]["p50"].get<double>() << " (" << seg["frames"] << ")";
+      }
+    }
+    md << " |\n";
+  }
+  md << "\n";
+  if (!bench["cases"].empty() && bench["cases"][0]["frame_ms"].is_object())
+  {
+    const double base = bench["cases"][0]["frame_ms"]["p50"].get<double>();
+    md << "Ratios of p50 frame time to `" << bench["cases"][0]["name"].get<std::string>()
+       << "`, measured in this run:";
+    for (const auto& c : bench["cases"])
+    {
+      md << " " << c["name"].get<std::string>() << " " << c["frame_ms"]["p50"].get<double>() / base
+         << "x;";
+    }
+    md << "\n\n";
+  }
+  if (plots.empty())
+  {
+    md << "Plots: not produced (" << plotProblem << ").\n";
+  }
+  for (const std::string& p : plots)
+  {
+    md << "![" << p << "](" << p << ")\n\n";
+  }
+  return md.str();
+}
+
+} // namespace sim_demo

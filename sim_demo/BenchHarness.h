@@ -1,0 +1,66 @@
+#pragma once
+// The benchmark harness behind `sim_demo bench` (CONTRACTS.md §6): cases flown with a fixed
+// simulation step, warm-up frames excluded, frame time from Render() to glFinish(), flight
+// segments, and PSNR against a reference case's frames. Later issues add cases (shading rows,
+// the standard flyby) through BenchCase and BenchScene.
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "cloudlayer/Backend.h"
+#include "cloudlayer/FlightSegments.h"
+
+class vtkRenderWindow;
+
+namespace sim_demo
+{
+
+/// What a case renders: set up in a window, moved by simulation time.
+class BenchScene
+{
+public:
+  virtual ~BenchScene() = default;
+  virtual void update(double simTimeS) = 0;
+  virtual cloudlayer::FlightSegment segmentAt(double simTimeS) const = 0;
+  virtual int clouds() const = 0;
+  virtual long long particles() const = 0;
+  /// Per-frame counters (CONTRACTS.md §7) of the last frame; empty until the cloud pass exists.
+  virtual nlohmann::ordered_json counters() const { return nlohmann::ordered_json::object(); }
+};
+
+struct BenchCase
+{
+  std::string name;
+  std::optional<std::string> reference; ///< a case earlier in the suite, same size
+  double simStepS = 1.0 / 30.0;
+  int warmupFrames = 10;
+  int measuredFrames = 300;
+  int referenceEvery = 10; ///< compare every Nth measured frame with the reference
+  int multiSamples = 0;
+  std::function<std::unique_ptr<BenchScene>(vtkRenderWindow*)> makeScene;
+};
+
+struct BenchSuite
+{
+  std::string name;
+  int width = 1280;
+  int height = 720;
+  std::vector<BenchCase> cases;
+};
+
+/// The suites by name ("smoke", "standard"); std::nullopt for an unknown name.
+std::optional<BenchSuite> makeSuite(const std::string& name);
+
+/// Runs every case of `suite` and returns bench.json's content. `progress` gets one line per case.
+nlohmann::ordered_json runSuite(const BenchSuite& suite, const cloudlayer::BackendChoice& backend,
+  const std::function<void(const std::string&)>& progress);
+
+/// report.md for a bench.json (`plots` are PNG names beside it; `plotProblem` when none).
+std::string benchReportMarkdown(const nlohmann::ordered_json& bench,
+  const std::vector<std::string>& plots, const std::string& plotProblem);
+
+} // namespace sim_demo

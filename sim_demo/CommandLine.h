@@ -1,0 +1,54 @@
+#pragma once
+// A small command-line parser for sim_demo's subcommands: options with and without values,
+// positionals, `--help`, and the error format of CONTRACTS.md §1 (cloudlayer::InputError,
+// exit code 2) with the nearest valid option suggested.
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace sim_demo
+{
+
+struct OptionSpec
+{
+  std::string name;      ///< "--out"
+  std::string valueName; ///< "DIR"; empty for a flag
+  std::string help;
+};
+
+struct CommandSpec
+{
+  std::string name;     ///< "run"
+  std::string usage;    ///< "sim_demo run [SCENE] [--out DIR] [--window]"
+  std::string summary;  ///< one line
+  std::vector<OptionSpec> options;
+  int maxPositionals = 0;
+  std::string positionalName; ///< "SCENE"
+};
+
+class ParsedArgs
+{
+public:
+  bool has(const std::string& name) const;
+  std::optional<std::string> value(const std::string& name) const;
+  /// An integer option in [min, max]; `fallback` when absent. Throws InputError otherwise.
+  int intValue(const std::string& name, int fallback, int min, int max) const;
+  /// WIDTHxHEIGHT, each in [16, 8192]; `fallback` when absent.
+  std::pair<int, int> sizeValue(const std::string& name, std::pair<int, int> fallback) const;
+
+  std::vector<std::string> positionals;
+  std::map<std::string, std::string> values; ///< options with values (last one wins)
+  std::vector<std::string> flags;
+  std::string command;
+};
+
+/// Parses `args` (the words after the subcommand name). `--help` is always accepted and
+/// recorded as a flag. Throws cloudlayer::InputError on an unknown option, a missing value,
+/// or too many positionals.
+ParsedArgs parseCommandLine(const CommandSpec& spec, const std::vector<std::string>& args);
+
+/// The `--help` text of a command.
+std::string helpText(const CommandSpec& spec);
+
+} // namespace sim_demo

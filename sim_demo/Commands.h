@@ -1,0 +1,29 @@
+#pragma once
+// sim_demo's subcommands (CONTRACTS.md §1). Each returns the exit code; bad input throws
+// cloudlayer::InputError (exit 2), other failures cloudlayer::RuntimeFailure (exit 1).
+#include <string>
+#include <vector>
+
+#include "cloudlayer/Backend.h"
+#include "CommandLine.h"
+
+namespace sim_demo
+{
+
+using Args = std::vector<std::string>;
+
+int runCommand(const Args& args);
+int benchCommand(const Args& args);
+int viewCommand(const Args& args);
+/// Commands whose issue has not landed yet: `--help` works; running them says which issue.
+int pendingCommand(const std::string& name, const Args& args);
+
+/// The `--backend` option every rendering command takes.
+OptionSpec backendOption();
+/// Applies CONTRACTS.md §2 to the parsed `--backend` and CLOUDLAYER_BACKEND.
+cloudlayer::BackendChoice chooseBackend(const ParsedArgs& parsed, bool windowCommand);
+
+/// Writes `text` to `path`; throws RuntimeFailure when it cannot.
+void writeText(const std::string& path, const std::string& text);
+
+} // namespace sim_demo

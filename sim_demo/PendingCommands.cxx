@@ -1,0 +1,60 @@
+// Subcommands whose issue has not landed: their usage is fixed by CONTRACTS.md §1, `--help`
+// prints it, and running one says which issue brings it (exit 1), never a fake result.
+#include <iostream>
+#include <map>
+
+#include "cloudlayer/Errors.h"
+#include "Commands.h"
+
+namespace sim_demo
+{
+
+namespace
+{
+struct Pending
+{
+  std::string usage;
+  std::string summary;
+  std::string issue;
+};
+
+const std::map<std::string, Pending>& pendingCommands()
+{
+  static const std::map<std::string, Pending> commands{
+    { "shade", { "sim_demo shade (--type TYPE --seed N | --particles FILE) [view options] [--out DIR]",
+                 "Build or load one cloud, shade it, and compare renderings (references vs splats).",
+                 "#3 and #4" } },
+    { "sun", { "sim_demo sun --lat DEG --lon DEG --alt M --utc TIME",
+               "Sun and moon position for a UTC time and place, as JSON.", "#5" } },
+    { "weather", { "sim_demo weather FILE [--elevation-m M] | sim_demo weather --metar \"REPORT\" [--elevation-m M]",
+                   "Validate a weather file or a METAR report and print its cloud layers as JSON.",
+                   "#6" } },
+    { "explain", { "sim_demo explain SCENE", "The effect plan of a scene, with the reason for each effect.",
+                   "#8" } },
+    { "accuracy", { "sim_demo accuracy [--out DIR]", "The accuracy-vs-time study.", "#8" } },
+  };
+  return commands;
+}
+} // namespace
+
+bool isPendingCommand(const std::string& name)
+{
+  return pendingCommands().count(name) > 0;
+}
+
+int pendingCommand(const std::string& name, const Args& args)
+{
+  const Pending& p = pendingCommands().at(name);
+  for (const std::string& a : args)
+  {
+    if (a == "--help" || a == "-h")
+    {
+      std::cout << "usage: " << p.usage << "\n\n" << p.summary << "\n\nNot implemented yet: arrives with issue "
+                << p.issue << ".\n";
+      return 0;
+    }
+  }
+  throw cloudlayer::RuntimeFailure("sim_demo " + name + ": not implemented yet (issue " + p.issue + ")");
+}
+
+} // namespace sim_demo

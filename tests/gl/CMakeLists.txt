@@ -1,0 +1,28 @@
+# GL tests (label gl): a small VTK scene through EGL and through OSMesa, forced to Mesa's
+# software renderer, checked against a stored baseline and against each other.
+add_library(gl_test_images STATIC GLTestImages.cxx)
+target_link_libraries(gl_test_images PUBLIC cloudlayer::cloudlayer VTK::IOImage VTK::CommonDataModel
+  PRIVATE cloudlayer_warnings)
+
+add_executable(gl_scene_test GLSceneTest.cxx)
+target_link_libraries(gl_scene_test PRIVATE cloudlayer::vtk gl_test_images GTest::gtest
+  VTK::FiltersSources VTK::RenderingCore VTK::RenderingOpenGL2 cloudlayer_warnings)
+vtk_module_autoinit(TARGETS gl_scene_test MODULES VTK::RenderingOpenGL2)
+
+add_executable(gl_agree_test GLAgreeTest.cxx)
+target_link_libraries(gl_agree_test PRIVATE gl_test_images GTest::gtest cloudlayer_warnings)
+
+set(GL_OUT ${CMAKE_CURRENT_BINARY_DIR}/out)
+file(MAKE_DIRECTORY ${GL_OUT})
+set(BASELINE ${PROJECT_SOURCE_DIR}/tests/baselines/gl_scene.png)
+foreach(backend egl osmesa)
+  add_test(NAME gl_scene_${backend}
+    COMMAND gl_scene_test --backend ${backend} --out ${GL_OUT}/gl_scene_${backend}.png
+      --baseline ${BASELINE})
+  set_tests_properties(gl_scene_${backend} PROPERTIES LABELS gl FIXTURES_SETUP gl_scene_${backend}_image
+    ENVIRONMENT "CLOUDLAYER_BACKEND=")
+endforeach()
+add_test(NAME gl_backends_agree
+  COMMAND gl_agree_test ${GL_OUT}/gl_scene_egl.png ${GL_OUT}/gl_scene_osmesa.png)
+set_tests_properties(gl_backends_agree PROPERTIES LABELS gl
+  FIXTURES_REQUIRED "gl_scene_egl_image;gl_scene_osmesa_image")
