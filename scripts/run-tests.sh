@@ -20,12 +20,17 @@ echo "== sanitizer build (ASan + UBSan): unit and gl tests"
 cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCLOUDLAYER_SANITIZE=ON \
   -DCLOUDLAYER_WERROR="$werror"
 cmake --build build-asan -j "$jobs"
-ctest --test-dir build-asan --output-on-failure -j "$jobs" -L "unit|gl" -LE slow \
-  | tee build-asan/ctest-asan.log
+ctest --test-dir build-asan --output-on-failure -j "$jobs" -L unit | tee build-asan/ctest-asan-unit.log
+# Leak checking is off for the GL tests only: Mesa's drivers (libOSMesa, and llvmpipe code that
+# is unloaded at exit, so LSan cannot name it for a suppression) leak a few hundred bytes per
+# process. Memory errors and undefined behaviour are still caught there.
+ASAN_OPTIONS=detect_leaks=0 ctest --test-dir build-asan --output-on-failure -j "$jobs" -L gl -LE slow \
+  | tee build-asan/ctest-asan-gl.log
 
 echo "== smoke benchmark"
 ./build/sim_demo/sim_demo bench --suite smoke --out build/bench-smoke
 
 echo "== summary"
 echo "all tiers:  $(grep -E 'tests passed' build/ctest-all.log)"
-echo "sanitizers: $(grep -E 'tests passed' build-asan/ctest-asan.log)"
+echo "sanitizers, unit: $(grep -E 'tests passed' build-asan/ctest-asan-unit.log)"
+echo "sanitizers, gl:   $(grep -E 'tests passed' build-asan/ctest-asan-gl.log)"

@@ -83,6 +83,7 @@ vtkSmartPointer<vtkActor> makePart(vtkPolyDataMapper* mapper, double grey)
   actor->SetMapper(mapper);
   actor->GetProperty()->SetColor(grey, grey, grey * 1.03);
   actor->GetProperty()->SetSpecular(0.3);
+  actor->GetProperty()->SetAmbient(0.35);
   return actor;
 }
 } // namespace
