@@ -1,6 +1,7 @@
 # cloudlayer_vtk (cloudlayer::vtk): VTK glue — headless render contexts, and (later issues)
 # the cloud pass, splat renderer, impostor pool and GPU shading.
 add_library(cloudlayer_vtk STATIC
+  src/ImageIO.cxx
   src/RenderContext.cxx
   src/XDisplayProbe.cxx
   src/vtkCloudlayerHeadlessRenderWindow.cxx
@@ -14,8 +15,9 @@ target_include_directories(cloudlayer_vtk PUBLIC
 # a re-exec (RenderContext.cxx). The executable must export the glXGetProcAddress shim.
 target_link_libraries(cloudlayer_vtk
   PUBLIC cloudlayer::cloudlayer
-    VTK::CommonCore VTK::RenderingCore VTK::RenderingOpenGL2
-  PRIVATE OpenGL::EGL X11::X11 VTK::glew ${CMAKE_DL_LIBS}
+    VTK::CommonCore VTK::CommonDataModel VTK::RenderingCore VTK::RenderingOpenGL2
+  PRIVATE VTK::IOImage
+    OpenGL::EGL X11::X11 VTK::glew ${CMAKE_DL_LIBS}
     $<BUILD_INTERFACE:cloudlayer_warnings>)
 target_link_options(cloudlayer_vtk INTERFACE
   "LINKER:--export-dynamic-symbol=glXGetProcAddressARB"

@@ -4,18 +4,16 @@
 set -euo pipefail
 
 PACKAGES=(
-  # toolchain
+  # toolchain (g++ brings libasan8 and libubsan1 for the sanitizer build)
   build-essential cmake ninja-build pkg-config git
-  # rendering: VTK 9.1 and Mesa (EGL surfaceless, OSMesa, X under Xvfb)
-  libvtk9-dev libosmesa6-dev libegl-dev libegl-mesa0 libgl-dev libgl1-mesa-dri
-  mesa-utils xvfb xauth
+  # rendering: VTK 9.1 (an X/GLX build with GLEW) and Mesa: EGL surfaceless, OSMesa, X/Xvfb
+  libvtk9-dev libglew-dev libgl-dev libegl-dev libx11-dev libosmesa6-dev
+  libosmesa6 libegl-mesa0 libglx-mesa0 libgl1-mesa-dri xvfb xauth
   # maths and geography
   libglm-dev libgeographiclib-dev
-  # command line, files, tests
-  nlohmann-json3-dev libtomlplusplus-dev libgtest-dev libgmock-dev
-  # sanitizers and fuzzers
-  clang-14 libclang-rt-14-dev
-  # report plots
+  # JSON output, tests
+  nlohmann-json3-dev libgtest-dev
+  # report plots (Debian's /usr/bin/python3)
   python3 python3-matplotlib
 )
 

@@ -197,14 +197,14 @@ ordered_json runSuite(const BenchSuite& suite, const cloudlayer::BackendChoice& 
       }
       if (isReference)
       {
-        referenceFrames[benchCase.name][measuredIndex] = readFrame(*context);
+        referenceFrames[benchCase.name][measuredIndex] = cloudlayer::vtk::readFrame(context->renderWindow());
       }
       if (reference)
       {
         const auto it = reference->find(measuredIndex);
         if (it != reference->end())
         {
-          const Frame frame = readFrame(*context);
+          const Frame frame = cloudlayer::vtk::readFrame(context->renderWindow());
           const double psnr = cloudlayer::psnrDb(frame.view(), it->second.view());
           psnrs.push_back(psnr);
           segments[segment].psnr.push_back(psnr);

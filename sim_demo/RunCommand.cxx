@@ -106,7 +106,7 @@ int runCommand(const Args& args)
       std::ostringstream name;
       name << "frames/frame_" << std::setw(5) << std::setfill('0') << i << ".png";
       png = name.str();
-      writePng(readFrame(*context), out / png);
+      cloudlayer::vtk::writePng(cloudlayer::vtk::readFrame(context->renderWindow()), out / png);
       written.push_back(png);
     }
     allMs.push_back(ms);

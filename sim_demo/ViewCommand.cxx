@@ -59,41 +59,40 @@ int viewCommand(const Args& args)
   interactor->SetInteractorStyle(style);
   interactor->SetRenderWindow(context->renderWindow());
   interactor->Initialize();
-  int rendered = 0;
-  vtkNew<vtkCallbackCommand> counter;
+  // 'q', 'e' and closing the window end the loop through ExitEvent. Without an observer VTK 9.1
+  // calls TerminateApp, after which its X event loop reads a null display and crashes.
+  vtkNew<vtkCallbackCommand> exitCommand;
+  exitCommand->SetClientData(interactor.GetPointer());
+  exitCommand->SetCallback([](vtkObject*, unsigned long, void* data, void*) {
+    static_cast<vtkRenderWindowInteractor*>(data)->SetDone(true);
+  });
+  interactor->AddObserver(vtkCommand::ExitEvent, exitCommand);
+  // With --exit-after, a timer renders frames and ends the event loop after N of them.
   struct State
   {
-    int* rendered;
-    int limit;
-    vtkRenderWindowInteractor* interactor;
-  } state{ &rendered, exitAfter, interactor };
-  counter->SetClientData(&state);
-  counter->SetCallback([](vtkObject*, unsigned long, void* data, void*) {
-    auto* s = static_cast<State*>(data);
-    if (s->limit > 0 && ++*s->rendered >= s->limit)
-    {
-      s->interactor->TerminateApp();
-    }
-  });
-  context->renderWindow()->AddObserver(vtkCommand::EndEvent, counter);
+    int rendered = 0;
+    int limit = 0;
+    vtkRenderWindowInteractor* interactor = nullptr;
+  } state{ 0, exitAfter, interactor };
+  vtkNew<vtkCallbackCommand> tick;
   if (exitAfter > 0)
   {
-    interactor->CreateRepeatingTimer(10);
-    vtkNew<vtkCallbackCommand> tick;
-    tick->SetClientData(context->renderWindow());
+    tick->SetClientData(&state);
     tick->SetCallback([](vtkObject*, unsigned long, void* data, void*) {
-      static_cast<vtkRenderWindow*>(data)->Render();
+      auto* s = static_cast<State*>(data);
+      s->interactor->Render();
+      if (++s->rendered >= s->limit)
+      {
+        s->interactor->ExitCallback();
+      }
     });
     interactor->AddObserver(vtkCommand::TimerEvent, tick);
-    context->renderWindow()->Render();
-    interactor->Start();
+    interactor->CreateRepeatingTimer(10);
   }
-  else
-  {
-    context->renderWindow()->Render();
-    interactor->Start();
-  }
-  std::cout << "sim_demo view: " << context->glInfo().renderer << ", " << rendered << " frames\n";
+  context->renderWindow()->Render();
+  interactor->Start();
+  interactor->SetRenderWindow(nullptr);
+  std::cout << "sim_demo view: " << context->glInfo().renderer << ", " << state.rendered << " timed frames\n";
   return 0;
 }
 

@@ -1,5 +1,6 @@
 #include "cloudlayer/vtk/RenderContext.h"
 
+#include <algorithm>
 #include <atomic>
 #include <cstdio>
 #include <cstdlib>
@@ -489,9 +490,11 @@ std::unique_ptr<RenderContext> RenderContext::open(
   }
   std::vector<std::string> failures;
   bool skipToOSMesa = false;
-  if (gReexecutedForOSMesa)
+  const bool wantsOSMesa = std::find(choice.candidates.begin(), choice.candidates.end(),
+                             BackendKind::OSMesa) != choice.candidates.end();
+  if (gReexecutedForOSMesa && wantsOSMesa)
   {
-    // This process was re-executed to run OSMesa: what came before has already been tried.
+    // This process was re-executed to run OSMesa: the candidates before it were tried already.
     failures = gInheritedNotes;
     skipToOSMesa = true;
   }

@@ -1,8 +1,7 @@
 # GL tests (label gl): a small VTK scene through EGL and through OSMesa, forced to Mesa's
 # software renderer, checked against a stored baseline and against each other.
 add_library(gl_test_images STATIC GLTestImages.cxx)
-target_link_libraries(gl_test_images PUBLIC cloudlayer::cloudlayer VTK::IOImage VTK::CommonDataModel
-  PRIVATE cloudlayer_warnings)
+target_link_libraries(gl_test_images PUBLIC cloudlayer::vtk PRIVATE cloudlayer_warnings)
 
 add_executable(gl_scene_test GLSceneTest.cxx)
 target_link_libraries(gl_scene_test PRIVATE cloudlayer::vtk gl_test_images GTest::gtest

@@ -18,8 +18,8 @@ const char* gSecond = nullptr;
 
 TEST(GLBackends, EglAndOSMesaAgree)
 {
-  const gltest::Image a = gltest::readPng(gFirst);
-  const gltest::Image b = gltest::readPng(gSecond);
+  const gltest::Image a = cloudlayer::vtk::readPng(gFirst);
+  const gltest::Image b = cloudlayer::vtk::readPng(gSecond);
   ASSERT_EQ(a.width, b.width);
   ASSERT_EQ(a.height, b.height);
   const auto d = cloudlayer::compareImages(a.view(), b.view());

@@ -4,7 +4,6 @@
 // max/mean thresholds. Writes the image for the cross-backend comparison (GLAgreeTest).
 //
 //   gl_scene_test --backend egl|osmesa --out FILE.png --baseline FILE.png [--update-baseline]
-#include <cstring>
 #include <filesystem>
 #include <iostream>
 #include <string>
@@ -20,7 +19,6 @@
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkSphereSource.h>
-#include <vtkUnsignedCharArray.h>
 
 #include "cloudlayer/Errors.h"
 #include "cloudlayer/ImageMetrics.h"
@@ -98,14 +96,7 @@ gltest::Image renderScene(cloudlayer::vtk::RenderContext& context)
 
   context.renderWindow()->Render();
   context.finish();
-  vtkNew<vtkUnsignedCharArray> pixels;
-  const int* size = context.renderWindow()->GetSize();
-  gltest::Image image;
-  image.width = size[0];
-  image.height = size[1];
-  context.renderWindow()->GetPixelData(0, 0, image.width - 1, image.height - 1, 0, pixels, 0);
-  image.rgb.assign(pixels->GetPointer(0), pixels->GetPointer(0) + 3 * image.width * image.height);
-  return image;
+  return cloudlayer::vtk::readFrame(context.renderWindow());
 }
 } // namespace
 
@@ -134,7 +125,7 @@ TEST(GLScene, MatchesBaseline)
 {
   ASSERT_TRUE(std::filesystem::exists(gRendered.baseline))
     << "no baseline at " << gRendered.baseline << " (run with --update-baseline)";
-  const gltest::Image baseline = gltest::readPng(gRendered.baseline);
+  const gltest::Image baseline = cloudlayer::vtk::readPng(gRendered.baseline);
   ASSERT_EQ(baseline.width, gRendered.image.width);
   ASSERT_EQ(baseline.height, gRendered.image.height);
   const auto d = cloudlayer::compareImages(gRendered.image.view(), baseline.view());
@@ -190,11 +181,11 @@ int main(int argc, char** argv)
   }
   if (!out.empty())
   {
-    gltest::writePng(gRendered.image, out);
+    cloudlayer::vtk::writePng(gRendered.image, out);
   }
   if (update && !gRendered.baseline.empty())
   {
-    gltest::writePng(gRendered.image, gRendered.baseline);
+    cloudlayer::vtk::writePng(gRendered.image, gRendered.baseline);
     std::cout << "baseline written: " << gRendered.baseline << "\n";
   }
   return RUN_ALL_TESTS();
