@@ -209,6 +209,9 @@ struct RenderContext::Impl
   EGLDisplay eglDisplay = EGL_NO_DISPLAY;
   EGLContext eglContext = EGL_NO_CONTEXT;
 
+  // X: our connection, closed after VTK has finalized the window
+  void* xDisplay = nullptr;
+
   // OSMesa
   OSMesaContext osmesaContext = nullptr;
   std::vector<unsigned char> osmesaBuffer;
@@ -245,6 +248,7 @@ struct RenderContext::Impl
       gOSMesaShimActive.store(false);
       osmesaDestroyContext(osmesaContext);
     }
+    detail::closeXDisplay(xDisplay);
   }
 
   void makeHeadlessWindow(const RenderContextOptions& options, std::function<bool()> makeCurrent)
@@ -424,12 +428,14 @@ struct RenderContext::Impl
 
   std::string openX(const RenderContextOptions& options)
   {
-    const std::string why = detail::probeXDisplay();
-    if (!why.empty())
+    std::string why;
+    xDisplay = detail::openXDisplay(why);
+    if (xDisplay == nullptr)
     {
       fail(BackendKind::X, why);
     }
     window = vtkSmartPointer<vtkRenderWindow>::New();
+    window->SetDisplayId(xDisplay); // VTK uses our connection and leaves closing it to us
     auto* openGLWindow = vtkOpenGLRenderWindow::SafeDownCast(window);
     if (!openGLWindow)
     {

@@ -8,20 +8,29 @@
 namespace cloudlayer::vtk::detail
 {
 
-std::string probeXDisplay()
+void* openXDisplay(std::string& why)
 {
+  why.clear();
   const char* name = std::getenv("DISPLAY");
   if (name == nullptr || *name == '\0')
   {
-    return "DISPLAY is not set (run under xvfb-run, or use --backend egl|osmesa)";
+    why = "DISPLAY is not set (run under xvfb-run, or use --backend egl|osmesa)";
+    return nullptr;
   }
   Display* display = XOpenDisplay(name);
   if (display == nullptr)
   {
-    return std::string("cannot open X display '") + name + "'";
+    why = std::string("cannot open X display '") + name + "'";
   }
-  XCloseDisplay(display);
-  return {};
+  return display;
+}
+
+void closeXDisplay(void* display)
+{
+  if (display != nullptr)
+  {
+    XCloseDisplay(static_cast<Display*>(display));
+  }
 }
 
 } // namespace cloudlayer::vtk::detail

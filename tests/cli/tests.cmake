@@ -58,12 +58,13 @@ if(XVFB_RUN)
   add_test(NAME cli_run_x_under_xvfb
     COMMAND ${CMAKE_CURRENT_LIST_DIR}/xvfb_run.sh $<TARGET_FILE:sim_demo> run --backend x --frames 3 --size 160x90
       --out ${CLI_OUT}/run_x)
-  set_tests_properties(cli_run_x_under_xvfb PROPERTIES LABELS gl PASS_REGULAR_EXPRESSION "\\(x\\)")
+  set_tests_properties(cli_run_x_under_xvfb PROPERTIES LABELS gl PASS_REGULAR_EXPRESSION "\\(x\\)"
+    RESOURCE_LOCK xvfb)
   add_test(NAME cli_view_under_xvfb
     COMMAND ${CMAKE_CURRENT_LIST_DIR}/xvfb_run.sh $<TARGET_FILE:sim_demo> view --exit-after 5
       --size 160x90)
   set_tests_properties(cli_view_under_xvfb PROPERTIES LABELS gl
-    PASS_REGULAR_EXPRESSION "sim_demo view: .*, 5 timed frames")
+    PASS_REGULAR_EXPRESSION "sim_demo view: .*, 5 timed frames" RESOURCE_LOCK xvfb)
 endif()
 set(CLI_DEFS "-DSTDERR_REGEX=^error: sim_demo view: --backend egl: expected x" -DSTDERR_LINES=1)
 cli_test(view_needs_x unit 2 view --backend egl)
