@@ -19,6 +19,7 @@ include(GNUInstallDirs)
 
 find_package(glm REQUIRED)
 include(cmake/cloudlayerGeographicLib.cmake)
+include(cmake/cloudlayerErfa.cmake)
 find_package(OpenGL REQUIRED COMPONENTS EGL)
 find_package(X11 REQUIRED)
 find_package(VTK 9.1 REQUIRED COMPONENTS
@@ -57,6 +58,7 @@ configure_package_config_file(cmake/cloudlayerConfig.cmake.in
   INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/cloudlayer)
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/cloudlayerConfigVersion.cmake
   COMPATIBILITY SameMinorVersion)
-install(FILES cmake/cloudlayerGeographicLib.cmake ${CMAKE_CURRENT_BINARY_DIR}/cloudlayerConfig.cmake
+install(FILES cmake/cloudlayerGeographicLib.cmake cmake/cloudlayerErfa.cmake
+  ${CMAKE_CURRENT_BINARY_DIR}/cloudlayerConfig.cmake
   ${CMAKE_CURRENT_BINARY_DIR}/cloudlayerConfigVersion.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/cloudlayer)

@@ -9,8 +9,8 @@ PACKAGES=(
   # rendering: VTK 9.1 (an X/GLX build with GLEW) and Mesa: EGL surfaceless, OSMesa, X/Xvfb
   libvtk9-dev libglew-dev libgl-dev libegl-dev libx11-dev libosmesa6-dev
   libosmesa6 libegl-mesa0 libglx-mesa0 libgl1-mesa-dri xvfb xauth
-  # maths and geography
-  libglm-dev libgeographiclib-dev
+  # maths, geography, astronomy (ERFA: sun and moon ephemeris)
+  libglm-dev libgeographiclib-dev liberfa-dev
   # JSON output, tests
   nlohmann-json3-dev libgtest-dev
   # report plots (Debian's /usr/bin/python3)

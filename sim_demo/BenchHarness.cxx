@@ -7,7 +7,9 @@
 #include <map>
 #include <sstream>
 
+#include "cloudlayer/CloudBuilder.h"
 #include "cloudlayer/Errors.h"
+#include "cloudlayer/ForwardScattering.h"
 #include "cloudlayer/FrameStatistics.h"
 #include "cloudlayer/ImageMetrics.h"
 #include "cloudlayer/vtk/RenderContext.h"
@@ -101,6 +103,7 @@ std::optional<BenchSuite> makeSuite(const std::string& name)
     // 60 measured frames at a 1/6 s step fly the same 10 s of path as the standard suite.
     suite.width = 640;
     suite.height = 360;
+    suite.shadingParticleCounts = { 1000, 10000 };
     suite.cases = { placeholderCase("placeholder_fine", std::nullopt, fine, 1.0 / 6.0, 60, 0),
       placeholderCase("placeholder_coarse", "placeholder_fine", coarse, 1.0 / 6.0, 60, 0) };
     for (BenchCase& c : suite.cases)
@@ -113,6 +116,7 @@ std::optional<BenchSuite> makeSuite(const std::string& name)
   {
     suite.width = 1280;
     suite.height = 720;
+    suite.shadingParticleCounts = { 1000, 10000, 100000, 300000 };
     suite.cases = { placeholderCase("placeholder_fine", std::nullopt, fine, 1.0 / 30.0, 300, 0),
       placeholderCase("placeholder_coarse", "placeholder_fine", coarse, 1.0 / 30.0, 300, 0),
       placeholderCase("placeholder_fine_msaa4", "placeholder_fine", fine, 1.0 / 30.0, 300, 4) };
@@ -254,9 +258,76 @@ ordered_json runSuite(const BenchSuite& suite, const cloudlayer::BackendChoice& 
     scene.reset();
     context.reset();
   }
+  out["shading"] = runShadingRows(suite.shadingParticleCounts, progress);
   out["suite_seconds"] =
     std::chrono::duration<double>(std::chrono::steady_clock::now() - suiteStart).count();
   return out;
+}
+
+ordered_json runShadingRows(const std::vector<std::size_t>& particleCounts,
+  const std::function<void(const std::string&)>& progress)
+{
+  ordered_json rows = ordered_json::array();
+  const cloudlayer::ForwardScatteringSettings settings; // the defaults
+  const glm::dvec3 toSun(0.35, -0.4, 0.85);
+  for (std::size_t count : particleCounts)
+  {
+    cloudlayer::CloudBuildOptions options;
+    options.type = cloudlayer::CloudType::CumulusMediocris;
+    options.seed = 1;
+    options.particleCount = count;
+    const cloudlayer::Particles particles = cloudlayer::buildCloud(options);
+    const int runs = count >= 300000 ? 3 : 5;
+    std::vector<double> ms;
+    for (int r = 0; r < runs; ++r)
+    {
+      const auto start = std::chrono::steady_clock::now();
+      const auto result = cloudlayer::computeForwardScattering(particles, toSun, settings);
+      ms.push_back(
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+      if (result.incident.size() != count)
+      {
+        throw cloudlayer::RuntimeFailure("shading bench: wrong number of shaded particles");
+      }
+    }
+    const double median = cloudlayer::percentile(ms, 50.0);
+    rows.push_back(ordered_json{ { "method", "cpu_float" }, { "particles", count }, { "ms", median },
+      { "rel_rmse", nullptr }, { "raster", settings.rasterSize }, { "gamma_sr", settings.gammaSr },
+      { "phase", settings.phase.name() }, { "runs", runs },
+      { "state_bytes_per_particle", cloudlayer::PARTICLE_STATE_BYTES },
+      // I_k (12) and the order (4) are kept; light-space position, depth, footprint (32) while
+      // pass 1 runs.
+      { "shading_bytes_per_particle", 16 }, { "working_bytes_per_particle", 32 } });
+    if (progress)
+    {
+      std::ostringstream line;
+      line << std::fixed << std::setprecision(1) << "shading cpu_float " << count
+           << " particles: " << median << " ms (median of " << runs << ")";
+      progress(line.str());
+    }
+  }
+  return rows;
+}
+
+double fittedGrowthExponent(const ordered_json& shadingRows)
+{
+  double sx = 0.0;
+  double sy = 0.0;
+  double sxx = 0.0;
+  double sxy = 0.0;
+  int n = 0;
+  for (const auto& row : shadingRows)
+  {
+    const double x = std::log(row["particles"].get<double>());
+    const double y = std::log(std::max(1e-6, row["ms"].get<double>()));
+    sx += x;
+    sy += y;
+    sxx += x * x;
+    sxy += x * y;
+    ++n;
+  }
+  const double denominator = n * sxx - sx * sx;
+  return n >= 2 && denominator > 0.0 ? (n * sxy - sx * sy) / denominator : std::nan("");
 }
 
 std::string benchReportMarkdown(const ordered_json& bench, const std::vector<std::string>& plots,
@@ -323,6 +394,24 @@ std::string benchReportMarkdown(const ordered_json& bench, const std::vector<std
          << "x;";
     }
     md << "\n\n";
+  }
+  if (!bench["shading"].empty())
+  {
+    md << "## Shading preprocess (pass 1)\n\n| method | particles | ms (median) | raster | gamma sr "
+          "| phase | rel_rmse |\n|---|---|---|---|---|---|---|\n";
+    for (const auto& row : bench["shading"])
+    {
+      md << "| " << row["method"].get<std::string>() << " | " << row["particles"] << " | "
+         << row["ms"].get<double>() << " | " << row["raster"] << " | " << row["gamma_sr"] << " | "
+         << row.value("phase", std::string("?")) << " | "
+         << (row["rel_rmse"].is_null() ? std::string("— (reference renderer: #4)")
+                                       : std::to_string(row["rel_rmse"].get<double>()))
+         << " |\n";
+    }
+    md << "\nTime grows as particles^" << fittedGrowthExponent(bench["shading"])
+       << " (least-squares fit of log ms on log particles). Bytes per particle: "
+       << cloudlayer::PARTICLE_STATE_BYTES
+       << " of state, 16 kept by the shading (I_k, order), 32 more while pass 1 runs.\n\n";
   }
   if (plots.empty())
   {

@@ -50,7 +50,18 @@ struct BenchSuite
   int width = 1280;
   int height = 720;
   std::vector<BenchCase> cases;
+  /// Particle counts of the `shading` rows (CPU pass 1 on a cumulus mediocris of that size).
+  std::vector<std::size_t> shadingParticleCounts;
 };
+
+/// The `shading` rows of bench.json (CONTRACTS.md §6) for the CPU float path: the median time
+/// of pass 1 over a few runs per count, at the default raster and gamma. `rel_rmse` is null until
+/// the reference renderer exists (issue #4).
+nlohmann::ordered_json runShadingRows(const std::vector<std::size_t>& particleCounts,
+  const std::function<void(const std::string&)>& progress);
+
+/// Least-squares slope of log(ms) against log(particles): time grows as particles^slope.
+double fittedGrowthExponent(const nlohmann::ordered_json& shadingRows);
 
 /// The suites by name ("smoke", "standard"); std::nullopt for an unknown name.
 std::optional<BenchSuite> makeSuite(const std::string& name);

@@ -8,20 +8,9 @@ add_custom_command(OUTPUT ${PLOT_HEADER}
   DEPENDS ${PLOT_SCRIPT} ${CMAKE_CURRENT_SOURCE_DIR}/embed_text.cmake
   COMMENT "Embedding plot_report.py")
 
-add_executable(sim_demo
-  main.cxx
-  BenchCommand.cxx
-  BenchHarness.cxx
-  CommandLine.cxx
-  Common.cxx
-  FrameIO.cxx
-  PendingCommands.cxx
-  PlaceholderScene.cxx
-  Plots.cxx
-  RunCommand.cxx
-  ViewCommand.cxx
-  ${PLOT_HEADER}
-)
+# Every *.cxx here is part of sim_demo (one command or concept per file).
+file(GLOB SIM_DEMO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cxx)
+add_executable(sim_demo ${SIM_DEMO_SOURCES} ${PLOT_HEADER})
 target_include_directories(sim_demo PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
   ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(sim_demo PRIVATE cloudlayer::vtk cloudlayer::cloudlayer cloudlayer_warnings

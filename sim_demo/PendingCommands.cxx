@@ -24,8 +24,6 @@ const std::map<std::string, Pending>& pendingCommands()
     { "shade", { "sim_demo shade (--type TYPE --seed N | --particles FILE) [view options] [--out DIR]",
                  "Build or load one cloud, shade it, and compare renderings (references vs splats).",
                  "#3 and #4" } },
-    { "sun", { "sim_demo sun --lat DEG --lon DEG --alt M --utc TIME",
-               "Sun and moon position for a UTC time and place, as JSON.", "#5" } },
     { "weather", { "sim_demo weather FILE [--elevation-m M] | sim_demo weather --metar \"REPORT\" [--elevation-m M]",
                    "Validate a weather file or a METAR report and print its cloud layers as JSON.",
                    "#6" } },

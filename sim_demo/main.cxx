@@ -27,7 +27,7 @@ commands:
   run [SCENE] [--out DIR] [--window]   fly a scene's path: frames, CSV, summary.json, report.md
   bench [--suite smoke|standard] [--out DIR]   benchmark suites: bench.json and a report
   shade ...                            one cloud: references vs splats (issue #4)
-  sun --lat --lon --alt --utc          sun and moon position as JSON (issue #5)
+  sun --lat --lon --alt --utc          sun and moon position as JSON
   weather FILE | --metar "REPORT"      validate weather, print cloud layers as JSON (issue #6)
   explain SCENE                        the effect plan of a scene (issue #8)
   accuracy [--out DIR]                 the accuracy-vs-time study (issue #8)
@@ -70,6 +70,10 @@ int dispatch(const std::vector<std::string>& words)
   if (command == "view")
   {
     return sim_demo::viewCommand(rest);
+  }
+  if (command == "sun")
+  {
+    return sim_demo::sunCommand(rest);
   }
   if (sim_demo::isPendingCommand(command))
   {

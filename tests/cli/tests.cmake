@@ -29,8 +29,8 @@ set(CLI_DEFS "-DSTDERR_REGEX=^error: sim_demo bench: --suite: expected smoke or 
 cli_test(bad_suite unit 2 bench --suite huge)
 set(CLI_DEFS "-DSTDERR_REGEX=^error: scene 'no_such_scene': no such file \\(looked for config/scenes/no_such_scene.toml\\)" -DSTDERR_LINES=1)
 cli_test(missing_scene unit 2 run no_such_scene)
-set(CLI_DEFS "-DSTDERR_REGEX=^error: sim_demo sun: not implemented yet \\(issue #5\\)" -DSTDERR_LINES=1)
-cli_test(pending_command unit 1 sun --lat 1)
+set(CLI_DEFS "-DSTDERR_REGEX=^error: sim_demo explain: not implemented yet \\(issue #8\\)" -DSTDERR_LINES=1)
+cli_test(pending_command unit 1 explain x)
 
 # Backend selection (CONTRACTS.md §2): unknown names exit 2, a backend that cannot start exits 1.
 set(CLI_DEFS "-DSTDERR_REGEX=^error: unknown backend 'vulkan' from --backend: expected one of egl, osmesa, x, auto" -DSTDERR_LINES=1)
@@ -81,3 +81,49 @@ add_test(NAME bench_smoke_json_keys
   COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_LIST_DIR}/check_bench_json.py
     ${CLI_OUT}/bench_smoke/bench.json smoke)
 set_tests_properties(bench_smoke_json_keys PROPERTIES LABELS gl FIXTURES_REQUIRED bench_smoke_json)
+
+# sim_demo sun (CONTRACTS.md §5): the JSON keys in order on SPA's example (its values to SPA's
+# 0.001 degrees), the defaults, a pole; bad input gives one line and exit 2.
+set(SUN_ARGS sun --lat 39.742476 --lon -105.1786 --alt 1830.14 --utc 2003-10-17T19:30:30Z)
+set(CLI_DEFS "-DSTDOUT_REGEX=^{[^\"]*\"azimuth_deg\": 194\\.340[0-9]*,[^\"]*\"elevation_deg\": 39\\.872[0-9]*,[^\"]*\"apparent_elevation_deg\": 39\\.888[0-9]*,[^\"]*\"enu\": \\[[^]]*\\],[^\"]*\"moon\": {[^\"]*\"azimuth_deg\": [0-9.]+,[^\"]*\"elevation_deg\": [-0-9.]+,[^\"]*\"apparent_elevation_deg\": [-0-9.]+,[^\"]*\"enu\": \\[[^]]*\\],[^\"]*\"illuminated_fraction\": 0\\.[0-9]+[^\"]*}")
+cli_test(sun_json unit 0 ${SUN_ARGS} --delta-t 67 --pressure-hpa 820 --temperature-c 11)
+set(CLI_DEFS "-DSTDOUT_REGEX=\"delta_t_s\": 64\\.184,.*\"pressure_hpa\": 81[0-9]\\.")
+cli_test(sun_defaults unit 0 ${SUN_ARGS})
+set(CLI_DEFS "-DSTDOUT_REGEX=\"elevation_deg\": 23\\.43[0-9]*,.*\"illuminated_fraction\"")
+cli_test(sun_north_pole unit 0 sun --lat 90 --lon -180 --alt 0 --utc 2024-06-20T20:51:00.250Z)
+
+# sun_bad(NAME STDERR_REGEX ARGS...): exit 2, one line `error: sim_demo sun: ...`.
+function(sun_bad name regex)
+  set(CLI_DEFS "-DSTDERR_REGEX=^error: sim_demo sun: ${regex}" -DSTDERR_LINES=1)
+  cli_test(sun_${name} unit 2 sun ${ARGN})
+endfunction()
+set(SUN_TIME --utc 2024-01-01T00:00:00Z)
+set(SUN_UTC_EXPECTED "--utc: expected an ISO 8601 UTC time YYYY-MM-DDTHH:MM:SS\\[\\.fff\\]Z, found")
+sun_bad(lat_range "--lat: expected a number in \\[-90, 90\\], found '91'"
+  --lat 91 --lon 0 --alt 0 ${SUN_TIME})
+sun_bad(lon_range "--lon: expected a number in \\[-180, 180\\], found '200'"
+  --lat 0 --lon 200 --alt 0 ${SUN_TIME})
+sun_bad(not_a_number "--alt: expected a number in \\[-2000, 50000\\], found '12m'"
+  --lat 0 --lon 0 --alt 12m ${SUN_TIME})
+sun_bad(nan "--lat: expected a number in \\[-90, 90\\], found 'nan'"
+  --lat nan --lon 0 --alt 0 ${SUN_TIME})
+sun_bad(missing_lat "--lat: expected a number in \\[-90, 90\\], found nothing \\(--lat is required\\)"
+  --lon 0 --alt 0 ${SUN_TIME})
+sun_bad(missing_utc "${SUN_UTC_EXPECTED} nothing \\(--utc is required\\)" --lat 0 --lon 0 --alt 0)
+sun_bad(missing_value "--utc: expected TIME, found the end of the command line"
+  --lat 0 --lon 0 --alt 0 --utc)
+sun_bad(malformed_time "${SUN_UTC_EXPECTED} '2024-01-01T00:00:00' \\(the time must end in Z"
+  --lat 0 --lon 0 --alt 0 --utc 2024-01-01T00:00:00)
+sun_bad(garbage_time "${SUN_UTC_EXPECTED} 'tomorrow'" --lat 0 --lon 0 --alt 0 --utc tomorrow)
+sun_bad(month_13 "${SUN_UTC_EXPECTED} '2024-13-01T00:00:00Z' \\(month 13 is not in \\[1, 12\\]\\)"
+  --lat 0 --lon 0 --alt 0 --utc 2024-13-01T00:00:00Z)
+sun_bad(feb_30 "${SUN_UTC_EXPECTED} .*\\(day 30 is not in \\[1, 29\\] for 2024-02\\)"
+  --lat 0 --lon 0 --alt 0 --utc 2024-02-30T00:00:00Z)
+sun_bad(hour_25 "${SUN_UTC_EXPECTED} .*\\(hour 25 is not in \\[0, 23\\]\\)"
+  --lat 0 --lon 0 --alt 0 --utc 2024-01-01T25:00:00Z)
+sun_bad(year_range "${SUN_UTC_EXPECTED} .*\\(year 2300 is not in \\[1800, 2200\\]\\)"
+  --lat 0 --lon 0 --alt 0 --utc 2300-01-01T00:00:00Z)
+sun_bad(delta_t_range "--delta-t: expected a number in \\[-100, 1000\\], found '5000'"
+  --lat 0 --lon 0 --alt 0 ${SUN_TIME} --delta-t 5000)
+sun_bad(unknown_option "unknown option '--latitude'"
+  --latitude 0 --lon 0 --alt 0 ${SUN_TIME})

@@ -1,13 +1,7 @@
 # Unit tests of the core library cloudlayer::cloudlayer (CTest label `unit`): no GL, no VTK.
-add_executable(cloudlayer_unit_tests
-  BackendTest.cpp
-  ErrorsTest.cpp
-  FlightSegmentsTest.cpp
-  FrameStatisticsTest.cpp
-  ImageMetricsTest.cpp
-  SuggestTest.cpp
-  VersionTest.cpp
-)
+# Every *Test.cpp here is part of the unit test executable.
+file(GLOB UNIT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*Test.cpp)
+add_executable(cloudlayer_unit_tests ${UNIT_TEST_SOURCES})
 target_link_libraries(cloudlayer_unit_tests PRIVATE
   cloudlayer::cloudlayer
   GTest::gtest_main
