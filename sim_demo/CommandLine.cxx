@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cstdio>
 #include <sstream>
 
 #include "cloudlayer/Errors.h"
@@ -42,6 +43,44 @@ int ParsedArgs::intValue(const std::string& name, int fallback, int min, int max
   {
     throw InputError("sim_demo " + command + ": " + name + ": expected an integer in [" +
       std::to_string(min) + ", " + std::to_string(max) + "], found '" + *text + "'");
+  }
+  return result;
+}
+
+std::string rangeText(double min, double max)
+{
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "[%g, %g]", min, max);
+  return buffer;
+}
+
+std::optional<double> ParsedArgs::numberValue(const std::string& name, double min, double max,
+  bool required) const
+{
+  const std::string expected = "expected a number in " + rangeText(min, max);
+  const std::optional<std::string> text = value(name);
+  if (!text)
+  {
+    if (required)
+    {
+      throw InputError("sim_demo " + command + ": " + name + ": " + expected +
+        ", found nothing (" + name + " is required)");
+    }
+    return std::nullopt;
+  }
+  const char* first = text->data();
+  const char* last = first + text->size();
+  if (first != last && *first == '+' && last - first > 1 && first[1] != '-')
+  {
+    ++first;
+  }
+  double result = 0.0;
+  // chars_format::general takes "12.5" and "1e3"; it also takes "nan" and "inf", which the
+  // range check refuses.
+  const auto [end, ec] = std::from_chars(first, last, result, std::chars_format::general);
+  if (ec != std::errc() || end != last || !(result >= min && result <= max))
+  {
+    throw InputError("sim_demo " + command + ": " + name + ": " + expected + ", found '" + *text + "'");
   }
   return result;
 }

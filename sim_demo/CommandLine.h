@@ -34,6 +34,11 @@ public:
   std::optional<std::string> value(const std::string& name) const;
   /// An integer option in [min, max]; `fallback` when absent. Throws InputError otherwise.
   int intValue(const std::string& name, int fallback, int min, int max) const;
+  /// A number option in [min, max]: the whole word a finite decimal ("12.5", "1e3", a leading
+  /// '+'; no "nan", "inf", hex or spaces). std::nullopt when absent and not required. Throws
+  /// InputError `sim_demo CMD: NAME: expected a number in [min, max], found '...'`.
+  std::optional<double> numberValue(const std::string& name, double min, double max,
+    bool required) const;
   /// WIDTHxHEIGHT, each in [16, 8192]; `fallback` when absent.
   std::pair<int, int> sizeValue(const std::string& name, std::pair<int, int> fallback) const;
 
@@ -47,6 +52,9 @@ public:
 /// recorded as a flag. Throws cloudlayer::InputError on an unknown option, a missing value,
 /// or too many positionals.
 ParsedArgs parseCommandLine(const CommandSpec& spec, const std::vector<std::string>& args);
+
+/// "[min, max]" as the error messages and help texts print ranges.
+std::string rangeText(double min, double max);
 
 /// The `--help` text of a command.
 std::string helpText(const CommandSpec& spec);

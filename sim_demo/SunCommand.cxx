@@ -1,8 +1,6 @@
 // `sim_demo sun --lat DEG --lon DEG --alt M --utc TIME [...]`: the sun and moon for a place and a
 // UTC instant as the JSON of CONTRACTS.md §5 (cloudlayer/Ephemeris.h does the astronomy).
-#include <charconv>
 #include <cmath>
-#include <cstdio>
 #include <iostream>
 #include <optional>
 #include <string>
@@ -20,47 +18,6 @@ namespace sim_demo
 
 namespace
 {
-std::string rangeText(double min, double max)
-{
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "[%g, %g]", min, max);
-  return buffer;
-}
-
-// A number option in [min, max]: the whole word must be a finite decimal number (a leading '+'
-// allowed; no "nan", "inf", hex or spaces). Nothing when absent and not required.
-std::optional<double> numberOption(
-  const ParsedArgs& parsed, const std::string& name, double min, double max, bool required)
-{
-  const std::string expected = "expected a number in " + rangeText(min, max);
-  const std::optional<std::string> text = parsed.value(name);
-  if (!text)
-  {
-    if (required)
-    {
-      throw cloudlayer::InputError(
-        "sim_demo sun: " + name + ": " + expected + ", found nothing (" + name + " is required)");
-    }
-    return std::nullopt;
-  }
-  const char* first = text->data();
-  const char* last = first + text->size();
-  if (first != last && *first == '+' && last - first > 1 && first[1] != '-')
-  {
-    ++first;
-  }
-  double value = 0.0;
-  // chars_format::general takes "12.5" and "1e3"; it also takes "nan" and "inf", which the
-  // range check refuses.
-  const auto [end, ec] = std::from_chars(first, last, value, std::chars_format::general);
-  if (ec != std::errc() || end != last || !(value >= min && value <= max))
-  {
-    throw cloudlayer::InputError(
-      "sim_demo sun: " + name + ": " + expected + ", found '" + *text + "'");
-  }
-  return value;
-}
-
 // Rounded for printing: 1e-6 degrees is 0.004", far below the ephemeris' accuracy; +0.0 turns
 // a rounded -0 into 0.
 double rounded(double value, double scale)
@@ -113,10 +70,10 @@ int sunCommand(const Args& args)
   }
 
   cloudlayer::GeodeticObserver observer;
-  observer.latitudeDeg = *numberOption(parsed, "--lat", -90.0, 90.0, true);
-  observer.longitudeDeg = *numberOption(parsed, "--lon", -180.0, 180.0, true);
-  observer.heightM = *numberOption(
-    parsed, "--alt", cloudlayer::OBSERVER_MIN_HEIGHT_M, cloudlayer::OBSERVER_MAX_HEIGHT_M, true);
+  observer.latitudeDeg = *parsed.numberValue("--lat", -90.0, 90.0, true);
+  observer.longitudeDeg = *parsed.numberValue("--lon", -180.0, 180.0, true);
+  observer.heightM = *parsed.numberValue(
+    "--alt", cloudlayer::OBSERVER_MIN_HEIGHT_M, cloudlayer::OBSERVER_MAX_HEIGHT_M, true);
   const std::optional<std::string> utcText = parsed.value("--utc");
   if (!utcText)
   {
@@ -126,14 +83,14 @@ int sunCommand(const Args& args)
   const cloudlayer::UtcTime utc = cloudlayer::parseUtcTime(*utcText, "sim_demo sun: --utc");
 
   cloudlayer::EphemerisOptions options;
-  options.dut1S = numberOption(parsed, "--dut1", -cloudlayer::DUT1_LIMIT_S,
-    cloudlayer::DUT1_LIMIT_S, false)
-                    .value_or(0.0);
-  options.deltaTS = numberOption(
-    parsed, "--delta-t", cloudlayer::DELTA_T_MIN_S, cloudlayer::DELTA_T_MAX_S, false);
+  options.dut1S =
+    parsed.numberValue("--dut1", -cloudlayer::DUT1_LIMIT_S, cloudlayer::DUT1_LIMIT_S, false)
+      .value_or(0.0);
+  options.deltaTS = parsed.numberValue(
+    "--delta-t", cloudlayer::DELTA_T_MIN_S, cloudlayer::DELTA_T_MAX_S, false);
   options.pressureHpa =
-    numberOption(parsed, "--pressure-hpa", 0.0, cloudlayer::PRESSURE_MAX_HPA, false);
-  options.temperatureC = numberOption(parsed, "--temperature-c", cloudlayer::TEMPERATURE_MIN_C,
+    parsed.numberValue("--pressure-hpa", 0.0, cloudlayer::PRESSURE_MAX_HPA, false);
+  options.temperatureC = parsed.numberValue("--temperature-c", cloudlayer::TEMPERATURE_MIN_C,
     cloudlayer::TEMPERATURE_MAX_C, false);
 
   const cloudlayer::SunMoonPosition position =
