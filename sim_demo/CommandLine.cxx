@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cmath>
 #include <cstdio>
 #include <sstream>
 
@@ -83,6 +84,32 @@ std::optional<double> ParsedArgs::numberValue(const std::string& name, double mi
     throw InputError("sim_demo " + command + ": " + name + ": " + expected + ", found '" + *text + "'");
   }
   return result;
+}
+
+std::optional<std::array<double, 3>> ParsedArgs::vectorValue(const std::string& name) const
+{
+  const std::optional<std::string> text = value(name);
+  if (!text)
+  {
+    return std::nullopt;
+  }
+  std::array<double, 3> v{};
+  const char* p = text->data();
+  const char* last = p + text->size();
+  bool ok = true;
+  for (int i = 0; i < 3 && ok; ++i)
+  {
+    const auto [end, ec] = std::from_chars(p, last, v[std::size_t(i)], std::chars_format::general);
+    ok = ec == std::errc() && std::isfinite(v[std::size_t(i)]) &&
+      (i < 2 ? (end != last && *end == ',') : end == last);
+    p = end + 1;
+  }
+  if (!ok)
+  {
+    throw InputError("sim_demo " + command + ": " + name +
+      ": expected X,Y,Z (three finite numbers), found '" + *text + "'");
+  }
+  return v;
 }
 
 std::pair<int, int> ParsedArgs::sizeValue(const std::string& name, std::pair<int, int> fallback) const

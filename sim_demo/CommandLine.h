@@ -2,6 +2,7 @@
 // A small command-line parser for sim_demo's subcommands: options with and without values,
 // positionals, `--help`, and the error format of CONTRACTS.md §1 (cloudlayer::InputError,
 // exit code 2) with the nearest valid option suggested.
+#include <array>
 #include <map>
 #include <optional>
 #include <string>
@@ -39,6 +40,8 @@ public:
   /// InputError `sim_demo CMD: NAME: expected a number in [min, max], found '...'`.
   std::optional<double> numberValue(const std::string& name, double min, double max,
     bool required) const;
+  /// X,Y,Z: three finite numbers separated by commas; std::nullopt when absent. Throws InputError.
+  std::optional<std::array<double, 3>> vectorValue(const std::string& name) const;
   /// WIDTHxHEIGHT, each in [16, 8192]; `fallback` when absent.
   std::pair<int, int> sizeValue(const std::string& name, std::pair<int, int> fallback) const;
 

@@ -21,9 +21,6 @@ struct Pending
 const std::map<std::string, Pending>& pendingCommands()
 {
   static const std::map<std::string, Pending> commands{
-    { "shade", { "sim_demo shade (--type TYPE --seed N | --particles FILE) [view options] [--out DIR]",
-                 "Build or load one cloud, shade it, and compare renderings (references vs splats).",
-                 "#3 and #4" } },
     { "weather", { "sim_demo weather FILE [--elevation-m M] | sim_demo weather --metar \"REPORT\" [--elevation-m M]",
                    "Validate a weather file or a METAR report and print its cloud layers as JSON.",
                    "#6" } },

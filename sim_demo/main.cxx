@@ -26,7 +26,7 @@ cloudlayer's demo and benchmark program: real-time clouds after Harris & Lastra 
 commands:
   run [SCENE] [--out DIR] [--window]   fly a scene's path: frames, CSV, summary.json, report.md
   bench [--suite smoke|standard] [--out DIR]   benchmark suites: bench.json and a report
-  shade ...                            one cloud: references vs splats (issue #4)
+  shade (--type T --seed N | --particles F)   one cloud: splats vs references (references: #4)
   sun --lat --lon --alt --utc          sun and moon position as JSON
   weather FILE | --metar "REPORT"      validate weather, print cloud layers as JSON (issue #6)
   explain SCENE                        the effect plan of a scene (issue #8)
@@ -70,6 +70,10 @@ int dispatch(const std::vector<std::string>& words)
   if (command == "view")
   {
     return sim_demo::viewCommand(rest);
+  }
+  if (command == "shade")
+  {
+    return sim_demo::shadeCommand(rest);
   }
   if (command == "sun")
   {

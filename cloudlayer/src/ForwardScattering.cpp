@@ -120,9 +120,10 @@ ForwardScatteringResult computeForwardScattering(const Particles& particles,
   raster.n = n;
   raster.pixels.assign(std::size_t(n) * std::size_t(n), settings.sunlight);
   const bool paper = settings.mode == ScatteringMode::Paper;
-  const float fGamma = result.forwardFraction;
-  const float paperGain =
-    float(settings.phase(1.0) * settings.gammaSr / (4.0 * M_PI)); // p(0) gamma / 4 pi
+  const float fGamma = settings.forwardScattering ? result.forwardFraction : 0.0f;
+  const float paperGain = settings.forwardScattering
+    ? float(settings.phase(1.0) * settings.gammaSr / (4.0 * M_PI)) // p(0) gamma / 4 pi
+    : 0.0f;
   const double pixelArea = pixel * pixel;
   std::vector<float> weights; // G per footprint pixel, reused across particles
   std::vector<float> columnFactors;

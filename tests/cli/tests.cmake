@@ -127,3 +127,20 @@ sun_bad(delta_t_range "--delta-t: expected a number in \\[-100, 1000\\], found '
   --lat 0 --lon 0 --alt 0 ${SUN_TIME} --delta-t 5000)
 sun_bad(unknown_option "unknown option '--latitude'"
   --latitude 0 --lon 0 --alt 0 ${SUN_TIME})
+
+# sim_demo shade (CONTRACTS.md §9): what exists so far, and its bad input.
+set(CLI_DEFS "-DSTDOUT_REGEX=sim_demo shade: [0-9]+ particles" -DFILE_EXISTS=${CLI_OUT}/shade_type/splats_cpu.pfm)
+cli_test(shade_type unit 0 shade --type cumulus_humilis --seed 3 --size 64 --out ${CLI_OUT}/shade_type)
+set(CLI_DEFS "-DSTDOUT_REGEX=sim_demo shade: [0-9]+ particles" -DFILE_EXISTS=${CLI_OUT}/shade_csv/shade.json)
+cli_test(shade_csv unit 0 shade --particles ${CMAKE_CURRENT_LIST_DIR}/../data/particles/three.csv --size 32
+  --sun-elev 10 --sun-az 200 --phase hg:0.85 --out ${CLI_OUT}/shade_csv)
+set(CLI_DEFS "-DSTDERR_REGEX=^error: sim_demo shade: --type: expected one of .*, found 'cumulus_mediocre' \\(did you mean 'cumulus_mediocris'\\?\\)" -DSTDERR_LINES=1)
+cli_test(shade_bad_type unit 2 shade --type cumulus_mediocre --seed 1)
+set(CLI_DEFS "-DSTDERR_REGEX=^error: sim_demo shade: expected either --type TYPE --seed N or --particles FILE" -DSTDERR_LINES=1)
+cli_test(shade_no_cloud unit 2 shade)
+set(CLI_DEFS "-DSTDERR_REGEX=^error: .*no_such.csv: cannot open particle file" -DSTDERR_LINES=1)
+cli_test(shade_missing_file unit 2 shade --particles no_such.csv)
+set(CLI_DEFS "-DSTDERR_REGEX=^error: sim_demo shade: --sun-dir: expected X,Y,Z \\(three finite numbers\\), found '1,2'" -DSTDERR_LINES=1)
+cli_test(shade_bad_vector unit 2 shade --type stratus --sun-dir 1,2)
+set(CLI_DEFS "-DSTDERR_REGEX=^error: phase function 'hg:2'" -DSTDERR_LINES=1)
+cli_test(shade_bad_phase unit 2 shade --type stratus --phase hg:2)

@@ -48,6 +48,9 @@ struct ForwardScatteringSettings
   ScatteringMode mode = ScatteringMode::Bounded;
   /// Sunlight reaching the cloud's edge: I_0 times its colour, each component finite, >= 0.
   glm::vec3 sunlight{ 1.0f };
+  /// false: attenuation only, no light passed on in the forward cone (single scattering only,
+  /// the comparison case of the paper's Figures 8-9).
+  bool forwardScattering = true;
 };
 
 struct ForwardScatteringResult

@@ -1,0 +1,275 @@
+// `sim_demo shade (--type TYPE --seed N | --particles FILE) [view options] [--out DIR]`
+// (CONTRACTS.md §9): build or load one cloud, shade it, and compare renderings. What exists so
+// far: splats with CPU shading and splats with single scattering only, both composited on the
+// CPU. The references (ray-marched forward model, Monte Carlo) and the GL read-back shadings
+// arrive with issue #4; shade.json lists them under "missing" instead of inventing numbers.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+
+#include <glm/geometric.hpp>
+#include <nlohmann/json.hpp>
+
+#include "cloudlayer/CloudBuilder.h"
+#include "cloudlayer/Errors.h"
+#include "cloudlayer/EyeScattering.h"
+#include "cloudlayer/ForwardScattering.h"
+#include "cloudlayer/FrameStatistics.h"
+#include "cloudlayer/ParticleFile.h"
+#include "cloudlayer/PfmFile.h"
+#include "cloudlayer/SplatImage.h"
+#include "cloudlayer/Suggest.h"
+#include "cloudlayer/vtk/ImageIO.h"
+
+#include "Commands.h"
+#include "FrameIO.h"
+
+namespace sim_demo
+{
+
+namespace fs = std::filesystem;
+using nlohmann::ordered_json;
+
+namespace
+{
+glm::dvec3 toVec(const std::array<double, 3>& a)
+{
+  return { a[0], a[1], a[2] };
+}
+
+double msSince(std::chrono::steady_clock::time_point start)
+{
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+// sRGB encoding of linear values already scaled by the exposure.
+std::uint8_t srgb8(float linear)
+{
+  const float v = std::clamp(linear, 0.0f, 1.0f);
+  const float e = v <= 0.0031308f ? 12.92f * v : 1.055f * std::pow(v, 1.0f / 2.4f) - 0.055f;
+  return static_cast<std::uint8_t>(std::lround(e * 255.0f));
+}
+
+cloudlayer::Particles loadOrBuild(const ParsedArgs& parsed, ordered_json& cloudJson)
+{
+  const bool fromFile = parsed.has("--particles");
+  const bool fromType = parsed.has("--type") || parsed.has("--seed");
+  if (fromFile == fromType)
+  {
+    throw cloudlayer::InputError(
+      "sim_demo shade: expected either --type TYPE --seed N or --particles FILE");
+  }
+  if (fromFile)
+  {
+    const std::string path = *parsed.value("--particles");
+    cloudJson = { { "file", path } };
+    return cloudlayer::loadParticleFile(path);
+  }
+  const std::string typeName = parsed.value("--type").value_or("");
+  const auto type = cloudlayer::parseCloudType(typeName);
+  if (!type)
+  {
+    std::vector<std::string> names{ "cumulus" };
+    for (cloudlayer::CloudType t : cloudlayer::ALL_CLOUD_TYPES)
+    {
+      names.emplace_back(cloudlayer::cloudTypeName(t));
+    }
+    std::string message = "sim_demo shade: --type: expected one of";
+    for (const std::string& n : names)
+    {
+      message += " " + n;
+    }
+    message += ", found '" + typeName + "'";
+    if (auto near = cloudlayer::suggestNearest(typeName, names))
+    {
+      message += " (did you mean '" + *near + "'?)";
+    }
+    throw cloudlayer::InputError(message);
+  }
+  cloudlayer::CloudBuildOptions options;
+  options.type = *type;
+  options.seed = std::uint64_t(parsed.intValue("--seed", 1, 0, 2147483647));
+  cloudJson = { { "type", std::string(cloudlayer::cloudTypeName(*type)) }, { "seed", options.seed } };
+  return cloudlayer::buildCloud(options);
+}
+} // namespace
+
+int shadeCommand(const Args& args)
+{
+  const CommandSpec spec{ "shade",
+    "sim_demo shade (--type TYPE --seed N | --particles FILE) [view options] [--out DIR]",
+    "Build or load one cloud, shade it for a sun direction, and write the renderings side by\n"
+    "side (shade.png), as linear-radiance PFM images (sun irradiance 1) and a table (shade.json).\n"
+    "Now: splats with CPU shading (splats_cpu.pfm) and with single scattering only\n"
+    "(single_scattering.pfm), composited on the CPU. The references and GL shadings: issue #4.",
+    { { "--type", "TYPE", "cloud type (CONTRACTS.md §3)" },
+      { "--seed", "N", "builder seed, 0..2147483647 (default 1)" },
+      { "--particles", "FILE", "particle file (docs/particle-format.md) or CSV x,y,z,radius,tau,albedo" },
+      { "--eye", "X,Y,Z", "camera position (m, cloud frame, z up; default frames the cloud from the south)" },
+      { "--target", "X,Y,Z", "point looked at (default the cloud's centre)" },
+      { "--up", "X,Y,Z", "up vector (default 0,0,1)" },
+      { "--fov", "DEG", "vertical field of view, (0, 179] (default 40)" },
+      { "--size", "N", "square image size in pixels, 16..4096 (default 512)" },
+      { "--sun-dir", "X,Y,Z", "direction to the sun (default from --sun-elev/--sun-az)" },
+      { "--sun-elev", "DEG", "sun elevation, [-90, 90] (default 35)" },
+      { "--sun-az", "DEG", "sun azimuth from north, clockwise, [0, 360] (default 135)" },
+      { "--phase", "NAME", "rayleigh|isotropic|hg:G|cs:G|twolobe[:G1:G2:W] (default twolobe)" },
+      { "--spp", "N", "Monte Carlo samples per pixel (the Monte Carlo reference arrives with #4)" },
+      { "--out", "DIR", "output folder (default out/shade)" } },
+    0, "" };
+  const ParsedArgs parsed = parseCommandLine(spec, args);
+  if (parsed.has("--help"))
+  {
+    std::cout << helpText(spec);
+    return 0;
+  }
+  ordered_json cloudJson;
+  const cloudlayer::Particles particles = loadOrBuild(parsed, cloudJson);
+  cloudJson["particles"] = particles.size();
+  if (particles.empty())
+  {
+    throw cloudlayer::InputError("sim_demo shade: the cloud has no particles");
+  }
+
+  glm::dvec3 toSun;
+  if (const auto dir = parsed.vectorValue("--sun-dir"))
+  {
+    if (parsed.has("--sun-elev") || parsed.has("--sun-az"))
+    {
+      throw cloudlayer::InputError("sim_demo shade: expected --sun-dir or --sun-elev/--sun-az, not both");
+    }
+    toSun = toVec(*dir);
+    if (!(glm::length(toSun) > 0.0))
+    {
+      throw cloudlayer::InputError("sim_demo shade: --sun-dir: expected a non-zero vector");
+    }
+    toSun = glm::normalize(toSun);
+  }
+  else
+  {
+    const double elev = parsed.numberValue("--sun-elev", -90.0, 90.0, false).value_or(35.0) * M_PI / 180.0;
+    const double az = parsed.numberValue("--sun-az", 0.0, 360.0, false).value_or(135.0) * M_PI / 180.0;
+    toSun = { std::sin(az) * std::cos(elev), std::cos(az) * std::cos(elev), std::sin(elev) };
+  }
+  const cloudlayer::PhaseFunction phase =
+    cloudlayer::PhaseFunction::parse(parsed.value("--phase").value_or("twolobe"));
+  const int size = parsed.intValue("--size", 512, 16, 4096);
+  const double fov = parsed.numberValue("--fov", 1e-3, 179.0, false).value_or(40.0);
+  const int spp = parsed.intValue("--spp", 0, 0, 1000000);
+
+  const cloudlayer::OrientedBox bounds = cloudlayer::fitBounds(particles);
+  cloudlayer::PinholeCamera camera =
+    cloudlayer::framingCamera(bounds, { 0.0, -1.0, 0.15 }, fov, size, size);
+  if (const auto eye = parsed.vectorValue("--eye"))
+  {
+    camera.eye = toVec(*eye);
+  }
+  if (const auto target = parsed.vectorValue("--target"))
+  {
+    camera.target = toVec(*target);
+  }
+  if (const auto up = parsed.vectorValue("--up"))
+  {
+    camera.up = toVec(*up);
+  }
+  const fs::path out = parsed.value("--out").value_or("out/shade");
+  makeDirectories(out);
+
+  struct Rendering
+  {
+    std::string name;
+    bool forward;
+    cloudlayer::LinearImage image;
+    double shadingMs = 0.0;
+    double totalMs = 0.0;
+  };
+  std::vector<Rendering> renderings{ { "splats_cpu", true, {}, 0, 0 },
+    { "single_scattering", false, {}, 0, 0 } };
+  for (Rendering& r : renderings)
+  {
+    const auto start = std::chrono::steady_clock::now();
+    cloudlayer::ForwardScatteringSettings settings;
+    settings.phase = phase;
+    settings.forwardScattering = r.forward;
+    const auto pass1 = cloudlayer::computeForwardScattering(particles, toSun, settings);
+    r.shadingMs = msSince(start);
+    cloudlayer::EyeScatteringSettings eyeSettings;
+    eyeSettings.phase = phase;
+    const auto colours =
+      cloudlayer::computeEyeScattering(particles, pass1.incident, toSun, camera.eye, eyeSettings);
+    r.image = cloudlayer::compositeSplats(particles, colours, camera);
+    r.totalMs = msSince(start);
+    cloudlayer::writePfm(r.image, out / (r.name + ".pfm"));
+  }
+
+  // One exposure for all panels: the 99.5th percentile of the CPU-shaded panel's lit pixels.
+  std::vector<double> lit;
+  for (std::size_t i = 0; i + 2 < renderings[0].image.rgb.size(); i += 3)
+  {
+    const float* p = &renderings[0].image.rgb[i];
+    const double luminance = 0.2126 * p[0] + 0.7152 * p[1] + 0.0722 * p[2];
+    if (luminance > 0.0)
+    {
+      lit.push_back(luminance);
+    }
+  }
+  const double white = lit.empty() ? 1.0 : std::max(1e-12, cloudlayer::percentile(lit, 99.5));
+  const float exposure = float(0.9 / white);
+  cloudlayer::vtk::RgbImage panel;
+  panel.width = size * int(renderings.size());
+  panel.height = size;
+  panel.rgb.assign(std::size_t(panel.width) * std::size_t(size) * 3, 0);
+  for (std::size_t r = 0; r < renderings.size(); ++r)
+  {
+    for (int y = 0; y < size; ++y)
+    {
+      for (int x = 0; x < size; ++x)
+      {
+        for (int c = 0; c < 3; ++c)
+        {
+          const float v =
+            renderings[r].image.rgb[(std::size_t(y) * std::size_t(size) + std::size_t(x)) * 3 + std::size_t(c)];
+          panel.rgb[(std::size_t(y) * std::size_t(panel.width) + r * std::size_t(size) + std::size_t(x)) * 3 +
+            std::size_t(c)] = srgb8(v * exposure);
+        }
+      }
+    }
+  }
+  cloudlayer::vtk::writePng(panel, out / "shade.png");
+
+  ordered_json json;
+  json["cloud"] = cloudJson;
+  json["sun_dir"] = { toSun.x, toSun.y, toSun.z };
+  json["phase"] = phase.name();
+  json["camera"] = { { "eye", { camera.eye.x, camera.eye.y, camera.eye.z } },
+    { "target", { camera.target.x, camera.target.y, camera.target.z } },
+    { "up", { camera.up.x, camera.up.y, camera.up.z } }, { "fov_deg", camera.fovYDeg },
+    { "size", size } };
+  json["png"] = "shade.png";
+  json["png_panels"] = { "splats_cpu", "single_scattering" };
+  json["exposure"] = exposure;
+  json["renderings"] = ordered_json::array();
+  for (const Rendering& r : renderings)
+  {
+    json["renderings"].push_back({ { "name", r.name }, { "file", r.name + ".pfm" },
+      { "compositing", "cpu" }, { "ms", r.totalMs }, { "shading_ms", r.shadingMs },
+      { "rel_rmse", nullptr }, { "psnr_db", nullptr }, { "max_abs", nullptr },
+      { "against", ordered_json::object() } });
+  }
+  json["references"] = ordered_json::array();
+  json["missing"] = ordered_json::array(
+    { { { "name", "reference" }, { "why", "ray-marched reference renderer: issue #4" } },
+      { { "name", "montecarlo" },
+        { "why", "Monte Carlo reference: issue #4" + std::string(spp > 0 ? " (--spp given)" : "") } },
+      { { "name", "splats_gl_u8" }, { "why", "GPU read-back shading, 8-bit: issue #4" } },
+      { { "name", "splats_gl_f32" }, { "why", "GPU read-back shading, float: issue #4" } } });
+  writeText((out / "shade.json").string(), json.dump(2) + "\n");
+  std::cout << "sim_demo shade: " << particles.size() << " particles, splats_cpu "
+            << renderings[0].totalMs << " ms (shading " << renderings[0].shadingMs << " ms) -> "
+            << (out / "shade.png").string() << "\n";
+  return 0;
+}
+
+} // namespace sim_demo
