@@ -1,8 +1,9 @@
 // `sim_demo shade (--type TYPE --seed N | --particles FILE) [view options] [--out DIR]`
 // (CONTRACTS.md §9): build or load one cloud, shade it, and compare renderings. What exists so
-// far: splats with CPU shading and splats with single scattering only, both composited on the
-// CPU. The references (ray-marched forward model, Monte Carlo) and the GL read-back shadings
-// arrive with issue #4; shade.json lists them under "missing" instead of inventing numbers.
+// far: the reference (the forward model ray marched through the continuous density field),
+// splats with CPU shading and splats with single scattering only (both composited on the CPU),
+// with their errors against the reference. The Monte Carlo reference and the GL read-back
+// shadings arrive with issue #4; shade.json lists them under "missing" instead of inventing them.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -17,8 +18,10 @@
 #include "cloudlayer/EyeScattering.h"
 #include "cloudlayer/ForwardScattering.h"
 #include "cloudlayer/FrameStatistics.h"
+#include "cloudlayer/ImageMetrics.h"
 #include "cloudlayer/ParticleFile.h"
 #include "cloudlayer/PfmFile.h"
+#include "cloudlayer/ReferenceRenderer.h"
 #include "cloudlayer/SplatImage.h"
 #include "cloudlayer/Suggest.h"
 #include "cloudlayer/vtk/ImageIO.h"
@@ -102,8 +105,9 @@ int shadeCommand(const Args& args)
     "sim_demo shade (--type TYPE --seed N | --particles FILE) [view options] [--out DIR]",
     "Build or load one cloud, shade it for a sun direction, and write the renderings side by\n"
     "side (shade.png), as linear-radiance PFM images (sun irradiance 1) and a table (shade.json).\n"
-    "Now: splats with CPU shading (splats_cpu.pfm) and with single scattering only\n"
-    "(single_scattering.pfm), composited on the CPU. The references and GL shadings: issue #4.",
+    "Now: the ray-marched reference (reference.pfm), splats with CPU shading (splats_cpu.pfm)\n"
+    "and with single scattering only (single_scattering.pfm), with errors against the reference.\n"
+    "The Monte Carlo reference and the GL shadings: issue #4.",
     { { "--type", "TYPE", "cloud type (CONTRACTS.md §3)" },
       { "--seed", "N", "builder seed, 0..2147483647 (default 1)" },
       { "--particles", "FILE", "particle file (docs/particle-format.md) or CSV x,y,z,radius,tau,albedo" },
@@ -185,10 +189,22 @@ int shadeCommand(const Args& args)
     double shadingMs = 0.0;
     double totalMs = 0.0;
   };
-  std::vector<Rendering> renderings{ { "splats_cpu", true, {}, 0, 0 },
-    { "single_scattering", false, {}, 0, 0 } };
+  std::vector<Rendering> renderings{ { "reference", true, {}, 0, 0 },
+    { "splats_cpu", true, {}, 0, 0 }, { "single_scattering", false, {}, 0, 0 } };
+  {
+    const auto start = std::chrono::steady_clock::now();
+    cloudlayer::ReferenceSettings settings;
+    settings.phase = phase;
+    renderings[0].image = cloudlayer::renderReference(particles, toSun, camera, settings);
+    renderings[0].totalMs = msSince(start);
+    cloudlayer::writePfm(renderings[0].image, out / "reference.pfm");
+  }
   for (Rendering& r : renderings)
   {
+    if (r.name == "reference")
+    {
+      continue;
+    }
     const auto start = std::chrono::steady_clock::now();
     cloudlayer::ForwardScatteringSettings settings;
     settings.phase = phase;
@@ -204,7 +220,7 @@ int shadeCommand(const Args& args)
     cloudlayer::writePfm(r.image, out / (r.name + ".pfm"));
   }
 
-  // One exposure for all panels: the 99.5th percentile of the CPU-shaded panel's lit pixels.
+  // One exposure for all panels: the 99.5th percentile of the reference's lit pixels.
   std::vector<double> lit;
   for (std::size_t i = 0; i + 2 < renderings[0].image.rgb.size(); i += 3)
   {
@@ -221,8 +237,12 @@ int shadeCommand(const Args& args)
   panel.width = size * int(renderings.size());
   panel.height = size;
   panel.rgb.assign(std::size_t(panel.width) * std::size_t(size) * 3, 0);
+  std::vector<cloudlayer::vtk::RgbImage> shown(renderings.size());
   for (std::size_t r = 0; r < renderings.size(); ++r)
   {
+    shown[r].width = size;
+    shown[r].height = size;
+    shown[r].rgb.resize(std::size_t(size) * std::size_t(size) * 3);
     for (int y = 0; y < size; ++y)
     {
       for (int x = 0; x < size; ++x)
@@ -231,8 +251,10 @@ int shadeCommand(const Args& args)
         {
           const float v =
             renderings[r].image.rgb[(std::size_t(y) * std::size_t(size) + std::size_t(x)) * 3 + std::size_t(c)];
+          const std::uint8_t v8 = srgb8(v * exposure);
           panel.rgb[(std::size_t(y) * std::size_t(panel.width) + r * std::size_t(size) + std::size_t(x)) * 3 +
-            std::size_t(c)] = srgb8(v * exposure);
+            std::size_t(c)] = v8;
+          shown[r].rgb[(std::size_t(y) * std::size_t(size) + std::size_t(x)) * 3 + std::size_t(c)] = v8;
         }
       }
     }
@@ -248,27 +270,50 @@ int shadeCommand(const Args& args)
     { "up", { camera.up.x, camera.up.y, camera.up.z } }, { "fov_deg", camera.fovYDeg },
     { "size", size } };
   json["png"] = "shade.png";
-  json["png_panels"] = { "splats_cpu", "single_scattering" };
+  json["png_panels"] = { "reference", "splats_cpu", "single_scattering" };
   json["exposure"] = exposure;
   json["renderings"] = ordered_json::array();
-  for (const Rendering& r : renderings)
+  const cloudlayer::LinearImage& reference = renderings[0].image;
+  for (std::size_t i = 0; i < renderings.size(); ++i)
   {
-    json["renderings"].push_back({ { "name", r.name }, { "file", r.name + ".pfm" },
-      { "compositing", "cpu" }, { "ms", r.totalMs }, { "shading_ms", r.shadingMs },
-      { "rel_rmse", nullptr }, { "psnr_db", nullptr }, { "max_abs", nullptr },
-      { "against", ordered_json::object() } });
+    const Rendering& r = renderings[i];
+    ordered_json row{ { "name", r.name }, { "file", r.name + ".pfm" },
+      { "compositing", r.name == "reference" ? "ray_march" : "cpu" }, { "ms", r.totalMs },
+      { "shading_ms", r.name == "reference" ? ordered_json(nullptr) : ordered_json(r.shadingMs) } };
+    if (r.name == "reference")
+    {
+      row["against"] = ordered_json::object();
+    }
+    else
+    {
+      // rel_rmse and max_abs on the linear images; PSNR on the 8-bit sRGB panels (one exposure).
+      double maxAbs = 0.0;
+      for (std::size_t k = 0; k < reference.rgb.size(); ++k)
+      {
+        maxAbs = std::max(maxAbs, double(std::abs(r.image.rgb[k] - reference.rgb[k])));
+      }
+      const double relRmse = cloudlayer::relRmse(r.image.view(), reference.view());
+      const double psnr = cloudlayer::psnrDb(shown[i].view(), shown[0].view());
+      row["rel_rmse"] = relRmse;
+      row["psnr_db"] = psnr;
+      row["max_abs"] = maxAbs;
+      row["against"] = { { "reference", { { "rel_rmse", relRmse }, { "psnr_db", psnr }, { "max_abs", maxAbs } } } };
+    }
+    json["renderings"].push_back(row);
   }
-  json["references"] = ordered_json::array();
+  json["references"] = { "reference" };
   json["missing"] = ordered_json::array(
-    { { { "name", "reference" }, { "why", "ray-marched reference renderer: issue #4" } },
-      { { "name", "montecarlo" },
+    { { { "name", "montecarlo" },
         { "why", "Monte Carlo reference: issue #4" + std::string(spp > 0 ? " (--spp given)" : "") } },
       { { "name", "splats_gl_u8" }, { "why", "GPU read-back shading, 8-bit: issue #4" } },
       { { "name", "splats_gl_f32" }, { "why", "GPU read-back shading, float: issue #4" } } });
   writeText((out / "shade.json").string(), json.dump(2) + "\n");
-  std::cout << "sim_demo shade: " << particles.size() << " particles, splats_cpu "
-            << renderings[0].totalMs << " ms (shading " << renderings[0].shadingMs << " ms) -> "
-            << (out / "shade.png").string() << "\n";
+  std::cout << "sim_demo shade: " << particles.size() << " particles; reference "
+            << renderings[0].totalMs << " ms; splats_cpu " << renderings[1].totalMs
+            << " ms (shading " << renderings[1].shadingMs << " ms), rel_rmse "
+            << json["renderings"][1]["rel_rmse"].get<double>() << "; single_scattering rel_rmse "
+            << json["renderings"][2]["rel_rmse"].get<double>() << " -> " << (out / "shade.png").string()
+            << "\n";
   return 0;
 }
 
