@@ -20,43 +20,6 @@ constexpr double CUTOFF_SIGMAS = 4.0;
 /// A camera ray stops once its transmittance is below this.
 constexpr double MIN_TRANSMITTANCE = 1e-6;
 
-struct ViewBasis
-{
-  glm::dvec3 forward;
-  glm::dvec3 right;
-  glm::dvec3 up;
-  double focalPx;
-};
-
-// The camera model of compositeSplats (SplatImage.cpp), with the same checks.
-ViewBasis makeBasis(const PinholeCamera& c)
-{
-  if (!(c.width >= 1 && c.width <= 16384 && c.height >= 1 && c.height <= 16384))
-  {
-    throw InputError("camera: image size: expected 1..16384 pixels each way, found " +
-      std::to_string(c.width) + "x" + std::to_string(c.height));
-  }
-  if (!(c.fovYDeg > 0.0 && c.fovYDeg <= 179.0))
-  {
-    throw InputError("camera: fov: expected (0, 179] degrees, found " + std::to_string(c.fovYDeg));
-  }
-  const glm::dvec3 f = c.target - c.eye;
-  const glm::dvec3 r = glm::cross(f, c.up);
-  const double lf = glm::length(f);
-  const double lr = glm::length(r);
-  if (!(lf > 0.0 && std::isfinite(lf) && lr > 1e-12 * lf && std::isfinite(lr)))
-  {
-    throw InputError("camera: expected a finite eye and target apart, and an up vector not "
-                     "along the view");
-  }
-  ViewBasis b;
-  b.forward = f / lf;
-  b.right = r / lr;
-  b.up = glm::cross(b.right, b.forward);
-  b.focalPx = 0.5 * c.height / std::tan(0.5 * c.fovYDeg * std::numbers::pi / 180.0);
-  return b;
-}
-
 bool finite(const glm::dvec3& v)
 {
   return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
@@ -382,7 +345,7 @@ double ReferenceVolume::opticalDepth(const glm::dvec3& origin, const glm::dvec3&
 
 LinearImage ReferenceVolume::render(const PinholeCamera& camera) const
 {
-  const ViewBasis basis = makeBasis(camera);
+  const CameraBasis basis = cameraBasis(camera);
   if (!finite(camera.eye))
   {
     throw InputError("camera: expected a finite eye");
@@ -449,7 +412,7 @@ LinearImage ReferenceVolume::render(const PinholeCamera& camera) const
 LinearImage renderReference(const Particles& particles, const glm::dvec3& directionToSun,
   const PinholeCamera& camera, const ReferenceSettings& settings)
 {
-  makeBasis(camera); // a bad camera fails before the volume is built
+  cameraBasis(camera); // a bad camera fails before the volume is built
   return ReferenceVolume(particles, directionToSun, settings).render(camera);
 }
 

@@ -13,17 +13,7 @@
 namespace cloudlayer
 {
 
-namespace
-{
-struct ViewBasis
-{
-  glm::dvec3 forward;
-  glm::dvec3 right;
-  glm::dvec3 up;
-  double focalPx;
-};
-
-ViewBasis makeBasis(const PinholeCamera& c)
+CameraBasis cameraBasis(const PinholeCamera& c)
 {
   if (!(c.width >= 1 && c.width <= 16384 && c.height >= 1 && c.height <= 16384))
   {
@@ -43,14 +33,13 @@ ViewBasis makeBasis(const PinholeCamera& c)
     throw InputError("camera: expected a finite eye and target apart, and an up vector not "
                      "along the view");
   }
-  ViewBasis b;
+  CameraBasis b;
   b.forward = f / lf;
   b.right = r / lr;
   b.up = glm::cross(b.right, b.forward);
   b.focalPx = 0.5 * c.height / std::tan(0.5 * c.fovYDeg * M_PI / 180.0);
   return b;
 }
-} // namespace
 
 LinearImage compositeSplats(const Particles& particles, std::span<const glm::vec3> colours,
   const PinholeCamera& camera, ScatteringMode mode)
@@ -61,7 +50,7 @@ LinearImage compositeSplats(const Particles& particles, std::span<const glm::vec
     throw InputError("splats: expected one colour per particle (" +
       std::to_string(particles.size()) + "), found " + std::to_string(colours.size()));
   }
-  const ViewBasis basis = makeBasis(camera);
+  const CameraBasis basis = cameraBasis(camera);
   LinearImage image;
   image.width = camera.width;
   image.height = camera.height;

@@ -27,6 +27,22 @@ struct PinholeCamera
   int height = 512;
 };
 
+/// The camera's orthonormal view axes and its focal length in pixels: the one pixel mapping that
+/// the splats and the reference renderer share. A point d = p - eye maps to pixel
+/// (W/2 + dot(d, right) f / depth, H/2 + dot(d, up) f / depth), depth = dot(d, forward).
+struct CameraBasis
+{
+  glm::dvec3 forward{ 0.0, 1.0, 0.0 };
+  glm::dvec3 right{ 1.0, 0.0, 0.0 };
+  glm::dvec3 up{ 0.0, 0.0, 1.0 };
+  double focalPx = 1.0; ///< 0.5 H / tan(fovY / 2)
+};
+
+/// Validates `camera` and returns its basis. Throws InputError for a size outside 1..16384, a
+/// field of view outside (0, 179], a non-finite or coincident eye and target, or an up vector
+/// along the view.
+CameraBasis cameraBasis(const PinholeCamera& camera);
+
 /// A linear RGB float image, rows bottom to top.
 struct LinearImage
 {
