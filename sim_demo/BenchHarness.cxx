@@ -9,7 +9,10 @@
 
 #include "cloudlayer/CloudBuilder.h"
 #include "cloudlayer/Errors.h"
+#include "cloudlayer/EyeScattering.h"
 #include "cloudlayer/ForwardScattering.h"
+#include "cloudlayer/ReferenceRenderer.h"
+#include "cloudlayer/SplatImage.h"
 #include "cloudlayer/FrameStatistics.h"
 #include "cloudlayer/ImageMetrics.h"
 #include "cloudlayer/vtk/RenderContext.h"
@@ -291,8 +294,23 @@ ordered_json runShadingRows(const std::vector<std::size_t>& particleCounts,
       }
     }
     const double median = cloudlayer::percentile(ms, 50.0);
+
+    // rel_rmse (CONTRACTS.md §6): the cloud splatted with this shading against the reference
+    // renderer's image of the same cloud, camera and sun (256x256, the default framing).
+    const auto shading = cloudlayer::computeForwardScattering(particles, toSun, settings);
+    const cloudlayer::PinholeCamera camera = cloudlayer::framingCamera(
+      cloudlayer::fitBounds(particles), { 0.0, -1.0, 0.15 }, 40.0, 256, 256);
+    const auto colours =
+      cloudlayer::computeEyeScattering(particles, shading.incident, toSun, camera.eye);
+    const cloudlayer::LinearImage splats = cloudlayer::compositeSplats(particles, colours, camera);
+    cloudlayer::ReferenceSettings referenceSettings;
+    referenceSettings.phase = settings.phase;
+    referenceSettings.gammaSr = settings.gammaSr;
+    const cloudlayer::ReferenceVolume volume(particles, toSun, referenceSettings);
+    const double relRmse = cloudlayer::relRmse(splats.view(), volume.render(camera).view());
     rows.push_back(ordered_json{ { "method", "cpu_float" }, { "particles", count }, { "ms", median },
-      { "rel_rmse", nullptr }, { "raster", settings.rasterSize }, { "gamma_sr", settings.gammaSr },
+      { "rel_rmse", relRmse }, { "reference_spacing_m", volume.spacingM() },
+      { "raster", settings.rasterSize }, { "gamma_sr", settings.gammaSr },
       { "phase", settings.phase.name() }, { "runs", runs },
       { "state_bytes_per_particle", cloudlayer::PARTICLE_STATE_BYTES },
       // I_k (12) and the order (4) are kept; light-space position, depth, footprint (32) while
@@ -302,7 +320,8 @@ ordered_json runShadingRows(const std::vector<std::size_t>& particleCounts,
     {
       std::ostringstream line;
       line << std::fixed << std::setprecision(1) << "shading cpu_float " << count
-           << " particles: " << median << " ms (median of " << runs << ")";
+           << " particles: " << median << " ms (median of " << runs << "), rel_rmse "
+           << std::setprecision(3) << relRmse;
       progress(line.str());
     }
   }
@@ -404,7 +423,7 @@ std::string benchReportMarkdown(const ordered_json& bench, const std::vector<std
       md << "| " << row["method"].get<std::string>() << " | " << row["particles"] << " | "
          << row["ms"].get<double>() << " | " << row["raster"] << " | " << row["gamma_sr"] << " | "
          << row.value("phase", std::string("?")) << " | "
-         << (row["rel_rmse"].is_null() ? std::string("— (reference renderer: #4)")
+         << (row["rel_rmse"].is_null() ? std::string("—")
                                        : std::to_string(row["rel_rmse"].get<double>()))
          << " |\n";
     }

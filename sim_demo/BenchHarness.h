@@ -55,8 +55,8 @@ struct BenchSuite
 };
 
 /// The `shading` rows of bench.json (CONTRACTS.md §6) for the CPU float path: the median time
-/// of pass 1 over a few runs per count, at the default raster and gamma. `rel_rmse` is null until
-/// the reference renderer exists (issue #4).
+/// of pass 1 over a few runs per count, at the default raster and gamma, and `rel_rmse` of the
+/// cloud splatted with it against the reference renderer's image (256x256, default framing).
 nlohmann::ordered_json runShadingRows(const std::vector<std::size_t>& particleCounts,
   const std::function<void(const std::string&)>& progress);
 
