@@ -58,7 +58,8 @@ configure_package_config_file(cmake/cloudlayerConfig.cmake.in
   INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/cloudlayer)
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/cloudlayerConfigVersion.cmake
   COMPATIBILITY SameMinorVersion)
-install(FILES cmake/cloudlayerGeographicLib.cmake cmake/cloudlayerErfa.cmake
+install(FILES cmake/cloudlayerImportedLibrary.cmake cmake/cloudlayerGeographicLib.cmake
+  cmake/cloudlayerErfa.cmake
   ${CMAKE_CURRENT_BINARY_DIR}/cloudlayerConfig.cmake
   ${CMAKE_CURRENT_BINARY_DIR}/cloudlayerConfigVersion.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/cloudlayer)

@@ -282,13 +282,14 @@ ordered_json runShadingRows(const std::vector<std::size_t>& particleCounts,
     const cloudlayer::Particles particles = cloudlayer::buildCloud(options);
     const int runs = count >= 300000 ? 3 : 5;
     std::vector<double> ms;
+    cloudlayer::ForwardScatteringResult shading;
     for (int r = 0; r < runs; ++r)
     {
       const auto start = std::chrono::steady_clock::now();
-      const auto result = cloudlayer::computeForwardScattering(particles, toSun, settings);
+      shading = cloudlayer::computeForwardScattering(particles, toSun, settings);
       ms.push_back(
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
-      if (result.incident.size() != count)
+      if (shading.incident.size() != count)
       {
         throw cloudlayer::RuntimeFailure("shading bench: wrong number of shaded particles");
       }
@@ -297,7 +298,6 @@ ordered_json runShadingRows(const std::vector<std::size_t>& particleCounts,
 
     // rel_rmse (CONTRACTS.md §6): the cloud splatted with this shading against the reference
     // renderer's image of the same cloud, camera and sun (256x256, the default framing).
-    const auto shading = cloudlayer::computeForwardScattering(particles, toSun, settings);
     const cloudlayer::PinholeCamera camera = cloudlayer::framingCamera(
       cloudlayer::fitBounds(particles), { 0.0, -1.0, 0.15 }, 40.0, 256, 256);
     const auto colours =
