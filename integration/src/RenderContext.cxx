@@ -154,31 +154,37 @@ std::string reexecWithOSMesa(const std::vector<std::string>& notes)
   }
   argv.push_back(nullptr);
 
-  const char* oldPreload = std::getenv("LD_PRELOAD");
-  const char* oldAsan = std::getenv("ASAN_OPTIONS");
-  setenv(REEXEC_MARKER, oldPreload ? oldPreload : UNSET, 1);
-  setenv(REEXEC_ASAN, oldAsan ? oldAsan : UNSET, 1);
+  // Copies of what the user had (getenv's strings are not ours to keep across setenv).
+  const char* preloadNow = std::getenv("LD_PRELOAD");
+  const char* asanNow = std::getenv("ASAN_OPTIONS");
+  const bool hadPreload = preloadNow != nullptr;
+  const bool hadAsan = asanNow != nullptr;
+  const std::string oldPreload = hadPreload ? preloadNow : "";
+  const std::string oldAsan = hadAsan ? asanNow : "";
+  setenv(REEXEC_MARKER, hadPreload ? oldPreload.c_str() : UNSET, 1);
+  setenv(REEXEC_ASAN, hadAsan ? oldAsan.c_str() : UNSET, 1);
   std::string joinedNotes;
   for (const std::string& n : notes)
   {
     joinedNotes += (joinedNotes.empty() ? "" : "\n") + n;
   }
   setenv(REEXEC_NOTES, joinedNotes.c_str(), 1);
-  std::string preload = OSMESA_LIBRARY;
-  if (oldPreload && *oldPreload)
-  {
-    preload += std::string(":") + oldPreload;
-  }
+  const std::string preload =
+    std::string(OSMESA_LIBRARY) + (oldPreload.empty() ? "" : ":" + oldPreload);
   setenv("LD_PRELOAD", preload.c_str(), 1);
   // ASan insists on being first in the library list; a preloaded libOSMesa is not a problem.
-  std::string asan = oldAsan ? std::string(oldAsan) + ":" : std::string();
-  setenv("ASAN_OPTIONS", (asan + "verify_asan_link_order=0").c_str(), 1);
+  setenv("ASAN_OPTIONS", ((hadAsan ? oldAsan + ":" : std::string()) + "verify_asan_link_order=0").c_str(), 1);
 
   std::fflush(stdout);
   std::fflush(stderr);
   execv("/proc/self/exe", argv.data());
+  // exec failed: put the environment back (initializeProcess has run already, so not through it).
   const std::string why = std::strerror(errno);
-  initializeProcess(); // exec failed: put the environment back
+  restoreVariable("LD_PRELOAD", hadPreload ? oldPreload.c_str() : UNSET);
+  restoreVariable("ASAN_OPTIONS", hadAsan ? oldAsan.c_str() : UNSET);
+  unsetenv(REEXEC_MARKER);
+  unsetenv(REEXEC_ASAN);
+  unsetenv(REEXEC_NOTES);
   return "cannot re-execute with " + std::string(OSMESA_LIBRARY) + " preloaded: " + why;
 }
 
