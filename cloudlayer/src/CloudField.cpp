@@ -193,7 +193,8 @@ void validate(const CloudFieldLayer& layer)
   }
   if (!knownType)
   {
-    fail("type", "one of the cloud types of CONTRACTS.md section 3",
+    fail("type",
+      "one of the cloud types of CONTRACTS.md section 3",
       double(static_cast<int>(layer.type)));
   }
   checkRange("coverage", layer.coverage, 0.0, 1.0);
@@ -201,8 +202,11 @@ void validate(const CloudFieldLayer& layer)
   if (!(layer.topMslM > layer.baseMslM && layer.topMslM <= MAX_TOP_MSL_M))
   {
     char expected[120];
-    std::snprintf(expected, sizeof expected, "metres above the base (%g) and at most %g",
-      layer.baseMslM, MAX_TOP_MSL_M);
+    std::snprintf(expected,
+      sizeof expected,
+      "metres above the base (%g) and at most %g",
+      layer.baseMslM,
+      MAX_TOP_MSL_M);
     fail("topMslM", expected, layer.topMslM);
   }
   if (!(layer.sizeScale > 0.0 && layer.sizeScale <= 100.0))
@@ -229,8 +233,8 @@ void validate(const CloudFieldLayer& layer)
     if (!(box->southDeg <= box->northDeg))
     {
       char expected[120];
-      std::snprintf(expected, sizeof expected, "degrees at least the south edge (%g)",
-        box->southDeg);
+      std::snprintf(
+        expected, sizeof expected, "degrees at least the south edge (%g)", box->southDeg);
       fail("region.northDeg", expected, box->northDeg);
     }
     checkLongitude("region.westDeg", box->westDeg, -180.0, 180.0);
@@ -351,9 +355,11 @@ CloudField::CloudField(const CloudFieldLayer& layer)
   if (layer.coverage * mCellSizeM * mCellSizeM > mFootprintM2 * (1.0 + 1e-12))
   {
     char expected[200];
-    std::snprintf(expected, sizeof expected,
+    std::snprintf(expected,
+      sizeof expected,
       "metres at most %.6g for coverage %g of %s (so that no cell needs two clouds)",
-      std::sqrt(mFootprintM2 / layer.coverage), layer.coverage,
+      std::sqrt(mFootprintM2 / layer.coverage),
+      layer.coverage,
       std::string(cloudTypeName(layer.type)).c_str());
     fail("cellSizeM", expected, layer.cellSizeM);
   }
@@ -432,8 +438,8 @@ std::optional<FieldCloud> CloudField::cloudInCell(std::int64_t cellId, double ti
   return cloud;
 }
 
-bool CloudField::regionContains(
-  const GeodeticPosition& position, const std::optional<GeodeticPosition>& observer) const
+bool CloudField::regionContains(const GeodeticPosition& position,
+  const std::optional<GeodeticPosition>& observer) const
 {
   if (const auto* box = std::get_if<LatLonBox>(&mLayer.region))
   {
@@ -441,14 +447,18 @@ bool CloudField::regionContains(
   }
   if (const auto* circle = std::get_if<GeoCircle>(&mLayer.region))
   {
-    return geodesicDistanceM(circle->centreLatDeg, circle->centreLonDeg, position.latitudeDeg,
+    return geodesicDistanceM(circle->centreLatDeg,
+             circle->centreLonDeg,
+             position.latitudeDeg,
              position.longitudeDeg) <= circle->radiusM;
   }
   if (!observer)
   {
     return false;
   }
-  return geodesicDistanceM(observer->latitudeDeg, observer->longitudeDeg, position.latitudeDeg,
+  return geodesicDistanceM(observer->latitudeDeg,
+           observer->longitudeDeg,
+           position.latitudeDeg,
            position.longitudeDeg) <= std::get<AroundObserver>(mLayer.region).radiusM;
 }
 
@@ -487,10 +497,13 @@ std::vector<FieldCloud> CloudField::query(const SphericalCap& earthCap,
   if (cells > MAX_QUERY_CELLS)
   {
     char buffer[240];
-    std::snprintf(buffer, sizeof buffer,
+    std::snprintf(buffer,
+      sizeof buffer,
       "cloud layer: query: expected a region of at most %lld cells of %.0f m, found %lld cells "
       "(narrow the region or query near the observer)",
-      static_cast<long long>(MAX_QUERY_CELLS), mCellSizeM, static_cast<long long>(cells));
+      static_cast<long long>(MAX_QUERY_CELLS),
+      mCellSizeM,
+      static_cast<long long>(cells));
     throw InputError(buffer);
   }
   std::vector<FieldCloud> clouds;
@@ -503,8 +516,10 @@ std::vector<FieldCloud> CloudField::query(const SphericalCap& earthCap,
       {
         return;
       }
-      if (near && geodesicDistanceM(near->first.latitudeDeg, near->first.longitudeDeg,
-                    cloud->position.latitudeDeg, cloud->position.longitudeDeg) > near->second)
+      if (near && geodesicDistanceM(near->first.latitudeDeg,
+                    near->first.longitudeDeg,
+                    cloud->position.latitudeDeg,
+                    cloud->position.longitudeDeg) > near->second)
       {
         return;
       }
@@ -514,13 +529,14 @@ std::vector<FieldCloud> CloudField::query(const SphericalCap& earthCap,
       }
       clouds.push_back(*cloud);
     });
-  std::sort(clouds.begin(), clouds.end(),
+  std::sort(clouds.begin(),
+    clouds.end(),
     [](const FieldCloud& l, const FieldCloud& r) { return l.cellId < r.cellId; });
   return clouds;
 }
 
-std::vector<FieldCloud> CloudField::cloudsInRegion(
-  double timeS, const std::optional<GeodeticPosition>& observer) const
+std::vector<FieldCloud> CloudField::cloudsInRegion(double timeS,
+  const std::optional<GeodeticPosition>& observer) const
 {
   if (observer)
   {
@@ -529,8 +545,9 @@ std::vector<FieldCloud> CloudField::cloudsInRegion(
   return query(regionCap(observer), timeS, observer, std::nullopt);
 }
 
-std::vector<FieldCloud> CloudField::cloudsNear(
-  const GeodeticPosition& observer, double radiusM, double timeS) const
+std::vector<FieldCloud> CloudField::cloudsNear(const GeodeticPosition& observer,
+  double radiusM,
+  double timeS) const
 {
   static_cast<void>(GeoFrame(observer)); // throws on an out-of-range observer
   checkRadius("query radius", radiusM);

@@ -77,12 +77,10 @@ void angleRange(const SphericalCap& cap,
       return;
     }
   }
-  lo = std::clamp(static_cast<std::int64_t>(std::floor((from + QUARTER_PI) / step)),
-    std::int64_t(0),
-    count - 1);
-  hi = std::clamp(static_cast<std::int64_t>(std::floor((to + QUARTER_PI) / step)),
-    std::int64_t(0),
-    count - 1);
+  lo = std::clamp(
+    static_cast<std::int64_t>(std::floor((from + QUARTER_PI) / step)), std::int64_t(0), count - 1);
+  hi = std::clamp(
+    static_cast<std::int64_t>(std::floor((to + QUARTER_PI) / step)), std::int64_t(0), count - 1);
 }
 } // namespace
 

@@ -62,26 +62,28 @@ WindDrift::WindDrift(const GeodeticPosition& anchor, const LayerWind& wind)
   {
     return;
   }
-  // The wind blows towards fromDeg + 180, clockwise from north; in the anchor's ENU axes.
+  // The wind blows towards fromDeg + 180, clockwise from north: (east, north) components.
   const double towards = (wind.fromDeg + 180.0) * DEG;
-  const glm::dvec3 downwindEnu(std::sin(towards), std::cos(towards), 0.0);
-  const glm::dvec3 downwind = glm::normalize(frame.enuToEcefDirection(downwindEnu));
-  const glm::dvec3 up = frame.enuToEcefDirection(glm::dvec3(0.0, 0.0, 1.0));
-  // Rotating about up x downwind carries up towards downwind.
-  mAxis = glm::normalize(glm::cross(up, downwind));
-
-  // Radius of curvature along the wind (Euler): 1/R = cos^2 az / M + sin^2 az / N.
+  const double vEast = wind.speedMps * std::sin(towards);
+  const double vNorth = wind.speedMps * std::cos(towards);
+  // The principal radii of curvature at the anchor (east: N, north: M), at its height: moving
+  // at v, the normal turns at vEast / (N + h) about north and vNorth / (M + h) about east.
   const double a = GeographicLib::Constants::WGS84_a();
   const double f = GeographicLib::Constants::WGS84_f();
   const double e2 = f * (2.0 - f);
   const double s = std::sin(frame.origin().latitudeDeg * DEG);
   const double w = 1.0 - e2 * s * s;
-  const double meridional = a * (1.0 - e2) / (w * std::sqrt(w));
-  const double primeVertical = a / std::sqrt(w);
-  const double ca = downwindEnu.y;
-  const double sa = downwindEnu.x;
-  const double radius = 1.0 / (ca * ca / meridional + sa * sa / primeVertical);
-  mRateRadPerS = wind.speedMps / (radius + frame.origin().heightM);
+  const double h = frame.origin().heightM;
+  const double meridional = a * (1.0 - e2) / (w * std::sqrt(w)) + h;
+  const double primeVertical = a / std::sqrt(w) + h;
+  const glm::dvec3 east = frame.enuToEcefDirection(glm::dvec3(1.0, 0.0, 0.0));
+  const glm::dvec3 north = frame.enuToEcefDirection(glm::dvec3(0.0, 1.0, 0.0));
+  const glm::dvec3 up = frame.enuToEcefDirection(glm::dvec3(0.0, 0.0, 1.0));
+  const glm::dvec3 normalRate = (vEast / primeVertical) * east + (vNorth / meridional) * north;
+  // The rotation whose omega x up is that rate: omega = up x rate (rate is perpendicular to up).
+  const glm::dvec3 omega = glm::cross(up, normalRate);
+  mRateRadPerS = glm::length(omega);
+  mAxis = omega / mRateRadPerS;
 }
 
 glm::dmat3 WindDrift::toEarth(double timeS) const

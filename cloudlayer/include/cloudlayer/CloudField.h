@@ -83,7 +83,7 @@ using CloudRegion = std::variant<LatLonBox, GeoCircle, AroundObserver>;
 struct CloudFieldLayer
 {
   CloudType type = CloudType::CumulusMediocris;
-  double coverage = 0.5;   ///< expected covered fraction of the sky, in [0, 1]
+  double coverage = 0.5;    ///< expected covered fraction of the sky, in [0, 1]
   double baseMslM = 1000.0; ///< metres above MSL (taken as ellipsoidal), in [-500, 20000]
   double topMslM = 2000.0;  ///< metres above MSL, > baseMslM, <= 25000
   CloudRegion region = AroundObserver{ 50000.0 };
@@ -110,8 +110,8 @@ double cloudFootprintM2(CloudType type);
 /// One cloud of a field at one time.
 struct FieldCloud
 {
-  std::int64_t cellId = 0; ///< its identity within the field (the cell of CubeSphereGrid)
-  CloudBuildOptions build; ///< what CloudBuilder needs to make its particles
+  std::int64_t cellId = 0;   ///< its identity within the field (the cell of CubeSphereGrid)
+  CloudBuildOptions build;   ///< what CloudBuilder needs to make its particles
   GeodeticPosition position; ///< the centre of its base (longitude in [-180, 180))
   glm::dvec3 ecefM{ 0.0 };   ///< the same point in ECEF (metres)
   /// Its frame in ECEF: columns are the cloud's x, y and z (up: the ellipsoid's normal) axes,
@@ -164,8 +164,9 @@ public:
   /// The clouds of cloudsInRegion (with that observer) whose base centre is also within
   /// `radiusM` (geodesic distance on the ellipsoid, in (0, 2000 km]) of `observer`, by
   /// increasing cell id. Visits only the cells near the observer.
-  std::vector<FieldCloud> cloudsNear(
-    const GeodeticPosition& observer, double radiusM, double timeS) const;
+  std::vector<FieldCloud> cloudsNear(const GeodeticPosition& observer,
+    double radiusM,
+    double timeS) const;
 
   /// Whether the base centre `position` lies in the layer's region (`observer` for
   /// AroundObserver; false without it).

@@ -35,7 +35,7 @@ namespace cloudlayer
 /// cellsPerEdge: (face * cellsPerEdge + j) * cellsPerEdge + i.
 struct CubeSphereCell
 {
-  int face = 0; ///< in [0, 6)
+  int face = 0;       ///< in [0, 6)
   std::int64_t i = 0; ///< along alpha, in [0, cellsPerEdge)
   std::int64_t j = 0; ///< along beta, in [0, cellsPerEdge)
 };

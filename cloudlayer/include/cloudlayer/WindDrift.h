@@ -26,7 +26,8 @@ namespace cloudlayer
 /// A wind as weather reports give it: where it blows from, and how fast.
 struct LayerWind
 {
-  double fromDeg = 0.0;  ///< direction the wind blows from (degrees clockwise from true north), finite
+  double fromDeg =
+    0.0; ///< direction the wind blows from (degrees clockwise from true north), finite
   double speedMps = 0.0; ///< speed (m/s), in [0, 150]
 };
 
@@ -47,8 +48,10 @@ public:
   /// (GeoFrame.h) or the wind's direction is not finite or its speed outside [0, 150] m/s.
   WindDrift(const GeodeticPosition& anchor, const LayerWind& wind);
 
-  /// Rotation (radians per second) of the globe: speed / (radius of curvature of the ellipsoid
-  /// at the anchor along the wind's direction + the anchor's height).
+  /// Rotation (radians per second) of the globe. Chosen so that the anchor's surface point moves
+  /// at the wind's velocity exactly: the normal turns at vEast / (N + h) and vNorth / (M + h),
+  /// M and N the ellipsoid's principal radii of curvature at the anchor, h its height (so the
+  /// rate is speed / (the radius of curvature along the wind + h)).
   double rateRadPerS() const { return mRateRadPerS; }
   /// The unit rotation axis (Earth-centred); any unit vector when there is no wind.
   const glm::dvec3& axis() const { return mAxis; }
