@@ -387,7 +387,14 @@ double CloudField::cloudProbability(const CubeSphereCell& cell) const
 
 std::optional<FieldCloud> CloudField::cloudInCell(std::int64_t cellId, double timeS) const
 {
-  const CubeSphereCell cell = mGrid.cell(cellId);
+  return place(mGrid.cell(cellId), timeS, nullptr);
+}
+
+std::optional<FieldCloud> CloudField::place(const CubeSphereCell& cell,
+  double timeS,
+  const SphericalCap* windCap) const
+{
+  const std::int64_t cellId = mGrid.id(cell);
   Random rng = Random::stream(
     Random::mix(mLayer.seed ^ Random::mix(static_cast<std::uint64_t>(cellId))), CELL_STREAM);
   // Every draw in its own statement, always all of them, in this order (CloudField.h).
@@ -407,6 +414,10 @@ std::optional<FieldCloud> CloudField::cloudInCell(std::int64_t cellId, double ti
   // In the wind frame: the cloud's normal and its x axis (the yaw from the face's u axis
   // projected on the tangent plane).
   const glm::dvec3 g = mGrid.direction(cell, a, b);
+  if (windCap && angleBetween(g, windCap->centre) > windCap->radiusRad)
+  {
+    return std::nullopt; // outside the query's cap, so outside its region
+  }
   const glm::dvec3& u = CubeSphereGrid::faceAxes(cell.face)[1];
   const glm::dvec3 e1 = glm::normalize(u - glm::dot(u, g) * g);
   const glm::dvec3 e2 = glm::cross(g, e1);
@@ -507,11 +518,18 @@ std::vector<FieldCloud> CloudField::query(const SphericalCap& earthCap,
     throw InputError(buffer);
   }
   std::vector<FieldCloud> clouds;
+  const double step = mGrid.stepRad();
   mGrid.forEachCellNear(cap,
     [&](const CubeSphereCell& cell)
     {
-      // A cheap test first: the cell's probability is known before anything is placed.
-      std::optional<FieldCloud> cloud = cloudInCell(mGrid.id(cell), timeS);
+      // Cheap tests first: a cell wholly outside the cap (every point of a cell is within one
+      // step of its centre: the grid's scale factors are at most 1), then the cloud's own
+      // place before the geodesic distances.
+      if (angleBetween(mGrid.direction(cell, 0.5, 0.5), cap.centre) > cap.radiusRad + step)
+      {
+        return;
+      }
+      std::optional<FieldCloud> cloud = place(cell, timeS, &cap);
       if (!cloud)
       {
         return;

@@ -179,6 +179,11 @@ private:
     const std::optional<GeodeticPosition>& observer,
     const std::optional<std::pair<GeodeticPosition, double>>& near) const;
   SphericalCap regionCap(const std::optional<GeodeticPosition>& observer) const;
+  /// The cloud of `cell`, or nothing; nothing too when `windCap` is given and the cloud lies
+  /// outside it (wind-frame directions).
+  std::optional<FieldCloud> place(const CubeSphereCell& cell,
+    double timeS,
+    const SphericalCap* windCap) const;
 
   CloudFieldLayer mLayer;
   CubeSphereGrid mGrid{ 1 };
