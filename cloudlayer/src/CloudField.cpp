@@ -138,12 +138,13 @@ double angleBetween(const glm::dvec3& a, const glm::dvec3& b)
   return std::atan2(glm::length(glm::cross(a, b)), glm::dot(a, b));
 }
 
-// A cap holding the box: centred at its middle; its radius is the largest angle to a boundary
-// point sampled every (edge length) / SAMPLES, plus half a sample step (the angle to a point is
+// A cap holding the box: centred at its middle (or at the pole it holds all around); its radius
+// is the largest angle to a boundary point sampled every (edge length) / SAMPLES, plus half the
+// longest sample step (the angle to a point is
 // 1-Lipschitz along the boundary, so the true maximum is within that of the sampled one).
 SphericalCap capAroundBox(const LatLonBox& box)
 {
-  constexpr int SAMPLES = 128;
+  constexpr int SAMPLES = 256;
   const double span = boxSpanDeg(box);
   const double midLat = 0.5 * (box.southDeg + box.northDeg);
   SphericalCap cap;
@@ -170,7 +171,9 @@ SphericalCap capAroundBox(const LatLonBox& box)
     radius = std::max(radius, angleBetween(cap.centre, geodeticNormal(lat, box.westDeg)));
     radius = std::max(radius, angleBetween(cap.centre, geodeticNormal(lat, box.westDeg + span)));
   }
-  const double step = std::max(span, box.northDeg - box.southDeg) * DEG / SAMPLES;
+  // Sample spacing along the boundary: a parallel at latitude phi is cos(phi) * dlon long.
+  const double widest = std::max(std::cos(box.southDeg * DEG), std::cos(box.northDeg * DEG)) * span;
+  const double step = std::max(widest, box.northDeg - box.southDeg) * DEG / SAMPLES;
   cap.radiusRad = std::min(PI, radius + 0.5 * step + 1e-9);
   return cap;
 }

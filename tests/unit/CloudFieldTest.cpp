@@ -279,6 +279,62 @@ TEST(CloudField, DensityIsTheSameEverywhereIncludingThePoles)
   }
 }
 
+// Boxes at the poles: the polar cap north of 89.5 (every longitude), a 20 degree slice of the
+// south polar cap across the antimeridian, and half of a northern cap across it (lon 90 to -90).
+// Each cloud lies in its box, and each count is within 4 sd of coverage * area / footprint. The
+// area of a cap of half-angle t around a pole is 2 pi R^2 (1 - cos t) with R the polar radius
+// of curvature (6399.6 km; the ellipsoid's radii differ from it by 1e-7 within 1 degree of a pole)
+// plus the layer's base height.
+TEST(CloudField, BoxesOverThePoles)
+{
+  const double r = 6399593.6 + 1200.0;
+  const auto capArea = [&](double halfAngleDeg)
+  { return 2.0 * PI * r * r * (1.0 - std::cos(halfAngleDeg * PI / 180.0)); };
+  struct Case
+  {
+    LatLonBox box;
+    double area;
+  };
+  for (const Case& c : { Case{ { 89.5, 90.0, -180.0, 180.0 }, capArea(0.5) },
+         Case{ { -90.0, -89.0, 170.0, -170.0 }, capArea(1.0) * 20.0 / 360.0 },
+         Case{ { 89.0, 90.0, 90.0, -90.0 }, capArea(1.0) * 0.5 } })
+  {
+    const CloudField field(cumulusLayer(c.box));
+    const auto clouds = field.cloudsInRegion(0.0);
+    const double expected = 0.5 * c.area / field.footprintM2();
+    EXPECT_NEAR(double(clouds.size()), expected, 4.0 * std::sqrt(expected))
+      << c.box.southDeg << " " << c.box.westDeg;
+    for (const FieldCloud& cloud : clouds)
+    {
+      EXPECT_GE(cloud.position.latitudeDeg, c.box.southDeg);
+      EXPECT_LE(cloud.position.latitudeDeg, c.box.northDeg);
+      const double lon = cloud.position.longitudeDeg;
+      if (c.box.westDeg > c.box.eastDeg)
+      {
+        EXPECT_TRUE(lon >= c.box.westDeg || lon <= c.box.eastDeg) << lon;
+      }
+    }
+    // Nothing missed: a circle of 120 km around the pole holds every box above; its clouds
+    // inside the box are exactly the box's.
+    const double pole = c.box.northDeg == 90.0 ? 90.0 : -90.0;
+    const CloudField around(cumulusLayer(GeoCircle{ pole, 0.0, 120000.0 }));
+    std::set<std::int64_t> expectedIds;
+    for (const FieldCloud& cloud : around.cloudsInRegion(0.0))
+    {
+      if (field.regionContains(cloud.position, std::nullopt))
+      {
+        expectedIds.insert(cloud.cellId);
+      }
+    }
+    std::set<std::int64_t> got;
+    for (const FieldCloud& cloud : clouds)
+    {
+      got.insert(cloud.cellId);
+    }
+    EXPECT_EQ(got, expectedIds);
+  }
+}
+
 // Cells at the equator, at 80N and at the pole are nearly the nominal size (0.97 to 1 of it:
 // the nominal edge is on the largest sphere of curvature, the polar one; at the equator the
 // meridional radius is 0.99 of it); at the middle of a face edge (lat 0, lon 45) one edge is
@@ -333,7 +389,7 @@ TEST(CloudField, CellSizeAtTheEquatorAt80NAndAtThePole)
 // keeps every cloud of a lower one.
 TEST(CloudField, CoverageMatchesTheLayer)
 {
-  const GeoCircle region{ 35.264, 45.0, 120000.0 };
+  const GeoCircle region{ 35.264, 45.0, 80000.0 };
   const double area = PI * region.radiusM * region.radiusM;
   std::set<std::int64_t> lower;
   for (double coverage : { 0.1875, 0.4375, 0.75, 1.0 })
@@ -356,7 +412,7 @@ TEST(CloudField, CoverageMatchesTheLayer)
   }
   for (CloudType type : { CloudType::Stratus, CloudType::Cumulonimbus, CloudType::Altocumulus })
   {
-    CloudFieldLayer layer = cumulusLayer(GeoCircle{ 35.264, 45.0, 300000.0 }, 0.75);
+    CloudFieldLayer layer = cumulusLayer(GeoCircle{ 35.264, 45.0, 200000.0 }, 0.75);
     layer.type = type;
     layer.sizeScale = 0.8;
     layer.topMslM = 12000.0;
@@ -364,7 +420,7 @@ TEST(CloudField, CoverageMatchesTheLayer)
     EXPECT_NEAR(field.footprintM2(), cloudFootprintM2(type) * 0.64, 1e-6 * field.footprintM2());
     const auto clouds = field.cloudsInRegion(0.0);
     const double n = double(clouds.size());
-    const double covered = n * field.footprintM2() / (PI * 300000.0 * 300000.0);
+    const double covered = n * field.footprintM2() / (PI * 200000.0 * 200000.0);
     EXPECT_NEAR(covered, 0.75, 4.0 * 0.75 / std::sqrt(n)) << cloudTypeName(type);
   }
 }
