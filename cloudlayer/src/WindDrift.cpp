@@ -37,7 +37,7 @@ GeodeticPosition normalToGeodetic(const glm::dvec3& n)
   return p;
 }
 
-WindDrift::WindDrift(const GeodeticPosition& anchor, const LayerWind& wind)
+WindDrift::WindDrift(const GeodeticPosition& anchor, const FieldWind& wind)
 {
   char buffer[160];
   if (!std::isfinite(wind.fromDeg))

@@ -91,7 +91,7 @@ struct CloudFieldLayer
   double sizeScale = 1.0;         ///< CloudBuildOptions::sizeScale, in (0, 100]
   double densityScale = 1.0;      ///< CloudBuildOptions::densityScale, in (0, 100]
   double particleSizeScale = 1.0; ///< CloudBuildOptions::particleSizeScale, in (0, 100]
-  LayerWind wind;
+  FieldWind wind;
   /// Where `wind` blows, which fixes the wind frame (WindDrift.h). Optional for a box (its
   /// centre) or a circle (its centre); required for AroundObserver when the wind speed is not 0,
   /// since the observer moves and the field must not. Only latitude and longitude are used.

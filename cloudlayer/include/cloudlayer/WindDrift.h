@@ -24,7 +24,7 @@ namespace cloudlayer
 {
 
 /// A wind as weather reports give it: where it blows from, and how fast.
-struct LayerWind
+struct FieldWind
 {
   double fromDeg =
     0.0; ///< direction the wind blows from (degrees clockwise from true north), finite
@@ -46,7 +46,7 @@ public:
   /// The drift of `wind` blowing at `anchor` (its height: where the wind blows, e.g. the layer's
   /// base, which sets the arc radius). Throws InputError when the anchor is out of range
   /// (GeoFrame.h) or the wind's direction is not finite or its speed outside [0, 150] m/s.
-  WindDrift(const GeodeticPosition& anchor, const LayerWind& wind);
+  WindDrift(const GeodeticPosition& anchor, const FieldWind& wind);
 
   /// Rotation (radians per second) of the globe. Chosen so that the anchor's surface point moves
   /// at the wind's velocity exactly: the normal turns at vEast / (N + h) and vNorth / (M + h),
