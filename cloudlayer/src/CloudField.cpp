@@ -390,11 +390,20 @@ double CloudField::cloudProbability(const CubeSphereCell& cell) const
 
 std::optional<FieldCloud> CloudField::cloudInCell(std::int64_t cellId, double timeS) const
 {
-  return place(mGrid.cell(cellId), timeS, nullptr);
+  if (!std::isfinite(timeS))
+  {
+    fail("time (seconds since the layer's epoch)", "a finite number", timeS);
+  }
+  if (!(cellId >= 0 && cellId < mGrid.cellCount()))
+  {
+    throw InputError("cloud layer: cell id: expected an integer in [0, " +
+                     std::to_string(mGrid.cellCount()) + "), found " + std::to_string(cellId));
+  }
+  return place(mGrid.cell(cellId), mDrift.toEarth(timeS), nullptr);
 }
 
 std::optional<FieldCloud> CloudField::place(const CubeSphereCell& cell,
-  double timeS,
+  const glm::dmat3& toEarth,
   const SphericalCap* windCap) const
 {
   const std::int64_t cellId = mGrid.id(cell);
@@ -426,7 +435,6 @@ std::optional<FieldCloud> CloudField::place(const CubeSphereCell& cell,
   const glm::dvec3 e2 = glm::cross(g, e1);
   const glm::dvec3 xWind = yawCos * e1 + yawSin * e2;
 
-  const glm::dmat3 toEarth = mDrift.toEarth(timeS);
   const glm::dvec3 up = glm::normalize(toEarth * g);
   glm::dvec3 x = toEarth * xWind;
   x = glm::normalize(x - glm::dot(x, up) * up);
@@ -505,8 +513,9 @@ std::vector<FieldCloud> CloudField::query(const SphericalCap& earthCap,
     fail("time (seconds since the layer's epoch)", "a finite number", timeS);
   }
   // The cap in the wind frame: the inverse rotation is the transpose.
+  const glm::dmat3 toEarth = mDrift.toEarth(timeS);
   SphericalCap cap = earthCap;
-  cap.centre = glm::normalize(glm::transpose(mDrift.toEarth(timeS)) * earthCap.centre);
+  cap.centre = glm::normalize(glm::transpose(toEarth) * earthCap.centre);
   const std::int64_t cells = mGrid.countCellsNear(cap);
   if (cells > MAX_QUERY_CELLS)
   {
@@ -532,7 +541,7 @@ std::vector<FieldCloud> CloudField::query(const SphericalCap& earthCap,
       {
         return;
       }
-      std::optional<FieldCloud> cloud = place(cell, timeS, &cap);
+      std::optional<FieldCloud> cloud = place(cell, toEarth, &cap);
       if (!cloud)
       {
         return;

@@ -569,4 +569,7 @@ TEST(CloudField, BadInputIsRefusedWithAClearMessage)
   EXPECT_THROW(around.cloudsNear({ 91.0, 0.0, 0.0 }, 1000.0, 0.0), InputError);
   EXPECT_THROW(around.cloudsNear({ 0.0, 0.0, 0.0 }, -1.0, 0.0), InputError);
   EXPECT_THROW(around.cloudsNear({ 0.0, 0.0, 0.0 }, 1000.0, std::nan("")), InputError);
+  EXPECT_THROW(around.cloudInCell(-1, 0.0), InputError);
+  EXPECT_THROW(around.cloudInCell(around.grid().cellCount(), 0.0), InputError);
+  EXPECT_THROW(around.cloudInCell(0, std::nan("")), InputError);
 }

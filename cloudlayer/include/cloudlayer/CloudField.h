@@ -152,7 +152,8 @@ public:
   double cloudProbability(const CubeSphereCell& cell) const;
 
   /// The cloud of cell `cellId` at `timeS` (seconds since the layer's epoch), if the cell has
-  /// one; the region is not consulted.
+  /// one; the region is not consulted. Throws InputError when the id is not one of the grid's
+  /// or the time is not finite.
   std::optional<FieldCloud> cloudInCell(std::int64_t cellId, double timeS) const;
 
   /// Every cloud of the layer at `timeS` whose base centre lies in its region, by increasing
@@ -179,10 +180,10 @@ private:
     const std::optional<GeodeticPosition>& observer,
     const std::optional<std::pair<GeodeticPosition, double>>& near) const;
   SphericalCap regionCap(const std::optional<GeodeticPosition>& observer) const;
-  /// The cloud of `cell`, or nothing; nothing too when `windCap` is given and the cloud lies
-  /// outside it (wind-frame directions).
+  /// The cloud of `cell` with the wind frame at `toEarth` (WindDrift::toEarth), or nothing;
+  /// nothing too when `windCap` is given and the cloud lies outside it (wind-frame directions).
   std::optional<FieldCloud> place(const CubeSphereCell& cell,
-    double timeS,
+    const glm::dmat3& toEarth,
     const SphericalCap* windCap) const;
 
   CloudFieldLayer mLayer;
