@@ -531,6 +531,13 @@ std::vector<FieldCloud> CloudField::query(const SphericalCap& earthCap,
   }
   std::vector<FieldCloud> clouds;
   const double step = mGrid.stepRad();
+  std::optional<double> aroundRadius;
+  if (const auto* around = std::get_if<AroundObserver>(&mLayer.region);
+      around && near && observer && near->first.latitudeDeg == observer->latitudeDeg &&
+      near->first.longitudeDeg == observer->longitudeDeg)
+  {
+    aroundRadius = around->radiusM;
+  }
   mGrid.forEachCellNear(cap,
     [&](const CubeSphereCell& cell)
     {
@@ -546,14 +553,23 @@ std::vector<FieldCloud> CloudField::query(const SphericalCap& earthCap,
       {
         return;
       }
-      if (near && geodesicDistanceM(near->first.latitudeDeg,
-                    near->first.longitudeDeg,
-                    cloud->position.latitudeDeg,
-                    cloud->position.longitudeDeg) > near->second)
+      if (near)
       {
-        return;
+        const double d = geodesicDistanceM(near->first.latitudeDeg,
+          near->first.longitudeDeg,
+          cloud->position.latitudeDeg,
+          cloud->position.longitudeDeg);
+        if (d > near->second)
+        {
+          return;
+        }
+        // Around the observer the region is a circle about the same point: one distance does.
+        if (aroundRadius && *aroundRadius < d)
+        {
+          return;
+        }
       }
-      if (!regionContains(cloud->position, observer))
+      if (!(near && aroundRadius) && !regionContains(cloud->position, observer))
       {
         return;
       }

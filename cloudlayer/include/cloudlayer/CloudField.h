@@ -21,7 +21,8 @@
 //      drifting cloud keeps its orientation relative to its neighbours;
 //   4. its base: uniform over the lowest tenth of the layer (a condensation level is nearly
 //      flat);
-//   5. the seed for CloudBuilder.
+//   5. the seed for CloudBuilder, which varies each cloud's size and shape itself (its
+//      dimensions by about +-15 to 20%); the layer's sizeScale applies to every cloud.
 // Coverage is defined without overlap: two neighbouring footprints may overlap, so the sky
 // actually covered is somewhat less than `coverage` when it is high. The default cell edge is
 // the square root of the footprint, so that a coverage of 1 puts a cloud in every cell at a
@@ -127,6 +128,7 @@ struct FieldCloud
   glm::dmat3 cloudToEnu(const GeoFrame& frame) const;
 };
 
+/// A layer's field. Immutable once made: its queries are const and may run on several threads.
 class CloudField
 {
 public:
