@@ -29,8 +29,10 @@
 // face centre (0.707 of cells at the middle of a face edge, where cells are smallest).
 //
 // A cloud's place is geodetic (on WGS84, heights above the ellipsoid taken as MSL; GeoFrame.h)
-// and ECEF, so its position in any local frame (cloudsNear with a GeoFrame) honours the Earth's
-// curvature exactly: 100 km away a cloud sits about 785 m lower than a flat Earth would put it.
+// and ECEF, so its position in any local frame (FieldCloud::enuM with a GeoFrame) honours the
+// Earth's curvature exactly: 100 km away a cloud sits about 785 m lower than a flat Earth would
+// put it. The region is fixed to the ground: clouds drift through it with the wind, leaving on
+// the downwind side as new ones come in upwind.
 //
 // Determinism: the cell decisions use only integer hashing and the project's Random; the
 // geometry uses libm's trigonometry, which may differ by an ulp between platforms (1e-9 m), so
