@@ -16,6 +16,9 @@
 // (source a_k tau_k p(0) gamma / (4 pi) I_k G(rho), opacity (1 - exp(-tau_k)) G(rho)), which
 // grows without bound for forward-peaked phase functions; its raster is clamped at
 // PAPER_MODE_LIMIT so that it stays finite.
+//
+// The decisions (frame, raster fit, order, footprints, weights, write terms) are
+// planForwardScattering & co (ForwardScatteringPlan.h), shared with the GPU read-back path.
 #include <cstdint>
 #include <vector>
 
