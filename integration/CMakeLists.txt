@@ -1,6 +1,7 @@
 # cloudlayer_vtk (cloudlayer::vtk): VTK glue — headless render contexts, and (later issues)
 # the cloud pass, splat renderer, impostor pool and GPU shading.
 add_library(cloudlayer_vtk STATIC
+  src/GpuForwardScattering.cxx
   src/ImageIO.cxx
   src/RenderContext.cxx
   src/XDisplayProbe.cxx

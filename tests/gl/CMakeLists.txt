@@ -25,3 +25,15 @@ add_test(NAME gl_backends_agree
   COMMAND gl_agree_test ${GL_OUT}/gl_scene_egl.png ${GL_OUT}/gl_scene_osmesa.png)
 set_tests_properties(gl_backends_agree PROPERTIES LABELS gl
   FIXTURES_REQUIRED "gl_scene_egl_image;gl_scene_osmesa_image")
+
+# Pass 1 by read-back on the GPU against the CPU path (float and 8-bit targets, paper mode).
+add_executable(gpu_forward_scattering_test GpuForwardScatteringTest.cxx)
+target_link_libraries(gpu_forward_scattering_test PRIVATE cloudlayer::vtk GTest::gtest VTK::glew
+  VTK::RenderingOpenGL2 cloudlayer_warnings)
+vtk_module_autoinit(TARGETS gpu_forward_scattering_test MODULES VTK::RenderingOpenGL2)
+foreach(backend egl osmesa)
+  add_test(NAME gl_gpu_forward_scattering_${backend}
+    COMMAND gpu_forward_scattering_test --backend ${backend})
+  set_tests_properties(gl_gpu_forward_scattering_${backend} PROPERTIES LABELS gl
+    ENVIRONMENT "CLOUDLAYER_BACKEND=")
+endforeach()
