@@ -7,6 +7,8 @@
 #include <map>
 #include <sstream>
 
+#include <vtkRenderWindow.h>
+
 #include "cloudlayer/CloudBuilder.h"
 #include "cloudlayer/Errors.h"
 #include "cloudlayer/EyeScattering.h"
@@ -15,6 +17,7 @@
 #include "cloudlayer/SplatImage.h"
 #include "cloudlayer/FrameStatistics.h"
 #include "cloudlayer/ImageMetrics.h"
+#include "cloudlayer/vtk/GpuForwardScattering.h"
 #include "cloudlayer/vtk/RenderContext.h"
 
 #include "FrameIO.h"
@@ -93,6 +96,68 @@ struct SegmentData
 };
 } // namespace
 
+namespace
+{
+const ordered_json* shadingRow(const ordered_json& rows, const std::string& method, double particles)
+{
+  for (const auto& row : rows)
+  {
+    if (row["method"] == method && row["particles"].get<double>() == particles)
+    {
+      return &row;
+    }
+  }
+  return nullptr;
+}
+
+// The CPU path against the paper's GPU read-back, per count, measured in the same run.
+std::string shadingComparisonMarkdown(const ordered_json& rows)
+{
+  std::ostringstream md;
+  md << std::fixed << std::setprecision(2);
+  bool header = false;
+  for (const auto& cpu : rows)
+  {
+    if (cpu["method"] != "cpu_float")
+    {
+      continue;
+    }
+    const double n = cpu["particles"].get<double>();
+    const ordered_json* u8 = shadingRow(rows, "gl_readback_u8", n);
+    const ordered_json* f32 = shadingRow(rows, "gl_readback_f32", n);
+    if (!u8 || !f32)
+    {
+      continue;
+    }
+    if (!header)
+    {
+      md << "CPU path against the GPU read-back (same run):\n\n| particles | cpu ms | u8 ms | f32 ms "
+            "| faster GPU / cpu | read-back us/particle (u8, f32) | rel_rmse cpu, u8, f32 | "
+            "cpu no worse than u8 | cpu within 2% of f32 |\n|---|---|---|---|---|---|---|---|---|\n";
+      header = true;
+    }
+    const double cpuMs = cpu["ms"].get<double>();
+    const double gpuMs = std::min((*u8)["ms"].get<double>(), (*f32)["ms"].get<double>());
+    const double rc = cpu["rel_rmse"].get<double>();
+    const double ru = (*u8)["rel_rmse"].get<double>();
+    const double rf = (*f32)["rel_rmse"].get<double>();
+    md << "| " << cpu["particles"] << " | " << cpuMs << " | " << (*u8)["ms"].get<double>() << " | "
+       << (*f32)["ms"].get<double>() << " | " << std::setprecision(1) << gpuMs / cpuMs << "x | "
+       << (*u8)["readback_us_per_particle"].get<double>() << ", "
+       << (*f32)["readback_us_per_particle"].get<double>() << " | " << std::setprecision(4) << rc
+       << ", " << ru << ", " << rf << " | " << (rc <= ru ? "yes" : "no") << " | "
+       << (std::abs(rc - rf) <= 0.02 * rf ? "yes" : "no") << " |\n"
+       << std::setprecision(2);
+  }
+  if (header)
+  {
+    md << "\nTargets (issue #4): the CPU path at least 20x faster than the faster GPU read-back at "
+          "100k particles; its rel_rmse no worse than u8's and within 2% (relative) of f32's.\n\n";
+  }
+  return md.str();
+}
+} // namespace
+
 std::optional<BenchSuite> makeSuite(const std::string& name)
 {
   // Two settings of the placeholder scene: fine tessellation is the reference, coarse trades
@@ -106,7 +171,11 @@ std::optional<BenchSuite> makeSuite(const std::string& name)
     // 60 measured frames at a 1/6 s step fly the same 10 s of path as the standard suite.
     suite.width = 640;
     suite.height = 360;
+    // The GPU read-back rows at 1k only: the smoke suite is the test that runs them end to end
+    // (bench.json's keys), and 1k costs 0.1 s a run on llvmpipe where 10k costs 0.5-0.8 s (5
+    // runs of each format would add ~7 s to a suite that must stay under a minute).
     suite.shadingParticleCounts = { 1000, 10000 };
+    suite.gpuShadingParticleCounts = { 1000 };
     suite.cases = { placeholderCase("placeholder_fine", std::nullopt, fine, 1.0 / 6.0, 60, 0),
       placeholderCase("placeholder_coarse", "placeholder_fine", coarse, 1.0 / 6.0, 60, 0) };
     for (BenchCase& c : suite.cases)
@@ -120,6 +189,7 @@ std::optional<BenchSuite> makeSuite(const std::string& name)
     suite.width = 1280;
     suite.height = 720;
     suite.shadingParticleCounts = { 1000, 10000, 100000, 300000 };
+    suite.gpuShadingParticleCounts = suite.shadingParticleCounts;
     suite.cases = { placeholderCase("placeholder_fine", std::nullopt, fine, 1.0 / 30.0, 300, 0),
       placeholderCase("placeholder_coarse", "placeholder_fine", coarse, 1.0 / 30.0, 300, 0),
       placeholderCase("placeholder_fine_msaa4", "placeholder_fine", fine, 1.0 / 30.0, 300, 4) };
@@ -261,18 +331,66 @@ ordered_json runSuite(const BenchSuite& suite, const cloudlayer::BackendChoice& 
     scene.reset();
     context.reset();
   }
-  out["shading"] = runShadingRows(suite.shadingParticleCounts, progress);
+  out["shading"] = runShadingRows(suite.shadingParticleCounts, progress,
+    suite.gpuShadingParticleCounts.empty() ? nullptr : &backend, suite.gpuShadingParticleCounts);
   out["suite_seconds"] =
     std::chrono::duration<double>(std::chrono::steady_clock::now() - suiteStart).count();
   return out;
 }
 
+namespace
+{
+// Runs of pass 1 per count: the median of several where a run is cheap, fewer where it takes
+// seconds (the GPU read-back at 100k and more), so that the standard suite stays in 10 minutes.
+int shadingRuns(const std::string& method, std::size_t count)
+{
+  if (method == "cpu_float")
+  {
+    return count >= 300000 ? 3 : 5;
+  }
+  return count >= 300000 ? 1 : count >= 100000 ? 3 : 5;
+}
+} // namespace
+
 ordered_json runShadingRows(const std::vector<std::size_t>& particleCounts,
-  const std::function<void(const std::string&)>& progress)
+  const std::function<void(const std::string&)>& progress,
+  const cloudlayer::BackendChoice* gpuBackend, const std::vector<std::size_t>& gpuCounts)
 {
   ordered_json rows = ordered_json::array();
   const cloudlayer::ForwardScatteringSettings settings; // the defaults
   const glm::dvec3 toSun(0.35, -0.4, 0.85);
+  // The GPU rows render into an offscreen framebuffer of the raster's size: the window is small.
+  std::unique_ptr<cloudlayer::vtk::RenderContext> context;
+  if (gpuBackend)
+  {
+    cloudlayer::vtk::RenderContextOptions options;
+    options.width = 64;
+    options.height = 64;
+    context = cloudlayer::vtk::RenderContext::open(*gpuBackend, options);
+  }
+  struct Method
+  {
+    std::string name;
+    std::function<cloudlayer::ForwardScatteringResult(const cloudlayer::Particles&,
+      cloudlayer::vtk::GpuForwardScatteringStats*)>
+      shade;
+  };
+  std::vector<Method> methods{ { "cpu_float",
+    [&](const cloudlayer::Particles& p, cloudlayer::vtk::GpuForwardScatteringStats*) {
+      return cloudlayer::computeForwardScattering(p, toSun, settings);
+    } } };
+  if (context)
+  {
+    for (auto format : { cloudlayer::vtk::LightRasterFormat::Rgba8,
+           cloudlayer::vtk::LightRasterFormat::Rgba32F })
+    {
+      methods.push_back({ std::string("gl_readback_") + cloudlayer::vtk::lightRasterFormatName(format),
+        [&, format](const cloudlayer::Particles& p, cloudlayer::vtk::GpuForwardScatteringStats* stats) {
+          return cloudlayer::vtk::computeForwardScatteringGpu(
+            context->renderWindow(), p, toSun, settings, format, stats);
+        } });
+    }
+  }
   for (std::size_t count : particleCounts)
   {
     cloudlayer::CloudBuildOptions options;
@@ -280,55 +398,83 @@ ordered_json runShadingRows(const std::vector<std::size_t>& particleCounts,
     options.seed = 1;
     options.particleCount = count;
     const cloudlayer::Particles particles = cloudlayer::buildCloud(options);
-    const int runs = count >= 300000 ? 3 : 5;
-    std::vector<double> ms;
-    cloudlayer::ForwardScatteringResult shading;
-    for (int r = 0; r < runs; ++r)
-    {
-      const auto start = std::chrono::steady_clock::now();
-      shading = cloudlayer::computeForwardScattering(particles, toSun, settings);
-      ms.push_back(
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
-      if (shading.incident.size() != count)
-      {
-        throw cloudlayer::RuntimeFailure("shading bench: wrong number of shaded particles");
-      }
-    }
-    const double median = cloudlayer::percentile(ms, 50.0);
 
-    // rel_rmse (CONTRACTS.md §6): the cloud splatted with this shading against the reference
+    // rel_rmse (CONTRACTS.md §6): the cloud splatted with each shading against the reference
     // renderer's image of the same cloud, camera and sun (256x256, the default framing).
     const cloudlayer::PinholeCamera camera = cloudlayer::framingCamera(
       cloudlayer::fitBounds(particles), { 0.0, -1.0, 0.15 }, 40.0, 256, 256);
-    const auto colours =
-      cloudlayer::computeEyeScattering(particles, shading.incident, toSun, camera.eye);
-    const cloudlayer::LinearImage splats = cloudlayer::compositeSplats(particles, colours, camera);
     cloudlayer::ReferenceSettings referenceSettings;
     referenceSettings.phase = settings.phase;
     referenceSettings.gammaSr = settings.gammaSr;
     const cloudlayer::ReferenceVolume volume(particles, toSun, referenceSettings);
-    const double relRmse = cloudlayer::relRmse(splats.view(), volume.render(camera).view());
-    rows.push_back(ordered_json{ { "method", "cpu_float" }, { "particles", count }, { "ms", median },
-      { "rel_rmse", relRmse }, { "reference_spacing_m", volume.spacingM() },
-      { "raster", settings.rasterSize }, { "gamma_sr", settings.gammaSr },
-      { "phase", settings.phase.name() }, { "runs", runs },
-      { "state_bytes_per_particle", cloudlayer::PARTICLE_STATE_BYTES },
-      // I_k (12) and the order (4) are kept; light-space position, depth, footprint (32) while
-      // pass 1 runs.
-      { "shading_bytes_per_particle", 16 }, { "working_bytes_per_particle", 32 } });
-    if (progress)
+    const cloudlayer::LinearImage referenceImage = volume.render(camera);
+
+    for (const Method& method : methods)
     {
-      std::ostringstream line;
-      line << std::fixed << std::setprecision(1) << "shading cpu_float " << count
-           << " particles: " << median << " ms (median of " << runs << "), rel_rmse "
-           << std::setprecision(3) << relRmse;
-      progress(line.str());
+      const bool gpu = method.name != "cpu_float";
+      if (gpu && std::find(gpuCounts.begin(), gpuCounts.end(), count) == gpuCounts.end())
+      {
+        continue;
+      }
+      if (gpu)
+      {
+        context->renderWindow()->MakeCurrent();
+      }
+      const int runs = shadingRuns(method.name, count);
+      std::vector<double> ms;
+      std::vector<double> readbackUs;
+      cloudlayer::ForwardScatteringResult shading;
+      for (int r = 0; r < runs; ++r)
+      {
+        cloudlayer::vtk::GpuForwardScatteringStats stats;
+        const auto start = std::chrono::steady_clock::now();
+        shading = method.shade(particles, &stats);
+        ms.push_back(
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+        readbackUs.push_back(stats.readbackUsPerParticle());
+        if (shading.incident.size() != count)
+        {
+          throw cloudlayer::RuntimeFailure("shading bench: wrong number of shaded particles");
+        }
+      }
+      const double median = cloudlayer::percentile(ms, 50.0);
+      const auto colours =
+        cloudlayer::computeEyeScattering(particles, shading.incident, toSun, camera.eye);
+      const cloudlayer::LinearImage splats = cloudlayer::compositeSplats(particles, colours, camera);
+      const double relRmse = cloudlayer::relRmse(splats.view(), referenceImage.view());
+      ordered_json row{ { "method", method.name }, { "particles", count }, { "ms", median },
+        { "rel_rmse", relRmse }, { "reference_spacing_m", volume.spacingM() },
+        { "raster", settings.rasterSize }, { "gamma_sr", settings.gammaSr },
+        { "phase", settings.phase.name() }, { "runs", runs } };
+      if (method.name == "cpu_float")
+      {
+        row["state_bytes_per_particle"] = cloudlayer::PARTICLE_STATE_BYTES;
+        // I_k (12) and the order (4) are kept; light-space position, depth, footprint (32)
+        // while pass 1 runs.
+        row["shading_bytes_per_particle"] = 16;
+        row["working_bytes_per_particle"] = 32;
+      }
+      else
+      {
+        // One glReadPixels per particle; the time it takes includes waiting for the draws
+        // before it (the pipeline stall that is the paper's cost).
+        row["readback_us_per_particle"] = cloudlayer::percentile(readbackUs, 50.0);
+      }
+      rows.push_back(row);
+      if (progress)
+      {
+        std::ostringstream line;
+        line << std::fixed << std::setprecision(1) << "shading " << method.name << " " << count
+             << " particles: " << median << " ms (median of " << runs << "), rel_rmse "
+             << std::setprecision(3) << relRmse;
+        progress(line.str());
+      }
     }
   }
   return rows;
 }
 
-double fittedGrowthExponent(const ordered_json& shadingRows)
+double fittedGrowthExponent(const ordered_json& shadingRows, const std::string& method)
 {
   double sx = 0.0;
   double sy = 0.0;
@@ -337,6 +483,10 @@ double fittedGrowthExponent(const ordered_json& shadingRows)
   int n = 0;
   for (const auto& row : shadingRows)
   {
+    if (row.value("method", std::string()) != method)
+    {
+      continue;
+    }
     const double x = std::log(row["particles"].get<double>());
     const double y = std::log(std::max(1e-6, row["ms"].get<double>()));
     sx += x;
@@ -428,9 +578,10 @@ std::string benchReportMarkdown(const ordered_json& bench, const std::vector<std
          << " |\n";
     }
     md << "\nTime grows as particles^" << fittedGrowthExponent(bench["shading"])
-       << " (least-squares fit of log ms on log particles). Bytes per particle: "
+       << " for cpu_float (least-squares fit of log ms on log particles). Bytes per particle: "
        << cloudlayer::PARTICLE_STATE_BYTES
        << " of state, 16 kept by the shading (I_k, order), 32 more while pass 1 runs.\n\n";
+    md << shadingComparisonMarkdown(bench["shading"]);
   }
   if (plots.empty())
   {

@@ -50,18 +50,26 @@ struct BenchSuite
   int width = 1280;
   int height = 720;
   std::vector<BenchCase> cases;
-  /// Particle counts of the `shading` rows (CPU pass 1 on a cumulus mediocris of that size).
+  /// Particle counts of the `shading` rows (pass 1 on a cumulus mediocris of that size).
   std::vector<std::size_t> shadingParticleCounts;
+  /// The counts among those that also get the GPU read-back rows (gl_readback_u8, _f32).
+  std::vector<std::size_t> gpuShadingParticleCounts;
 };
 
-/// The `shading` rows of bench.json (CONTRACTS.md §6) for the CPU float path: the median time
-/// of pass 1 over a few runs per count, at the default raster and gamma, and `rel_rmse` of the
-/// cloud splatted with it against the reference renderer's image (256x256, default framing).
+/// The `shading` rows of bench.json (CONTRACTS.md §6): per count, `cpu_float` (the CPU path) and,
+/// with `gpuBackend` at the counts in `gpuCounts`, `gl_readback_u8` and `gl_readback_f32` (the
+/// paper's read-back on the GPU of a context of that backend): the median time of pass 1 over a few runs per count (one run
+/// where a run takes seconds), at the default raster and gamma, and `rel_rmse` of the cloud
+/// splatted with that shading (the same CPU compositor for every method) against the reference
+/// renderer's image (256x256, default framing).
 nlohmann::ordered_json runShadingRows(const std::vector<std::size_t>& particleCounts,
-  const std::function<void(const std::string&)>& progress);
+  const std::function<void(const std::string&)>& progress,
+  const cloudlayer::BackendChoice* gpuBackend = nullptr, const std::vector<std::size_t>& gpuCounts = {});
 
-/// Least-squares slope of log(ms) against log(particles): time grows as particles^slope.
-double fittedGrowthExponent(const nlohmann::ordered_json& shadingRows);
+/// Least-squares slope of log(ms) against log(particles) over the rows of `method`: time grows
+/// as particles^slope. NaN with fewer than two counts.
+double fittedGrowthExponent(const nlohmann::ordered_json& shadingRows,
+  const std::string& method = "cpu_float");
 
 /// The suites by name ("smoke", "standard"); std::nullopt for an unknown name.
 std::optional<BenchSuite> makeSuite(const std::string& name);

@@ -1,14 +1,19 @@
 // `sim_demo shade (--type TYPE --seed N | --particles FILE) [view options] [--out DIR]`
 // (CONTRACTS.md §9): build or load one cloud, shade it, and compare renderings. What exists so
 // far: the reference (the forward model ray marched through the continuous density field),
-// splats with CPU shading and splats with single scattering only (both composited on the CPU),
-// with their errors against the reference. The Monte Carlo reference and the GL read-back
-// shadings arrive with issue #4; shade.json lists them under "missing" instead of inventing them.
+// splats with CPU shading, splats with single scattering only, and splats shaded by the paper's
+// GPU read-back into an 8-bit and a float light raster (all composited on the CPU, so that the
+// panels differ only in their shading), with their errors against the reference. The Monte Carlo
+// reference arrives with issue #4; shade.json lists what did not run under "missing" with why
+// (the GL shadings too when no GL context starts) instead of inventing it.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
 
 #include <glm/geometric.hpp>
 #include <nlohmann/json.hpp>
@@ -24,7 +29,9 @@
 #include "cloudlayer/ReferenceRenderer.h"
 #include "cloudlayer/SplatImage.h"
 #include "cloudlayer/Suggest.h"
+#include "cloudlayer/vtk/GpuForwardScattering.h"
 #include "cloudlayer/vtk/ImageIO.h"
+#include "cloudlayer/vtk/RenderContext.h"
 
 #include "Commands.h"
 #include "FrameIO.h"
@@ -97,6 +104,90 @@ cloudlayer::Particles loadOrBuild(const ParsedArgs& parsed, ordered_json& cloudJ
   cloudJson = { { "type", std::string(cloudlayer::cloudTypeName(*type)) }, { "seed", options.seed } };
   return cloudlayer::buildCloud(options);
 }
+
+// The GL context of the GPU read-back shadings (splats_gl_u8, splats_gl_f32), opened before any
+// other work: OSMesa re-executes the process. When no backend starts, `why` says so and the
+// command goes on without them.
+struct GlShading
+{
+  std::unique_ptr<cloudlayer::vtk::RenderContext> context;
+  std::string why;
+};
+
+GlShading openGlShading(const ParsedArgs& parsed)
+{
+  GlShading gl;
+  const cloudlayer::BackendChoice backend = chooseBackend(parsed, false);
+  try
+  {
+    cloudlayer::vtk::RenderContextOptions options;
+    options.width = 64; // the shading renders into its own framebuffer of the raster's size
+    options.height = 64;
+    gl.context = cloudlayer::vtk::RenderContext::open(backend, options);
+  }
+  catch (const cloudlayer::RuntimeFailure& e)
+  {
+    std::string reason = e.what();
+    if (reason.rfind("error: ", 0) == 0)
+    {
+      reason.erase(0, 7);
+    }
+    gl.why = "no GL context: " + reason;
+  }
+  return gl;
+}
+
+struct GlSplats
+{
+  cloudlayer::LinearImage image;
+  double shadingMs = 0.0;
+  double totalMs = 0.0;
+  double readbackUsPerParticle = 0.0;
+};
+
+// One line per GL shading rendering (or why there is none).
+void printGlShadingSummary(const ordered_json& json, const std::string& why)
+{
+  if (!why.empty())
+  {
+    std::cout << "sim_demo shade: GL read-back shadings skipped (" << why << ")\n";
+  }
+  for (const auto& row : json["renderings"])
+  {
+    if (row.contains("shading_method"))
+    {
+      std::cout << "sim_demo shade: " << row["name"].get<std::string>() << " "
+                << row["ms"].get<double>() << " ms (shading " << row["shading_ms"].get<double>()
+                << " ms, " << row["readback_us_per_particle"].get<double>()
+                << " us a read-back), rel_rmse " << row["rel_rmse"].get<double>() << "\n";
+    }
+  }
+}
+
+// splats_gl_u8 / splats_gl_f32: pass 1 by the paper's read-back on the GPU, then the same eye
+// pass and CPU compositor as splats_cpu, so that the panels differ only in their shading.
+GlSplats renderGlSplats(cloudlayer::vtk::RenderContext& context,
+  cloudlayer::vtk::LightRasterFormat format, const cloudlayer::Particles& particles,
+  const glm::dvec3& toSun, const cloudlayer::PhaseFunction& phase,
+  const cloudlayer::PinholeCamera& camera)
+{
+  GlSplats r;
+  const auto start = std::chrono::steady_clock::now();
+  cloudlayer::ForwardScatteringSettings settings;
+  settings.phase = phase;
+  cloudlayer::vtk::GpuForwardScatteringStats stats;
+  const auto pass1 = cloudlayer::vtk::computeForwardScatteringGpu(
+    context.renderWindow(), particles, toSun, settings, format, &stats);
+  r.shadingMs = msSince(start);
+  r.readbackUsPerParticle = stats.readbackUsPerParticle();
+  cloudlayer::EyeScatteringSettings eyeSettings;
+  eyeSettings.phase = phase;
+  const auto colours =
+    cloudlayer::computeEyeScattering(particles, pass1.incident, toSun, camera.eye, eyeSettings);
+  r.image = cloudlayer::compositeSplats(particles, colours, camera);
+  r.totalMs = msSince(start);
+  return r;
+}
 } // namespace
 
 int shadeCommand(const Args& args)
@@ -105,9 +196,10 @@ int shadeCommand(const Args& args)
     "sim_demo shade (--type TYPE --seed N | --particles FILE) [view options] [--out DIR]",
     "Build or load one cloud, shade it for a sun direction, and write the renderings side by\n"
     "side (shade.png), as linear-radiance PFM images (sun irradiance 1) and a table (shade.json).\n"
-    "Now: the ray-marched reference (reference.pfm), splats with CPU shading (splats_cpu.pfm)\n"
-    "and with single scattering only (single_scattering.pfm), with errors against the reference.\n"
-    "The Monte Carlo reference and the GL shadings: issue #4.",
+    "Now: the ray-marched reference (reference.pfm), splats with CPU shading (splats_cpu.pfm),\n"
+    "with single scattering only (single_scattering.pfm), and with the paper's GPU read-back\n"
+    "shading in 8 bits and in float (splats_gl_u8.pfm, splats_gl_f32.pfm; needs a GL context,\n"
+    "--backend), with errors against the reference. The Monte Carlo reference: issue #4.",
     { { "--type", "TYPE", "cloud type (CONTRACTS.md §3)" },
       { "--seed", "N", "builder seed, 0..2147483647 (default 1)" },
       { "--particles", "FILE", "particle file (docs/particle-format.md) or CSV x,y,z,radius,tau,albedo" },
@@ -121,7 +213,7 @@ int shadeCommand(const Args& args)
       { "--sun-az", "DEG", "sun azimuth from north, clockwise, [0, 360] (default 135)" },
       { "--phase", "NAME", "rayleigh|isotropic|hg:G|cs:G|twolobe[:G1:G2:W] (default twolobe)" },
       { "--spp", "N", "Monte Carlo samples per pixel (the Monte Carlo reference arrives with #4)" },
-      { "--out", "DIR", "output folder (default out/shade)" } },
+      { "--out", "DIR", "output folder (default out/shade)" }, backendOption() },
     0, "" };
   const ParsedArgs parsed = parseCommandLine(spec, args);
   if (parsed.has("--help"))
@@ -179,6 +271,7 @@ int shadeCommand(const Args& args)
     camera.up = toVec(*up);
   }
   const fs::path out = parsed.value("--out").value_or("out/shade");
+  GlShading gl = openGlShading(parsed);
   makeDirectories(out);
 
   struct Rendering
@@ -188,9 +281,24 @@ int shadeCommand(const Args& args)
     cloudlayer::LinearImage image;
     double shadingMs = 0.0;
     double totalMs = 0.0;
+    std::optional<cloudlayer::vtk::LightRasterFormat> gpu = std::nullopt; ///< GL read-back shading
+    double readbackUsPerParticle = 0.0;
   };
   std::vector<Rendering> renderings{ { "reference", true, {}, 0, 0 },
     { "splats_cpu", true, {}, 0, 0 }, { "single_scattering", false, {}, 0, 0 } };
+  ordered_json glMissing = ordered_json::array();
+  for (auto format : { cloudlayer::vtk::LightRasterFormat::Rgba8, cloudlayer::vtk::LightRasterFormat::Rgba32F })
+  {
+    const std::string name = std::string("splats_gl_") + cloudlayer::vtk::lightRasterFormatName(format);
+    if (gl.context)
+    {
+      renderings.push_back({ name, true, {}, 0, 0, format });
+    }
+    else
+    {
+      glMissing.push_back({ { "name", name }, { "why", gl.why } });
+    }
+  }
   {
     const auto start = std::chrono::steady_clock::now();
     cloudlayer::ReferenceSettings settings;
@@ -203,6 +311,16 @@ int shadeCommand(const Args& args)
   {
     if (r.name == "reference")
     {
+      continue;
+    }
+    if (r.gpu)
+    {
+      GlSplats g = renderGlSplats(*gl.context, *r.gpu, particles, toSun, phase, camera);
+      r.image = std::move(g.image);
+      r.shadingMs = g.shadingMs;
+      r.totalMs = g.totalMs;
+      r.readbackUsPerParticle = g.readbackUsPerParticle;
+      cloudlayer::writePfm(r.image, out / (r.name + ".pfm"));
       continue;
     }
     const auto start = std::chrono::steady_clock::now();
@@ -270,7 +388,11 @@ int shadeCommand(const Args& args)
     { "up", { camera.up.x, camera.up.y, camera.up.z } }, { "fov_deg", camera.fovYDeg },
     { "size", size } };
   json["png"] = "shade.png";
-  json["png_panels"] = { "reference", "splats_cpu", "single_scattering" };
+  json["png_panels"] = ordered_json::array();
+  for (const Rendering& r : renderings)
+  {
+    json["png_panels"].push_back(r.name);
+  }
   json["exposure"] = exposure;
   json["renderings"] = ordered_json::array();
   const cloudlayer::LinearImage& reference = renderings[0].image;
@@ -278,8 +400,15 @@ int shadeCommand(const Args& args)
   {
     const Rendering& r = renderings[i];
     ordered_json row{ { "name", r.name }, { "file", r.name + ".pfm" },
-      { "compositing", r.name == "reference" ? "ray_march" : "cpu" }, { "ms", r.totalMs },
+      { "compositing", r.name == "reference" ? "ray_march" : "cpu" },
+      { "ms", r.totalMs },
       { "shading_ms", r.name == "reference" ? ordered_json(nullptr) : ordered_json(r.shadingMs) } };
+    if (r.gpu)
+    {
+      row["shading_method"] =
+        "gl_readback_" + std::string(cloudlayer::vtk::lightRasterFormatName(*r.gpu));
+      row["readback_us_per_particle"] = r.readbackUsPerParticle;
+    }
     if (r.name == "reference")
     {
       row["against"] = ordered_json::object();
@@ -304,9 +433,18 @@ int shadeCommand(const Args& args)
   json["references"] = { "reference" };
   json["missing"] = ordered_json::array(
     { { { "name", "montecarlo" },
-        { "why", "Monte Carlo reference: issue #4" + std::string(spp > 0 ? " (--spp given)" : "") } },
-      { { "name", "splats_gl_u8" }, { "why", "GPU read-back shading, 8-bit: issue #4" } },
-      { { "name", "splats_gl_f32" }, { "why", "GPU read-back shading, float: issue #4" } } });
+        { "why", "Monte Carlo reference: issue #4" + std::string(spp > 0 ? " (--spp given)" : "") } } });
+  for (const auto& m : glMissing)
+  {
+    json["missing"].push_back(m);
+  }
+  if (gl.context)
+  {
+    const auto& info = gl.context->glInfo();
+    json["gl"] = { { "renderer", info.renderer }, { "version", info.version },
+      { "backend", std::string(cloudlayer::backendName(gl.context->backend())) },
+      { "platform", info.platform } };
+  }
   writeText((out / "shade.json").string(), json.dump(2) + "\n");
   std::cout << "sim_demo shade: " << particles.size() << " particles; reference "
             << renderings[0].totalMs << " ms; splats_cpu " << renderings[1].totalMs
@@ -314,6 +452,7 @@ int shadeCommand(const Args& args)
             << json["renderings"][1]["rel_rmse"].get<double>() << "; single_scattering rel_rmse "
             << json["renderings"][2]["rel_rmse"].get<double>() << " -> " << (out / "shade.png").string()
             << "\n";
+  printGlShadingSummary(json, gl.why);
   return 0;
 }
 

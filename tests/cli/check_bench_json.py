@@ -63,10 +63,17 @@ def main(path, suite):
             if case["psnr_min_db"] > case["psnr_db"]:
                 fail(f"{where}: psnr_min_db above psnr_db")
         names.add(case["name"])
+    methods = set()
     for i, row in enumerate(bench["shading"]):
         for key in ["method", "particles", "ms", "rel_rmse", "raster", "gamma_sr"]:
             if key not in row:
                 fail(f"shading[{i}]: missing key {key}")
+        if row["method"] not in ["cpu_float", "gl_readback_u8", "gl_readback_f32"]:
+            fail(f"shading[{i}].method: expected cpu_float, gl_readback_u8 or gl_readback_f32, "
+                 f"found {row['method']!r}")
+        methods.add(row["method"])
+    if bench["shading"] and methods != {"cpu_float", "gl_readback_u8", "gl_readback_f32"}:
+        fail(f"shading: expected rows of cpu_float, gl_readback_u8 and gl_readback_f32, found {sorted(methods)}")
     print(f"check_bench_json: {path}: {len(bench['cases'])} cases, keys as CONTRACTS.md §6")
 
 

@@ -129,11 +129,19 @@ sun_bad(unknown_option "unknown option '--latitude'"
   --latitude 0 --lon 0 --alt 0 ${SUN_TIME})
 
 # sim_demo shade (CONTRACTS.md §9): what exists so far, and its bad input.
-set(CLI_DEFS "-DSTDOUT_REGEX=sim_demo shade: [0-9]+ particles" -DFILE_EXISTS=${CLI_OUT}/shade_type/splats_cpu.pfm)
-cli_test(shade_type unit 0 shade --type cumulus_humilis --seed 3 --size 64 --out ${CLI_OUT}/shade_type)
+# shade opens a GL context for the GPU read-back shadings (splats_gl_u8, splats_gl_f32): label gl.
+set(CLI_DEFS "-DSTDOUT_REGEX=sim_demo shade: [0-9]+ particles.*splats_gl_u8 .*rel_rmse.*splats_gl_f32 .*rel_rmse"
+  -DFILE_EXISTS=${CLI_OUT}/shade_type/splats_gl_f32.pfm)
+cli_test(shade_type gl 0 shade --type cumulus_humilis --seed 3 --size 64 --out ${CLI_OUT}/shade_type)
 set(CLI_DEFS "-DSTDOUT_REGEX=sim_demo shade: [0-9]+ particles" -DFILE_EXISTS=${CLI_OUT}/shade_csv/shade.json)
-cli_test(shade_csv unit 0 shade --particles ${CMAKE_CURRENT_LIST_DIR}/../data/particles/three.csv --size 32
+cli_test(shade_csv gl 0 shade --particles ${CMAKE_CURRENT_LIST_DIR}/../data/particles/three.csv --size 32
   --sun-elev 10 --sun-az 200 --phase hg:0.85 --out ${CLI_OUT}/shade_csv)
+# No GL context (X without a display, nothing opened): the CPU renderings still come out, the GL
+# ones are listed as missing with the reason.
+set(CLI_DEFS "-DSTDOUT_REGEX=GL read-back shadings skipped \\(no GL context: backend x: DISPLAY is not set"
+  -DFILE_EXISTS=${CLI_OUT}/shade_no_gl/splats_cpu.pfm -DUNSET_ENV=DISPLAY)
+cli_test(shade_no_gl unit 0 shade --particles ${CMAKE_CURRENT_LIST_DIR}/../data/particles/three.csv --size 16
+  --backend x --out ${CLI_OUT}/shade_no_gl)
 set(CLI_DEFS "-DSTDERR_REGEX=^error: sim_demo shade: --type: expected one of .*, found 'cumulus_mediocre' \\(did you mean 'cumulus_mediocris'\\?\\)" -DSTDERR_LINES=1)
 cli_test(shade_bad_type unit 2 shade --type cumulus_mediocre --seed 1)
 set(CLI_DEFS "-DSTDERR_REGEX=^error: sim_demo shade: expected either --type TYPE --seed N or --particles FILE" -DSTDERR_LINES=1)
