@@ -459,6 +459,7 @@ ordered_json runShadingRows(const std::vector<std::size_t>& particleCounts,
         // One glReadPixels per particle; the time it takes includes waiting for the draws
         // before it (the pipeline stall that is the paper's cost).
         row["readback_us_per_particle"] = cloudlayer::percentile(readbackUs, 50.0);
+        row["renderer"] = context->glInfo().renderer;
       }
       rows.push_back(row);
       if (progress)

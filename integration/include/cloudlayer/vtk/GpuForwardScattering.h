@@ -4,7 +4,9 @@
 // back the pixels of its footprint (glReadPixels: one read-back, one pipeline stall, per
 // particle), average them with the particle's Gaussian weights into I_k, then draw its quad with
 // the exact per-pixel opacity alpha(rho) = 1 - exp(-tau G(rho)), source a_k f_gamma I_k alpha(rho)
-// and blending src * 1 + dst * (1 - src_alpha).
+// and blending src * 1 + dst * (1 - src_alpha). Each read-back waits for the draws before it:
+// about 35-50 us a particle on llvmpipe on this project's 2-core machines (measured; 4.5 s per
+// 100k particles, where the CPU path takes 0.06-0.15 s).
 //
 // Every decision (light frame, raster fit, order, footprint, weights, f_gamma, write terms) is
 // cloudlayer's planForwardScattering & co (ForwardScatteringPlan.h), the same the CPU path uses;
