@@ -1,0 +1,66 @@
+#pragma once
+// An approximation of the light scattered many times inside a cloud, which the paper's two passes
+// leave out (DESIGN.md §2: side- and back-lit clouds come out far too dark without it):
+// Wrenninge's octaves (M. Wrenninge, C. Kulla, V. Lundqvist, "Oz: The Great and Volumetric",
+// SIGGRAPH 2013 Talks). As remembered (flagged: from memory, not from the text), the multiply
+// scattered radiance is a sum of N single-scattering evaluations ("octaves") in which octave i
+// uses the scattering coefficient times b^i, the extinction times a^i and the phase function's
+// eccentricity times c^i, with a, b, c in [0, 1]: later octaves see less extinction (light that
+// diffused in), contribute less, and are more isotropic. Hillaire (Frostbite, SIGGRAPH 2016
+// course) quotes the energy condition with the letters possibly the other way round; the one
+// derived here is b <= a (see below).
+//
+// Here, per particle, for light reaching it through optical depth tau toward the sun (what the
+// forward pass's raster or a density map gives), the source toward the eye per unit incident
+// sunlight I_0 and per unit particle opacity (1 - T_k) is
+//
+//   S(tau, theta) = albedo * sum_{i=0}^{N-1} (albedo b)^i exp(-a^i tau) p_i(theta) / (4 pi),
+//
+// p_i the phase function with its asymmetry g scaled by c^i (Henyey-Greenstein, Cornette-Shanks
+// and both lobes of a two-lobe HG; isotropic and Rayleigh are unchanged). The extra albedo^i per
+// octave is ours: octave i stands for about i more scattering events, each of which keeps only
+// the albedo's share (Wrenninge's clouds have albedo 1, where this is his form). Octave 0 is the
+// single-scattering term of the eye pass with I_k = I_0 exp(-tau); higherOrders() returns the
+// octaves from 1 on, which is what the shading adds to the two passes (the forward pass already
+// accounts for octave 0's light). Unlike Wrenninge's, the path to the eye is attenuated with the
+// full extinction (the splats' blending), not with a^i.
+//
+// Energy: each octave's phase function has mean 1, so the source integrated over all directions
+// is albedo * sum (albedo b)^i exp(-a^i tau) <= albedo (1 - (albedo b)^N) / (1 - albedo b). In a
+// deep cloud, octave i integrated over depth gives (b / a)^i times octave 0's: with b > a the
+// light would grow with every octave added, so b <= a is required.
+#include "cloudlayer/PhaseFunction.h"
+
+namespace cloudlayer
+{
+
+struct MultipleScatteringOctaves
+{
+  /// N, in [1, 32]. With 1 the sum is the single-scattering term alone.
+  int octaves = 8;
+  /// a: octave i sees optical depth a^i tau, in (0, 1].
+  double extinctionScale = 0.5;
+  /// b: octave i is weighted b^i, in [0, extinctionScale].
+  double contributionScale = 0.5;
+  /// c: octave i's asymmetry parameter is g c^i, in [0, 1].
+  double eccentricityScale = 0.5;
+};
+
+/// Throws InputError unless every field is in its documented range (NaN fails).
+void validateOctaves(const MultipleScatteringOctaves& octaves);
+
+/// S(tau, theta) above, all octaves. `opticalDepthToSun` >= 0 (negative is clamped to 0),
+/// `cosTheta` as in PhaseFunction (dot of the direction sunlight travels with the direction to
+/// the eye), `albedo` in [0, 1] (clamped). Per unit I_0 and per unit particle opacity.
+double multipleScatteringSource(double opticalDepthToSun, double cosTheta, double albedo,
+  const PhaseFunction& phase, const MultipleScatteringOctaves& octaves = {});
+
+/// The octaves from 1 on: what to add to the two passes' shading.
+double higherOrderScatteringSource(double opticalDepthToSun, double cosTheta, double albedo,
+  const PhaseFunction& phase, const MultipleScatteringOctaves& octaves = {});
+
+/// The phase function with its asymmetry scaled by `factor` in [0, 1] (unchanged for isotropic
+/// and Rayleigh).
+PhaseFunction scaledEccentricity(const PhaseFunction& phase, double factor);
+
+} // namespace cloudlayer
