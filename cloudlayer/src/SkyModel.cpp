@@ -131,13 +131,16 @@ ScatteringAlongRay SkyModel::scatteringAlongRay(double altitudeM, const glm::dve
   const double miePhase = PhaseFunction::cornetteShanks(p.mieG)(cosTheta) / FOUR_PI;
   const glm::dvec3 origin(0.0, 0.0, r0);
 
-  // Segments with the samples crowded where the air is densest: at the observer looking up, at
-  // the tangent point looking down past the horizon, at the ground looking at it.
+  // Segments, each with `n` samples: looking up, crowded at the observer (the air is densest
+  // there); looking down past the horizon, uniform to the tangent point (the air thickens while
+  // the view transmittance falls: crowding at the tangent starved the near part, 17 % low at 16
+  // samples) and crowded at the tangent beyond it; looking at the ground, uniform.
   struct Segment
   {
     double t0;
     double t1;
     bool denseAtStart;
+    bool uniform = false;
   };
   Segment segments[2];
   int segmentCount = 0;
@@ -145,14 +148,14 @@ ScatteringAlongRay SkyModel::scatteringAlongRay(double altitudeM, const glm::dve
   if (v.z >= 0.0)
     segments[segmentCount++] = { 0.0, end, true };
   else if (exit.hitsGround)
-    segments[segmentCount++] = { 0.0, end, false };
+    segments[segmentCount++] = { 0.0, end, true, true };
   else
   {
-    segments[segmentCount++] = { 0.0, std::min(tangent, end), false };
+    segments[segmentCount++] = { 0.0, std::min(tangent, end), false, true };
     if (end > tangent)
       segments[segmentCount++] = { tangent, end, true };
   }
-  const int perSegment = std::max(2, segmentCount == 2 ? n / 2 : n);
+  const int perSegment = std::max(2, n);
 
   glm::dvec3 transmittance(1.0);
   glm::dvec3 light(0.0);
@@ -162,8 +165,11 @@ ScatteringAlongRay SkyModel::scatteringAlongRay(double altitudeM, const glm::dve
     const double length = seg.t1 - seg.t0;
     const auto at = [&](double u)
     {
+      if (seg.uniform)
+        return seg.t0 + length * u;
       return seg.denseAtStart ? seg.t0 + length * u * u
                               : seg.t1 - length * (1.0 - u) * (1.0 - u);
+      
     };
     for (int i = 0; i < perSegment; ++i)
     {
