@@ -181,9 +181,10 @@ ScatteringAlongRay SkyModel::scatteringAlongRay(double altitudeM, const glm::dve
       const double r = glm::length(x);
       const double h = r - p.earthRadiusM;
       const double muSun = glm::dot(x, s) / r;
-      const glm::dvec3 extinction = mAtmosphere.extinctionPerM(h);
-      const glm::dvec3 scattering = mAtmosphere.rayleighScatteringPerM(h) * rayleighPhase +
-        mAtmosphere.mieScatteringPerM(h) * miePhase;
+      const Atmosphere::Coefficients coef = mAtmosphere.coefficients(h);
+      const glm::dvec3& extinction = coef.extinction;
+      const glm::dvec3 scattering = coef.rayleighScattering * rayleighPhase +
+        coef.mieScattering * miePhase;
       const glm::dvec3 source = sunTransmittance(h, muSun) * scattering;
       // Exact over the step for constant coefficients (no overshoot for long steps):
       // integral of exp(-sigma t) over [0, ds] = (1 - exp(-sigma ds)) / sigma.

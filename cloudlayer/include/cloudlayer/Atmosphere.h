@@ -93,6 +93,14 @@ public:
   glm::dvec3 rayleighScatteringPerM(double altitudeM) const;
   glm::dvec3 mieScatteringPerM(double altitudeM) const;
   glm::dvec3 extinctionPerM(double altitudeM) const;
+  /// All three at once (one evaluation of the profiles).
+  struct Coefficients
+  {
+    glm::dvec3 rayleighScattering{ 0.0 };
+    glm::dvec3 mieScattering{ 0.0 };
+    glm::dvec3 extinction{ 0.0 };
+  };
+  Coefficients coefficients(double altitudeM) const;
 
   /// Where the ray from altitude `altitudeM` in the direction of zenith cosine `cosZenith` leaves
   /// the air: the ground (below the horizon) or the top.
@@ -122,8 +130,8 @@ public:
   glm::dvec3 transmittanceToTopDirect(double altitudeM, double cosZenith) const;
 
   /// Transmittance of a disc of angular radius `discRadiusDeg` (the sun's by default) centred at
-  /// zenith cosine `cosZenith`: the mean of transmittanceToTop over the disc (12 strips, exact
-  /// for the disc's area), so the Earth's shadow has a soft edge as wide as the disc instead of a
+  /// zenith cosine `cosZenith`: the mean of transmittanceToTop over the disc (Gauss-Chebyshev
+  /// strips weighted by their chord: 12 within 5 radii of the horizon, 3 elsewhere), so the Earth's shadow has a soft edge as wide as the disc instead of a
   /// step. Falls continuously to 0 as the disc sinks below the point's horizon.
   glm::dvec3 discTransmittance(double altitudeM, double cosZenith,
     double discRadiusDeg = SUN_ANGULAR_RADIUS_DEG) const;
