@@ -56,7 +56,7 @@ TEST(CloudLight, HighCloudStaysLitAfterSunset)
   EXPECT_GT(high.direct.x, high.direct.z);
   EXPECT_EQ(low.direct, glm::dvec3(0.0));
   EXPECT_EQ(low.source, LightSource::None);
-  // Sky light is still there for both, and more for the high cloud, which sees more sunlit air.
+  // Sky light is still there for the cloud in the shadow.
   EXPECT_GT(low.sky.fromAbove.y, 0.0);
 }
 

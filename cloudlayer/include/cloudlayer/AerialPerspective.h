@@ -20,8 +20,8 @@ struct AerialPerspective
 /// The air between an observer at `observerAltitudeM` and a point `distanceM` away (metres,
 /// >= 0; negative is 0) in `viewDir` (toward the object), lit by a sun in `sunDir` (both ENU,
 /// z up, normalised here). A segment that reaches the ground ends there. `steps` samples
-/// (default 16, in [2, 4096]; clamped). About 3-8 us per call: per cloud (impostor) or per
-/// terrain vertex, not per pixel.
+/// (default 16, in [2, 4096]; clamped). About 10 us per call (loaded shared machine): per cloud
+/// (impostor) or per terrain vertex, not per pixel.
 AerialPerspective aerialPerspective(double distanceM, const glm::dvec3& viewDir,
   const glm::dvec3& sunDir, double observerAltitudeM, const SkyModel& sky = SkyModel::earth(),
   int steps = 16);

@@ -84,7 +84,8 @@ public:
   /// Radiance of the sky (relative units) seen from altitude `observerAltitudeM` in `viewDir`:
   /// the in-scattered light of the whole ray plus, below the horizon, the sunlit ground seen
   /// through the air. Finite and >= 0 for every finite input; the sun's disc is not included.
-  /// About 5-15 us per call (see the report test).
+  /// About 20 us per call (median, measured on the shared 2-core machine under load 12; the
+  /// report test in AtmosphereReportTest.cpp): tabulate it for a sky dome, not per pixel.
   glm::dvec3 skyRadiance(const glm::dvec3& viewDir, const glm::dvec3& sunDir,
     double observerAltitudeM, int steps = 0) const;
 
