@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include "cloudlayer/CloudLight.h"
+#include "cloudlayer/Ephemeris.h"
+#include "cloudlayer/UtcTime.h"
 #include "cloudlayer/Errors.h"
 
 namespace
@@ -133,4 +135,41 @@ TEST(CloudLight, RejectsBadInput)
   EXPECT_THROW(cloudlayer::moonIrradianceRatio(-0.1), cloudlayer::InputError);
   // Altitudes out of range are clamped.
   EXPECT_EQ(lightForCloud(up, up, 0.5, -50.0).direct, lightForCloud(up, up, 0.5, 0.0).direct);
+}
+
+// From the ephemeris to the light: Zurich on 2024-06-21. Minute by minute after sunset, at the
+// first minute the sun is 2 degrees below the horizon a cloud at 10 km over the observer is still
+// lit and one at 1 km is not; at 23:00 UTC the almost full moon (full on the 22nd) is up in the
+// south and lights the clouds.
+TEST(CloudLight, FromEphemerisAtSunsetAndNight)
+{
+  const cloudlayer::GeodeticObserver zurich{ 47.37, 8.54, 400.0 };
+  bool found = false;
+  for (int minute = 0; minute < 120 && !found; ++minute)
+  {
+    cloudlayer::UtcTime utc = cloudlayer::parseUtcTime("2024-06-21T19:00:00Z");
+    utc.minute = minute % 60;
+    utc.hour = 19 + minute / 60;
+    const cloudlayer::SunMoonPosition sm = cloudlayer::sunAndMoonPosition(utc, zurich);
+    if (sm.sun.elevationDeg > -2.0)
+      continue;
+    found = true;
+    const CloudLight high =
+      lightForCloud(sm.sun.enu, sm.moon.enu, sm.moonIlluminatedFraction, 10000.0);
+    const CloudLight low = lightForCloud(sm.sun.enu, sm.moon.enu, sm.moonIlluminatedFraction, 1000.0);
+    EXPECT_EQ(high.source, LightSource::Sun) << minute;
+    EXPECT_GT(high.direct.x, 1e-3) << minute;
+    EXPECT_NE(low.source, LightSource::Sun) << minute;
+  }
+  EXPECT_TRUE(found);
+  const cloudlayer::SunMoonPosition night =
+    cloudlayer::sunAndMoonPosition(cloudlayer::parseUtcTime("2024-06-21T23:00:00Z"), zurich);
+  ASSERT_LT(night.sun.elevationDeg, -15.0);
+  ASSERT_GT(night.moon.elevationDeg, 5.0);
+  ASSERT_GT(night.moonIlluminatedFraction, 0.95);
+  const CloudLight moonlit =
+    lightForCloud(night.sun.enu, night.moon.enu, night.moonIlluminatedFraction, 2000.0);
+  EXPECT_EQ(moonlit.source, LightSource::Moon);
+  EXPECT_GT(moonlit.direct.y, 0.2 * cloudlayer::moonIrradianceRatio(1.0));
+  EXPECT_LT(moonlit.direct.y, cloudlayer::moonIrradianceRatio(1.0));
 }
