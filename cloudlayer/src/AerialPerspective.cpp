@@ -6,12 +6,16 @@
 namespace cloudlayer
 {
 
-AerialPerspective aerialPerspective(double distanceM, const glm::dvec3& viewDir,
-  const glm::dvec3& sunDir, double observerAltitudeM, const SkyModel& sky, int steps)
+AerialPerspective aerialPerspective(double distanceM,
+  const glm::dvec3& viewDir,
+  const glm::dvec3& sunDir,
+  double observerAltitudeM,
+  const SkyModel& sky,
+  int steps)
 {
   const double d = std::isnan(distanceM) ? distanceM : std::max(distanceM, 0.0);
-  const ScatteringAlongRay ray = sky.scatteringAlongRay(observerAltitudeM, viewDir, sunDir, d,
-    std::clamp(steps, 2, 4096));
+  const ScatteringAlongRay ray =
+    sky.scatteringAlongRay(observerAltitudeM, viewDir, sunDir, d, std::clamp(steps, 2, 4096));
   return { ray.transmittance, ray.inScattered };
 }
 

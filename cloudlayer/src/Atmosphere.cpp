@@ -71,15 +71,19 @@ struct Profiles
   Columns densities(double altitudeM) const
   {
     const double h = std::max(altitudeM, 0.0);
-    return { std::exp(-h * invRayleighH), std::exp(-h * invMieH),
+    return { std::exp(-h * invRayleighH),
+      std::exp(-h * invMieH),
       std::max(0.0, 1.0 - std::abs(h - ozonePeak) * invOzoneHalfWidth) };
   }
 };
 
 Profiles profilesOf(const AtmosphereParameters& p)
 {
-  return { p.earthRadiusM, 1.0 / p.rayleighScaleHeightM, 1.0 / p.mieScaleHeightM,
-    p.ozonePeakAltitudeM, 1.0 / p.ozoneHalfWidthM };
+  return { p.earthRadiusM,
+    1.0 / p.rayleighScaleHeightM,
+    1.0 / p.mieScaleHeightM,
+    p.ozonePeakAltitudeM,
+    1.0 / p.ozoneHalfWidthM };
 }
 
 // Altitude at distance t along a ray from radius r with zenith cosine mu.
@@ -91,8 +95,13 @@ inline double altitudeAlong(double r, double mu, double t, double earthRadius)
 // Simpson's rule for the columns over t in [t0, t1], after the substitution
 // t = t0 + L u^2 (samples crowd at t0) or t = t1 - L (1 - u)^2 (crowd at t1), u in [0, 1]:
 // the air is densest at one end of each segment.
-Columns integrateSegment(const Profiles& prof, double r, double mu, double t0, double t1,
-  int steps, bool denseAtStart)
+Columns integrateSegment(const Profiles& prof,
+  double r,
+  double mu,
+  double t0,
+  double t1,
+  int steps,
+  bool denseAtStart)
 {
   const double length = t1 - t0;
   if (!(length > 0.0))
@@ -153,7 +162,7 @@ constexpr double TABLE_LOG_OFFSET_M = 1e-3;
 
 // Gauss-Chebyshev nodes of the second kind: y_k = cos(k pi / (n + 1)), weights sin^2, the
 // weights normalised to sum 1.
-template <std::size_t N>
+template<std::size_t N>
 struct DiscNodes
 {
   std::array<double, N> y{};
@@ -180,9 +189,13 @@ struct DiscNodes
 // cheaper, for the many clouds that are not at the shadow's edge.
 constexpr double FEW_STRIPS_MARGIN_RADII = 4.0;
 
-template <std::size_t N>
-glm::dvec3 discMean(const Atmosphere& atmosphere, const DiscNodes<N>& nodes, double altitudeM,
-  double mu, double sinZ, double alpha)
+template<std::size_t N>
+glm::dvec3 discMean(const Atmosphere& atmosphere,
+  const DiscNodes<N>& nodes,
+  double altitudeM,
+  double mu,
+  double sinZ,
+  double alpha)
 {
   glm::dvec3 sum(0.0);
   for (std::size_t k = 0; k < N; ++k)
@@ -219,10 +232,10 @@ Atmosphere::Atmosphere(const AtmosphereParameters& parameters)
   : mParameters(parameters)
 {
   const AtmosphereParameters& p = mParameters;
-  require(p.earthRadiusM > 0.0 && std::isfinite(p.earthRadiusM),
-    "earthRadiusM must be finite and > 0");
-  require(p.topAltitudeM > 0.0 && std::isfinite(p.topAltitudeM),
-    "topAltitudeM must be finite and > 0");
+  require(
+    p.earthRadiusM > 0.0 && std::isfinite(p.earthRadiusM), "earthRadiusM must be finite and > 0");
+  require(
+    p.topAltitudeM > 0.0 && std::isfinite(p.topAltitudeM), "topAltitudeM must be finite and > 0");
   require(p.rayleighScaleHeightM > 0.0 && std::isfinite(p.rayleighScaleHeightM),
     "rayleighScaleHeightM must be finite and > 0");
   require(p.mieScaleHeightM > 0.0 && std::isfinite(p.mieScaleHeightM),
@@ -232,7 +245,7 @@ Atmosphere::Atmosphere(const AtmosphereParameters& parameters)
   require(std::isfinite(p.ozonePeakAltitudeM), "ozonePeakAltitudeM must be finite");
   require(p.mieG > -1.0 && p.mieG < 1.0, "mieG must be in (-1, 1)");
   require(finiteNonNegative(p.rayleighScatteringPerM) && finiteNonNegative(p.mieScatteringPerM) &&
-      finiteNonNegative(p.mieExtinctionPerM) && finiteNonNegative(p.ozoneAbsorptionPerM),
+            finiteNonNegative(p.mieExtinctionPerM) && finiteNonNegative(p.ozoneAbsorptionPerM),
     "coefficients must be finite and >= 0");
   for (int c = 0; c < 3; ++c)
     require(p.mieExtinctionPerM[c] >= p.mieScatteringPerM[c],
@@ -272,7 +285,7 @@ Atmosphere::Coefficients Atmosphere::coefficients(double altitudeM) const
   c.rayleighScattering = mParameters.rayleighScatteringPerM * d.x;
   c.mieScattering = mParameters.mieScatteringPerM * d.y;
   c.extinction = c.rayleighScattering + mParameters.mieExtinctionPerM * d.y +
-    mParameters.ozoneAbsorptionPerM * d.z;
+                 mParameters.ozoneAbsorptionPerM * d.z;
   return c;
 }
 
@@ -280,7 +293,7 @@ glm::dvec3 Atmosphere::extinctionPerM(double altitudeM) const
 {
   const Columns d = profilesOf(mParameters).densities(clampAltitude(altitudeM));
   return mParameters.rayleighScatteringPerM * d.x + mParameters.mieExtinctionPerM * d.y +
-    mParameters.ozoneAbsorptionPerM * d.z;
+         mParameters.ozoneAbsorptionPerM * d.z;
 }
 
 double Atmosphere::horizonCosZenith(double altitudeM) const
@@ -314,7 +327,8 @@ RayExit Atmosphere::rayExit(double altitudeM, double cosZenith) const
 }
 
 Atmosphere::OpticalDepths Atmosphere::opticalDepthByConstituent(double altitudeM,
-  double cosZenith, int stepsPerSegment) const
+  double cosZenith,
+  int stepsPerSegment) const
 {
   const Profiles prof = profilesOf(mParameters);
   const double r = mParameters.earthRadiusM + clampAltitude(altitudeM);
@@ -334,7 +348,7 @@ Atmosphere::OpticalDepths Atmosphere::opticalDepthByConstituent(double altitudeM
     // Down to the tangent point (air thickens), then up and out (air thins).
     const double tangent = std::min(-r * mu, exit.distanceM);
     columns = integrateSegment(prof, r, mu, 0.0, tangent, stepsPerSegment, false) +
-      integrateSegment(prof, r, mu, tangent, exit.distanceM, stepsPerSegment, true);
+              integrateSegment(prof, r, mu, tangent, exit.distanceM, stepsPerSegment, true);
   }
   OpticalDepths depths;
   depths.rayleigh = mParameters.rayleighScatteringPerM * columns.x;
@@ -369,8 +383,8 @@ void Atmosphere::buildTable()
   const double R = mParameters.earthRadiusM;
   const double rt = topRadius();
   const double bigH = std::sqrt(rt * rt - R * R);
-  mOpticalDepthTable.assign(static_cast<std::size_t>(TABLE_ALTITUDES * TABLE_DIRECTIONS),
-    glm::dvec3(0.0));
+  mOpticalDepthTable.assign(
+    static_cast<std::size_t>(TABLE_ALTITUDES * TABLE_DIRECTIONS), glm::dvec3(0.0));
   parallelFor(static_cast<std::size_t>(TABLE_ALTITUDES * TABLE_DIRECTIONS),
     [&](std::size_t begin, std::size_t end)
     {
@@ -383,8 +397,8 @@ void Atmosphere::buildTable()
         const double dMin = rt - r;
         const double dMax = rho + bigH;
         const double d = dMin + (dMax - dMin) * j / (TABLE_DIRECTIONS - 1);
-        const double mu = d <= 0.0 ? 1.0 : std::clamp((rt * rt - r * r - d * d) / (2.0 * r * d),
-                                              -1.0, 1.0);
+        const double mu =
+          d <= 0.0 ? 1.0 : std::clamp((rt * rt - r * r - d * d) / (2.0 * r * d), -1.0, 1.0);
         Columns columns;
         if (mu >= 0.0)
         {
@@ -394,7 +408,7 @@ void Atmosphere::buildTable()
         {
           const double tangent = std::min(-r * mu, d);
           columns = integrateSegment(prof, r, mu, 0.0, tangent, TABLE_STEPS, false) +
-            integrateSegment(prof, r, mu, tangent, d, TABLE_STEPS, true);
+                    integrateSegment(prof, r, mu, tangent, d, TABLE_STEPS, true);
         }
         mOpticalDepthTable[k] = glm::log(columns + TABLE_LOG_OFFSET_M);
       }
@@ -418,24 +432,27 @@ glm::dvec3 Atmosphere::transmittanceToTop(double altitudeM, double cosZenith) co
   const double dMax = rho + bigH;
   const double d = -r * mu + std::sqrt(std::max(0.0, rt * rt - r * r * (1.0 - mu) * (1.0 + mu)));
   const double xr = std::clamp(rho / bigH, 0.0, 1.0) * (TABLE_ALTITUDES - 1);
-  const double xm = (dMax > dMin ? std::clamp((d - dMin) / (dMax - dMin), 0.0, 1.0) : 0.0) *
-    (TABLE_DIRECTIONS - 1);
+  const double xm =
+    (dMax > dMin ? std::clamp((d - dMin) / (dMax - dMin), 0.0, 1.0) : 0.0) * (TABLE_DIRECTIONS - 1);
   const int i0 = std::min(static_cast<int>(xr), TABLE_ALTITUDES - 2);
   const int j0 = std::min(static_cast<int>(xm), TABLE_DIRECTIONS - 2);
   const double fr = xr - i0;
   const double fm = xm - j0;
   const auto at = [&](int i, int j)
   { return mOpticalDepthTable[static_cast<std::size_t>(i * TABLE_DIRECTIONS + j)]; };
-  const Columns c = glm::max(glm::exp((1.0 - fr) * ((1.0 - fm) * at(i0, j0) + fm * at(i0, j0 + 1)) +
-                               fr * ((1.0 - fm) * at(i0 + 1, j0) + fm * at(i0 + 1, j0 + 1))) -
-      TABLE_LOG_OFFSET_M,
-    0.0);
+  const Columns c =
+    glm::max(glm::exp((1.0 - fr) * ((1.0 - fm) * at(i0, j0) + fm * at(i0, j0 + 1)) +
+                      fr * ((1.0 - fm) * at(i0 + 1, j0) + fm * at(i0 + 1, j0 + 1))) -
+               TABLE_LOG_OFFSET_M,
+      0.0);
   const glm::dvec3 tau = mParameters.rayleighScatteringPerM * c.x +
-    mParameters.mieExtinctionPerM * c.y + mParameters.ozoneAbsorptionPerM * c.z;
+                         mParameters.mieExtinctionPerM * c.y +
+                         mParameters.ozoneAbsorptionPerM * c.z;
   return { std::exp(-tau.x), std::exp(-tau.y), std::exp(-tau.z) };
 }
 
-glm::dvec3 Atmosphere::discTransmittance(double altitudeM, double cosZenith,
+glm::dvec3 Atmosphere::discTransmittance(double altitudeM,
+  double cosZenith,
   double discRadiusDeg) const
 {
   const double mu = std::clamp(cosZenith, -1.0, 1.0);

@@ -39,8 +39,11 @@ double relativeLuminance(const glm::dvec3& colour)
   return 0.2126 * colour.x + 0.7152 * colour.y + 0.0722 * colour.z;
 }
 
-CloudLight lightForCloud(const glm::dvec3& sunDir, const glm::dvec3& moonDir,
-  double moonIlluminatedFraction, double cloudAltitudeM, const SkyModel& sky)
+CloudLight lightForCloud(const glm::dvec3& sunDir,
+  const glm::dvec3& moonDir,
+  double moonIlluminatedFraction,
+  double cloudAltitudeM,
+  const SkyModel& sky)
 {
   const glm::dvec3 sun = requireDirection(sunDir, "sunDir");
   const glm::dvec3 moon = requireDirection(moonDir, "moonDir");
@@ -85,10 +88,10 @@ CloudLight lightForCloud(const glm::dvec3& sunDir, const glm::dvec3& moonDir,
   const glm::dvec3 floorRadiance(NIGHT_SKY_RADIANCE);
   light.sky.fromAbove =
     sunSky.fromAbove + moonRatio * moonSky.fromAbove + std::numbers::pi * floorRadiance;
-  light.sky.fromBelow = sunSky.fromBelow + moonRatio * moonSky.fromBelow +
-    std::numbers::pi * albedo * floorRadiance;
-  light.sky.meanRadiance = sunSky.meanRadiance + moonRatio * moonSky.meanRadiance +
-    0.5 * (1.0 + albedo) * floorRadiance;
+  light.sky.fromBelow =
+    sunSky.fromBelow + moonRatio * moonSky.fromBelow + std::numbers::pi * albedo * floorRadiance;
+  light.sky.meanRadiance =
+    sunSky.meanRadiance + moonRatio * moonSky.meanRadiance + 0.5 * (1.0 + albedo) * floorRadiance;
   return light;
 }
 

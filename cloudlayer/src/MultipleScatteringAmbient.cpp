@@ -13,8 +13,12 @@ namespace
 {
 constexpr double FOUR_PI = 4.0 * std::numbers::pi;
 
-double octaveSum(double tau, double cosTheta, double albedo, const PhaseFunction& phase,
-  const MultipleScatteringOctaves& o, int first)
+double octaveSum(double tau,
+  double cosTheta,
+  double albedo,
+  const PhaseFunction& phase,
+  const MultipleScatteringOctaves& o,
+  int first)
 {
   validateOctaves(o);
   const double t = std::max(tau, 0.0);
@@ -53,27 +57,33 @@ PhaseFunction scaledEccentricity(const PhaseFunction& phase, double factor)
   const double f = std::clamp(factor, 0.0, 1.0);
   switch (phase.kind())
   {
-  case PhaseKind::HenyeyGreenstein:
-    return PhaseFunction::henyeyGreenstein(phase.g() * f);
-  case PhaseKind::CornetteShanks:
-    return PhaseFunction::cornetteShanks(phase.g() * f);
-  case PhaseKind::TwoLobeHG:
-    return PhaseFunction::twoLobe(phase.g() * f, phase.g2() * f, phase.weight());
-  case PhaseKind::Isotropic:
-  case PhaseKind::Rayleigh:
-    break;
+    case PhaseKind::HenyeyGreenstein:
+      return PhaseFunction::henyeyGreenstein(phase.g() * f);
+    case PhaseKind::CornetteShanks:
+      return PhaseFunction::cornetteShanks(phase.g() * f);
+    case PhaseKind::TwoLobeHG:
+      return PhaseFunction::twoLobe(phase.g() * f, phase.g2() * f, phase.weight());
+    case PhaseKind::Isotropic:
+    case PhaseKind::Rayleigh:
+      break;
   }
   return phase;
 }
 
-double multipleScatteringSource(double opticalDepthToSun, double cosTheta, double albedo,
-  const PhaseFunction& phase, const MultipleScatteringOctaves& octaves)
+double multipleScatteringSource(double opticalDepthToSun,
+  double cosTheta,
+  double albedo,
+  const PhaseFunction& phase,
+  const MultipleScatteringOctaves& octaves)
 {
   return octaveSum(opticalDepthToSun, cosTheta, albedo, phase, octaves, 0);
 }
 
-double higherOrderScatteringSource(double opticalDepthToSun, double cosTheta, double albedo,
-  const PhaseFunction& phase, const MultipleScatteringOctaves& octaves)
+double higherOrderScatteringSource(double opticalDepthToSun,
+  double cosTheta,
+  double albedo,
+  const PhaseFunction& phase,
+  const MultipleScatteringOctaves& octaves)
 {
   return octaveSum(opticalDepthToSun, cosTheta, albedo, phase, octaves, 1);
 }

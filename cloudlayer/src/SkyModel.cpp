@@ -33,18 +33,17 @@ constexpr double COARSE_ELEVATION_STEP_DEG = 2.5;
 
 double elevationOfNode(int j)
 {
-  return j < FINE_ELEVATION_NODES
-    ? SkyModel::TABLE_MIN_SUN_ELEVATION_DEG + j
-    : SkyModel::TABLE_MIN_SUN_ELEVATION_DEG + FINE_ELEVATION_NODES +
-      COARSE_ELEVATION_STEP_DEG * (j - FINE_ELEVATION_NODES);
+  return j < FINE_ELEVATION_NODES ? SkyModel::TABLE_MIN_SUN_ELEVATION_DEG + j
+                                  : SkyModel::TABLE_MIN_SUN_ELEVATION_DEG + FINE_ELEVATION_NODES +
+                                      COARSE_ELEVATION_STEP_DEG * (j - FINE_ELEVATION_NODES);
 }
 
 double nodeOfElevation(double elevationDeg)
 {
   const double x = elevationDeg - SkyModel::TABLE_MIN_SUN_ELEVATION_DEG;
   return x < FINE_ELEVATION_NODES
-    ? x
-    : FINE_ELEVATION_NODES + (x - FINE_ELEVATION_NODES) / COARSE_ELEVATION_STEP_DEG;
+           ? x
+           : FINE_ELEVATION_NODES + (x - FINE_ELEVATION_NODES) / COARSE_ELEVATION_STEP_DEG;
 }
 
 glm::dvec3 normalised(const glm::dvec3& v)
@@ -108,8 +107,11 @@ glm::dvec3 SkyModel::sunTransmittance(double altitudeM, double sunCosZenith) con
   return mAtmosphere.discTransmittance(altitudeM, sunCosZenith);
 }
 
-ScatteringAlongRay SkyModel::scatteringAlongRay(double altitudeM, const glm::dvec3& viewDir,
-  const glm::dvec3& sunDir, double maxDistanceM, int steps) const
+ScatteringAlongRay SkyModel::scatteringAlongRay(double altitudeM,
+  const glm::dvec3& viewDir,
+  const glm::dvec3& sunDir,
+  double maxDistanceM,
+  int steps) const
 {
   const AtmosphereParameters& p = mAtmosphere.parameters();
   const glm::dvec3 v = normalised(viewDir);
@@ -167,9 +169,7 @@ ScatteringAlongRay SkyModel::scatteringAlongRay(double altitudeM, const glm::dve
     {
       if (seg.uniform)
         return seg.t0 + length * u;
-      return seg.denseAtStart ? seg.t0 + length * u * u
-                              : seg.t1 - length * (1.0 - u) * (1.0 - u);
-      
+      return seg.denseAtStart ? seg.t0 + length * u * u : seg.t1 - length * (1.0 - u) * (1.0 - u);
     };
     for (int i = 0; i < perSegment; ++i)
     {
@@ -183,8 +183,8 @@ ScatteringAlongRay SkyModel::scatteringAlongRay(double altitudeM, const glm::dve
       const double muSun = glm::dot(x, s) / r;
       const Atmosphere::Coefficients coef = mAtmosphere.coefficients(h);
       const glm::dvec3& extinction = coef.extinction;
-      const glm::dvec3 scattering = coef.rayleighScattering * rayleighPhase +
-        coef.mieScattering * miePhase;
+      const glm::dvec3 scattering =
+        coef.rayleighScattering * rayleighPhase + coef.mieScattering * miePhase;
       const glm::dvec3 source = sunTransmittance(h, muSun) * scattering;
       // Exact over the step for constant coefficients (no overshoot for long steps):
       // integral of exp(-sigma t) over [0, ds] = (1 - exp(-sigma ds)) / sigma.
@@ -205,27 +205,33 @@ ScatteringAlongRay SkyModel::scatteringAlongRay(double altitudeM, const glm::dve
   return result;
 }
 
-glm::dvec3 SkyModel::skyRadiance(const glm::dvec3& viewDir, const glm::dvec3& sunDir,
-  double observerAltitudeM, int steps) const
+glm::dvec3 SkyModel::skyRadiance(const glm::dvec3& viewDir,
+  const glm::dvec3& sunDir,
+  double observerAltitudeM,
+  int steps) const
 {
-  const ScatteringAlongRay ray = scatteringAlongRay(observerAltitudeM, viewDir, sunDir,
-    std::numeric_limits<double>::infinity(), steps);
+  const ScatteringAlongRay ray = scatteringAlongRay(
+    observerAltitudeM, viewDir, sunDir, std::numeric_limits<double>::infinity(), steps);
   glm::dvec3 radiance = ray.inScattered;
   if (ray.hitsGround && mSettings.groundAlbedo > 0.0)
   {
     const AtmosphereParameters& p = mAtmosphere.parameters();
-    const glm::dvec3 x = glm::dvec3(0.0, 0.0, p.earthRadiusM +
-      mAtmosphere.clampAltitude(observerAltitudeM)) + ray.lengthM * normalised(viewDir);
+    const glm::dvec3 x =
+      glm::dvec3(0.0, 0.0, p.earthRadiusM + mAtmosphere.clampAltitude(observerAltitudeM)) +
+      ray.lengthM * normalised(viewDir);
     const double muSun = glm::dot(x, normalised(sunDir)) / glm::length(x);
     if (muSun > 0.0)
-      radiance += ray.transmittance * sunTransmittance(0.0, muSun) *
-        (mSettings.groundAlbedo * muSun / PI);
+      radiance +=
+        ray.transmittance * sunTransmittance(0.0, muSun) * (mSettings.groundAlbedo * muSun / PI);
   }
   return radiance;
 }
 
-SkyIrradiance SkyModel::skyIrradianceQuadrature(double altitudeM, double sunCosZenith,
-  int zenithNodes, int azimuthNodes, int steps) const
+SkyIrradiance SkyModel::skyIrradianceQuadrature(double altitudeM,
+  double sunCosZenith,
+  int zenithNodes,
+  int azimuthNodes,
+  int steps) const
 {
   std::vector<double> x;
   std::vector<double> w;
@@ -258,8 +264,8 @@ SkyIrradiance SkyModel::skyIrradianceQuadrature(double altitudeM, double sunCosZ
 }
 
 // Table nodes: altitudes crowd toward the ground (h_i = top (i / (n - 1))^2), sun elevations
-// 1 degree apart from -20 to 20, 2.5 degrees from 20 to 90; each value stored as log(value + offset), interpolated
-// bilinearly (the irradiance falls by orders of magnitude through twilight).
+// 1 degree apart from -20 to 20, 2.5 degrees from 20 to 90; each value stored as log(value +
+// offset), interpolated bilinearly (the irradiance falls by orders of magnitude through twilight).
 void SkyModel::buildTable()
 {
   mTable.assign(static_cast<std::size_t>(TABLE_ALTITUDES * TABLE_ELEVATIONS), SkyIrradiance{});
@@ -273,10 +279,11 @@ void SkyModel::buildTable()
         const double f = static_cast<double>(i) / (TABLE_ALTITUDES - 1);
         const double h = TABLE_MAX_ALTITUDE_M * f * f;
         const double elevation = elevationOfNode(j);
-        const SkyIrradiance e = skyIrradianceQuadrature(h, std::sin(elevation * DEG),
-          TABLE_ZENITH_NODES, TABLE_AZIMUTH_NODES, TABLE_STEPS);
+        const SkyIrradiance e = skyIrradianceQuadrature(
+          h, std::sin(elevation * DEG), TABLE_ZENITH_NODES, TABLE_AZIMUTH_NODES, TABLE_STEPS);
         mTable[k] = { glm::log(e.fromAbove + TABLE_LOG_OFFSET),
-          glm::log(e.fromBelow + TABLE_LOG_OFFSET), glm::log(e.meanRadiance + TABLE_LOG_OFFSET) };
+          glm::log(e.fromBelow + TABLE_LOG_OFFSET),
+          glm::log(e.meanRadiance + TABLE_LOG_OFFSET) };
       }
     });
 }
@@ -304,13 +311,14 @@ SkyIrradiance SkyModel::skyIrradiance(double altitudeM, double sunCosZenith) con
   const double w01 = (1.0 - fi) * fj;
   const double w10 = fi * (1.0 - fj);
   const double w11 = fi * fj;
-  const auto blend = [&](glm::dvec3 SkyIrradiance::* member)
+  const auto blend = [&](glm::dvec3 SkyIrradiance::*member)
   {
     const glm::dvec3 logValue = w00 * (at(i0, j0).*member) + w01 * (at(i0, j0 + 1).*member) +
-      w10 * (at(i0 + 1, j0).*member) + w11 * (at(i0 + 1, j0 + 1).*member);
+                                w10 * (at(i0 + 1, j0).*member) + w11 * (at(i0 + 1, j0 + 1).*member);
     return glm::max(glm::exp(logValue) - TABLE_LOG_OFFSET, 0.0);
   };
-  return { blend(&SkyIrradiance::fromAbove), blend(&SkyIrradiance::fromBelow),
+  return { blend(&SkyIrradiance::fromAbove),
+    blend(&SkyIrradiance::fromBelow),
     blend(&SkyIrradiance::meanRadiance) };
 }
 

@@ -20,8 +20,11 @@ double exposureFromEv100(double ev100)
   return SOLAR_ILLUMINANCE_TOA_LUX / (1.2 * std::exp2(ev100));
 }
 
-double autoExposure(const glm::dvec3& direct, double lightCosZenith, const glm::dvec3& skyFromAbove,
-  double key, double minLuminance)
+double autoExposure(const glm::dvec3& direct,
+  double lightCosZenith,
+  const glm::dvec3& skyFromAbove,
+  double key,
+  double minLuminance)
 {
   const double mu = std::max(lightCosZenith, 0.0);
   const double white = relativeLuminance(direct * mu + skyFromAbove) / std::numbers::pi;
@@ -34,19 +37,19 @@ double toneMap(double x, ToneCurve curve, double whitePoint)
     return 0.0;
   switch (curve)
   {
-  case ToneCurve::AcesFit:
-    if (x >= acesFitWhite())
-      return 1.0;
-    return std::clamp(x * (2.51 * x + 0.03) / (x * (2.43 * x + 0.59) + 0.14), 0.0, 1.0);
-  case ToneCurve::Reinhard:
-  {
-    const double lw = whitePoint > 0.0 ? whitePoint : 1.0;
-    if (x >= lw)
-      return 1.0;
-    return std::min(1.0, x * (1.0 + x / (lw * lw)) / (1.0 + x));
-  }
-  case ToneCurve::Clamp:
-    break;
+    case ToneCurve::AcesFit:
+      if (x >= acesFitWhite())
+        return 1.0;
+      return std::clamp(x * (2.51 * x + 0.03) / (x * (2.43 * x + 0.59) + 0.14), 0.0, 1.0);
+    case ToneCurve::Reinhard:
+    {
+      const double lw = whitePoint > 0.0 ? whitePoint : 1.0;
+      if (x >= lw)
+        return 1.0;
+      return std::min(1.0, x * (1.0 + x / (lw * lw)) / (1.0 + x));
+    }
+    case ToneCurve::Clamp:
+      break;
   }
   return std::min(x, 1.0);
 }

@@ -23,12 +23,12 @@ glm::dvec3 direction(double elevationDeg, double azimuthDeg)
 
 TEST(AerialPerspective, NothingAtZeroDistance)
 {
-  const AerialPerspective air = aerialPerspective(0.0, direction(0.0, 0.0), direction(30.0, 90.0),
-    500.0);
+  const AerialPerspective air =
+    aerialPerspective(0.0, direction(0.0, 0.0), direction(30.0, 90.0), 500.0);
   EXPECT_EQ(air.transmittance, glm::dvec3(1.0));
   EXPECT_EQ(air.inScattered, glm::dvec3(0.0));
-  EXPECT_EQ(aerialPerspective(-5.0, direction(0.0, 0.0), direction(30.0, 90.0), 500.0)
-              .transmittance,
+  EXPECT_EQ(
+    aerialPerspective(-5.0, direction(0.0, 0.0), direction(30.0, 90.0), 500.0).transmittance,
     glm::dvec3(1.0));
 }
 
@@ -42,8 +42,8 @@ TEST(AerialPerspective, MonotoneInDistance)
     AerialPerspective previous;
     for (double d = 1000.0; d <= 200000.0; d *= 1.5)
     {
-      const AerialPerspective air = aerialPerspective(d, direction(ve, 0.0), direction(20.0, 90.0),
-        1000.0);
+      const AerialPerspective air =
+        aerialPerspective(d, direction(ve, 0.0), direction(20.0, 90.0), 1000.0);
       for (int c = 0; c < 3; ++c)
       {
         EXPECT_LE(air.transmittance[c], previous.transmittance[c] + 1e-12) << ve << " " << d;

@@ -66,7 +66,9 @@ TEST(AtmosphereReport, SunlightColourTable)
     cloudlayer::lightForCloud({ 0.0, 0.0, 1.0 }, moonDown, 0.0, 0.0);
   const glm::dvec3 ratio = noon.sky.fromAbove / noon.direct;
   std::printf("noon (sun at zenith), sea level: sky from above / direct = %.3f %.3f %.3f\n",
-    ratio.x, ratio.y, ratio.z);
+    ratio.x,
+    ratio.y,
+    ratio.z);
   EXPECT_GT(ratio.y, 0.05);
 }
 
@@ -83,20 +85,23 @@ TEST(AtmosphereReport, DISABLED_Timings)
   {
     auto t0 = std::chrono::steady_clock::now();
     for (int i = 0; i < calls; ++i)
-      sink += sky.skyRadiance(direction(-10.0 + 100.0 * i / calls, 7.0 * i),
-        direction(20.0, 0.0), 1000.0).y;
+      sink +=
+        sky.skyRadiance(direction(-10.0 + 100.0 * i / calls, 7.0 * i), direction(20.0, 0.0), 1000.0)
+          .y;
     auto t1 = std::chrono::steady_clock::now();
     for (int i = 0; i < calls; ++i)
-      sink += cloudlayer::lightForCloud(direction(-5.0 + 30.0 * i / calls, 0.0),
-        direction(30.0, 180.0), 0.7, 1000.0 + i).direct.x;
+      sink += cloudlayer::lightForCloud(
+        direction(-5.0 + 30.0 * i / calls, 0.0), direction(30.0, 180.0), 0.7, 1000.0 + i)
+                .direct.x;
     auto t2 = std::chrono::steady_clock::now();
     for (int i = 0; i < calls; ++i)
-      sink += cloudlayer::aerialPerspective(1000.0 + 20.0 * i, direction(2.0, 7.0 * i),
-        direction(20.0, 0.0), 1000.0, sky).inScattered.y;
+      sink += cloudlayer::aerialPerspective(
+        1000.0 + 20.0 * i, direction(2.0, 7.0 * i), direction(20.0, 0.0), 1000.0, sky)
+                .inScattered.y;
     auto t3 = std::chrono::steady_clock::now();
     for (int i = 0; i < calls; ++i)
-      sink += cloudlayer::higherOrderScatteringSource(0.01 * i, 0.3, 0.99,
-        cloudlayer::PhaseFunction::cloudDroplets());
+      sink += cloudlayer::higherOrderScatteringSource(
+        0.01 * i, 0.3, 0.99, cloudlayer::PhaseFunction::cloudDroplets());
     auto t4 = std::chrono::steady_clock::now();
     const auto us = [&](auto a, auto b)
     { return std::chrono::duration<double, std::micro>(b - a).count() / calls; };
@@ -107,5 +112,10 @@ TEST(AtmosphereReport, DISABLED_Timings)
   }
   std::printf("median of 7 runs of %d calls (us per call): skyRadiance %.2f, lightForCloud %.3f, "
               "aerialPerspective %.2f, higherOrderScatteringSource %.3f (sink %g)\n",
-    calls, median(skyUs), median(lightUs), median(aerialUs), median(octaveUs), sink);
+    calls,
+    median(skyUs),
+    median(lightUs),
+    median(aerialUs),
+    median(octaveUs),
+    sink);
 }

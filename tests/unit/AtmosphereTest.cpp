@@ -37,10 +37,10 @@ TEST(Atmosphere, ZenithColumnsMatchClosedForms)
   for (int c = 0; c < 3; ++c)
   {
     const double rayleigh = p.rayleighScatteringPerM[c] * p.rayleighScaleHeightM *
-      (1.0 - std::exp(-p.topAltitudeM / p.rayleighScaleHeightM));
+                            (1.0 - std::exp(-p.topAltitudeM / p.rayleighScaleHeightM));
     EXPECT_NEAR(d.rayleigh[c] / rayleigh, 1.0, 1e-8) << c;
     const double mie = p.mieExtinctionPerM[c] * p.mieScaleHeightM *
-      (1.0 - std::exp(-p.topAltitudeM / p.mieScaleHeightM));
+                       (1.0 - std::exp(-p.topAltitudeM / p.mieScaleHeightM));
     EXPECT_NEAR(d.mie[c] / mie, 1.0, 1e-6) << c;
     EXPECT_NEAR(d.ozone[c] / (p.ozoneAbsorptionPerM[c] * p.ozoneHalfWidthM), 1.0, 1e-4) << c;
   }
@@ -76,8 +76,9 @@ TEST(Atmosphere, IntegrationConverged)
   for (double h : heights)
   {
     const double muH = earth().horizonCosZenith(h);
-    const double mus[] = { 1.0, 0.5, 0.1, 0.01, 0.0, muH + 1e-6, muH + 1e-3, muH - 1e-3, -0.5,
-      -1.0 };
+    const double mus[] = {
+      1.0, 0.5, 0.1, 0.01, 0.0, muH + 1e-6, muH + 1e-3, muH - 1e-3, -0.5, -1.0
+    };
     for (double mu : mus)
     {
       const Atmosphere::OpticalDepths a = earth().opticalDepthByConstituent(h, mu, 256);
@@ -111,8 +112,8 @@ TEST(Atmosphere, AirMassMatchesKastenYoung)
   const double zenith = earth().opticalDepthByConstituent(0.0, 1.0).rayleigh.y;
   for (double z = 0.0; z <= 85.0; z += 2.5)
   {
-    const double airMass = earth().opticalDepthByConstituent(0.0, std::cos(z * DEG)).rayleigh.y /
-      zenith;
+    const double airMass =
+      earth().opticalDepthByConstituent(0.0, std::cos(z * DEG)).rayleigh.y / zenith;
     EXPECT_NEAR(airMass / kastenYoung(z), 1.0, z <= 80.0 ? 0.01 : 0.02) << z;
   }
 }
@@ -184,8 +185,18 @@ TEST(Atmosphere, FiniteEverywhere)
   for (double h : heights)
   {
     const double muH = earth().horizonCosZenith(h);
-    const double mus[] = { 1.0, 0.3, 1e-12, 0.0, -1e-12, muH, std::nextafter(muH, 1.0),
-      std::nextafter(muH, -1.0), -0.3, -1.0, 2.0, -2.0 };
+    const double mus[] = { 1.0,
+      0.3,
+      1e-12,
+      0.0,
+      -1e-12,
+      muH,
+      std::nextafter(muH, 1.0),
+      std::nextafter(muH, -1.0),
+      -0.3,
+      -1.0,
+      2.0,
+      -2.0 };
     for (double mu : mus)
     {
       const glm::dvec3 tau = earth().opticalDepth(h, mu);

@@ -12,8 +12,8 @@
 namespace
 {
 using cloudlayer::CloudLight;
-using cloudlayer::LightSource;
 using cloudlayer::lightForCloud;
+using cloudlayer::LightSource;
 
 constexpr double DEG = std::numbers::pi / 180.0;
 
@@ -71,8 +71,8 @@ TEST(CloudLight, TwilightFallsContinuouslyAndEndsLaterHigher)
   for (double h : { 0.0, 1000.0, 5000.0, 10000.0 })
   {
     double last = lightForCloud(direction(5.0, 0.0), MOON_DOWN, 0.0, h).direct.x;
-    const double reference = lightForCloud(direction(2.0 - 3.2 * std::sqrt(h / 1e4), 0.0),
-      MOON_DOWN, 0.0, h).direct.x;
+    const double reference =
+      lightForCloud(direction(2.0 - 3.2 * std::sqrt(h / 1e4), 0.0), MOON_DOWN, 0.0, h).direct.x;
     double end = 90.0;
     for (double e = 5.0; e >= -6.0; e -= 0.01)
     {
@@ -99,8 +99,8 @@ TEST(CloudLight, MoonlightAndNightFloor)
   const CloudLight full = lightForCloud(sun, moon, 1.0, 2000.0);
   EXPECT_EQ(full.source, LightSource::Moon);
   EXPECT_NEAR(glm::length(full.directionToLight - moon), 0.0, 1e-12);
-  const glm::dvec3 t = cloudlayer::Atmosphere::earth().discTransmittance(2000.0, moon.z,
-    cloudlayer::MOON_ANGULAR_RADIUS_DEG);
+  const glm::dvec3 t = cloudlayer::Atmosphere::earth().discTransmittance(
+    2000.0, moon.z, cloudlayer::MOON_ANGULAR_RADIUS_DEG);
   for (int c = 0; c < 3; ++c)
     EXPECT_NEAR(full.direct[c], cloudlayer::moonIrradianceRatio(1.0) * t[c], 1e-15) << c;
   // Full moon above the atmosphere: 0.32 lux against published 0.25-0.3 at the ground.
@@ -127,8 +127,8 @@ TEST(CloudLight, RejectsBadInput)
 {
   const glm::dvec3 up(0.0, 0.0, 1.0);
   EXPECT_THROW(lightForCloud(glm::dvec3(0.0), up, 0.5, 0.0), cloudlayer::InputError);
-  EXPECT_THROW(lightForCloud(up, glm::dvec3(std::nan(""), 0.0, 1.0), 0.5, 0.0),
-    cloudlayer::InputError);
+  EXPECT_THROW(
+    lightForCloud(up, glm::dvec3(std::nan(""), 0.0, 1.0), 0.5, 0.0), cloudlayer::InputError);
   EXPECT_THROW(lightForCloud(up, up, 1.5, 0.0), cloudlayer::InputError);
   EXPECT_THROW(lightForCloud(up, up, std::nan(""), 0.0), cloudlayer::InputError);
   EXPECT_THROW(lightForCloud(up, up, 0.5, std::nan("")), cloudlayer::InputError);
@@ -156,7 +156,8 @@ TEST(CloudLight, FromEphemerisAtSunsetAndNight)
     found = true;
     const CloudLight high =
       lightForCloud(sm.sun.enu, sm.moon.enu, sm.moonIlluminatedFraction, 10000.0);
-    const CloudLight low = lightForCloud(sm.sun.enu, sm.moon.enu, sm.moonIlluminatedFraction, 1000.0);
+    const CloudLight low =
+      lightForCloud(sm.sun.enu, sm.moon.enu, sm.moonIlluminatedFraction, 1000.0);
     EXPECT_EQ(high.source, LightSource::Sun) << minute;
     EXPECT_GT(high.direct.x, 1e-3) << minute;
     EXPECT_NE(low.source, LightSource::Sun) << minute;

@@ -15,7 +15,9 @@ constexpr double FOUR_PI = 4.0 * std::numbers::pi;
 
 // Integral of S over the sphere of directions (midpoint rule in cos theta, 4000 nodes: the
 // droplet phase function's forward peak p(0) = 57 is resolved to 1e-4).
-double sphereIntegral(double tau, double albedo, const PhaseFunction& phase,
+double sphereIntegral(double tau,
+  double albedo,
+  const PhaseFunction& phase,
   const MultipleScatteringOctaves& o)
 {
   const int n = 4000;
@@ -99,9 +101,9 @@ TEST(MultipleScatteringAmbient, HigherOrdersAreMoreIsotropic)
   const PhaseFunction phase = PhaseFunction::henyeyGreenstein(0.85);
   const double tau = 5.0;
   const double forwardGain = cloudlayer::higherOrderScatteringSource(tau, 1.0, 1.0, phase) /
-    (phase(1.0) * std::exp(-tau) / FOUR_PI);
+                             (phase(1.0) * std::exp(-tau) / FOUR_PI);
   const double backGain = cloudlayer::higherOrderScatteringSource(tau, -1.0, 1.0, phase) /
-    (phase(-1.0) * std::exp(-tau) / FOUR_PI);
+                          (phase(-1.0) * std::exp(-tau) / FOUR_PI);
   EXPECT_GT(backGain, 10.0 * forwardGain);
   EXPECT_EQ(cloudlayer::scaledEccentricity(phase, 0.0)(0.3), 1.0); // g 0: isotropic
 }
@@ -111,8 +113,8 @@ TEST(MultipleScatteringAmbient, RejectsInvalidOctaves)
   const PhaseFunction phase = PhaseFunction::isotropic();
   MultipleScatteringOctaves o;
   o.octaves = 0;
-  EXPECT_THROW(cloudlayer::multipleScatteringSource(1.0, 0.0, 1.0, phase, o),
-    cloudlayer::InputError);
+  EXPECT_THROW(
+    cloudlayer::multipleScatteringSource(1.0, 0.0, 1.0, phase, o), cloudlayer::InputError);
   o = {};
   o.contributionScale = 0.6; // above extinctionScale 0.5: would grow with every octave
   EXPECT_THROW(cloudlayer::validateOctaves(o), cloudlayer::InputError);

@@ -63,8 +63,8 @@ TEST(ToneMapping, Exposure)
   const double exposed = whiteLuminance * cloudlayer::exposureFromEv100(15.0);
   EXPECT_GT(exposed, 0.7);
   EXPECT_LT(exposed, 1.2);
-  EXPECT_NEAR(cloudlayer::exposureFromEv100(16.0) / cloudlayer::exposureFromEv100(15.0), 0.5,
-    1e-15);
+  EXPECT_NEAR(
+    cloudlayer::exposureFromEv100(16.0) / cloudlayer::exposureFromEv100(15.0), 0.5, 1e-15);
   // Auto exposure maps the lit white surface to the key; night is held at the floor.
   const glm::dvec3 direct(0.8);
   const glm::dvec3 sky(0.1);

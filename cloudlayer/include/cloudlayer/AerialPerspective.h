@@ -22,8 +22,11 @@ struct AerialPerspective
 /// z up, normalised here). A segment that reaches the ground ends there. `steps` samples
 /// (default 16, in [2, 4096]; clamped). About 10 us per call (loaded shared machine): per cloud
 /// (impostor) or per terrain vertex, not per pixel.
-AerialPerspective aerialPerspective(double distanceM, const glm::dvec3& viewDir,
-  const glm::dvec3& sunDir, double observerAltitudeM, const SkyModel& sky = SkyModel::earth(),
+AerialPerspective aerialPerspective(double distanceM,
+  const glm::dvec3& viewDir,
+  const glm::dvec3& sunDir,
+  double observerAltitudeM,
+  const SkyModel& sky = SkyModel::earth(),
   int steps = 16);
 
 /// The apparent radiance of an object of radiance `objectRadiance` seen through `air`.

@@ -109,7 +109,8 @@ public:
   /// Optical depth (per channel) along that ray up to its exit (the ground or the top), by
   /// Simpson's rule over `stepsPerSegment` steps on each side of the tangent point (a substitution
   /// puts the samples where the air is dense). Always finite; 0 at the top looking up.
-  glm::dvec3 opticalDepth(double altitudeM, double cosZenith,
+  glm::dvec3 opticalDepth(double altitudeM,
+    double cosZenith,
     int stepsPerSegment = DEFAULT_STEPS) const;
 
   /// The same split by constituent: {Rayleigh, Mie extinction, ozone}, each per channel.
@@ -119,7 +120,8 @@ public:
     glm::dvec3 mie{ 0.0 };
     glm::dvec3 ozone{ 0.0 };
   };
-  OpticalDepths opticalDepthByConstituent(double altitudeM, double cosZenith,
+  OpticalDepths opticalDepthByConstituent(double altitudeM,
+    double cosZenith,
     int stepsPerSegment = DEFAULT_STEPS) const;
 
   /// Transmittance to the top of the atmosphere for a point direction, exp(-opticalDepth), 0 if the
@@ -131,9 +133,11 @@ public:
 
   /// Transmittance of a disc of angular radius `discRadiusDeg` (the sun's by default) centred at
   /// zenith cosine `cosZenith`: the mean of transmittanceToTop over the disc (Gauss-Chebyshev
-  /// strips weighted by their chord: 12 within 5 radii of the horizon, 3 elsewhere), so the Earth's shadow has a soft edge as wide as the disc instead of a
-  /// step. Falls continuously to 0 as the disc sinks below the point's horizon.
-  glm::dvec3 discTransmittance(double altitudeM, double cosZenith,
+  /// strips weighted by their chord: 12 within 5 radii of the horizon, 3 elsewhere), so the Earth's
+  /// shadow has a soft edge as wide as the disc instead of a step. Falls continuously to 0 as the
+  /// disc sinks below the point's horizon.
+  glm::dvec3 discTransmittance(double altitudeM,
+    double cosZenith,
     double discRadiusDeg = SUN_ANGULAR_RADIUS_DEG) const;
 
   /// Cosine of the zenith angle of the horizon (the ray tangent to the ground) from an altitude:

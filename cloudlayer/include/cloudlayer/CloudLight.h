@@ -76,9 +76,13 @@ struct CloudLight
 /// The light for a cloud at `cloudAltitudeM` (metres above sea level; clamped to [0, 30 km]) for
 /// the sun and moon directions `sunDir`, `moonDir` (finite, non-zero; normalised here) and the
 /// moon's illuminated fraction in [0, 1]. The body whose direct light is brighter (in luminance)
-/// is the source. Pure; a few table lookups (3 us measured on the loaded shared machine). Throws InputError for a direction that
-/// is zero or not finite, a fraction outside [0, 1] or a NaN altitude.
-CloudLight lightForCloud(const glm::dvec3& sunDir, const glm::dvec3& moonDir,
-  double moonIlluminatedFraction, double cloudAltitudeM, const SkyModel& sky = SkyModel::earth());
+/// is the source. Pure; a few table lookups (3 us measured on the loaded shared machine). Throws
+/// InputError for a direction that is zero or not finite, a fraction outside [0, 1] or a NaN
+/// altitude.
+CloudLight lightForCloud(const glm::dvec3& sunDir,
+  const glm::dvec3& moonDir,
+  double moonIlluminatedFraction,
+  double cloudAltitudeM,
+  const SkyModel& sky = SkyModel::earth());
 
 } // namespace cloudlayer

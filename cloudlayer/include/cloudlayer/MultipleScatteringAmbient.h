@@ -52,12 +52,18 @@ void validateOctaves(const MultipleScatteringOctaves& octaves);
 /// S(tau, theta) above, all octaves. `opticalDepthToSun` >= 0 (negative is clamped to 0),
 /// `cosTheta` as in PhaseFunction (dot of the direction sunlight travels with the direction to
 /// the eye), `albedo` in [0, 1] (clamped). Per unit I_0 and per unit particle opacity.
-double multipleScatteringSource(double opticalDepthToSun, double cosTheta, double albedo,
-  const PhaseFunction& phase, const MultipleScatteringOctaves& octaves = {});
+double multipleScatteringSource(double opticalDepthToSun,
+  double cosTheta,
+  double albedo,
+  const PhaseFunction& phase,
+  const MultipleScatteringOctaves& octaves = {});
 
 /// The octaves from 1 on: what to add to the two passes' shading.
-double higherOrderScatteringSource(double opticalDepthToSun, double cosTheta, double albedo,
-  const PhaseFunction& phase, const MultipleScatteringOctaves& octaves = {});
+double higherOrderScatteringSource(double opticalDepthToSun,
+  double cosTheta,
+  double albedo,
+  const PhaseFunction& phase,
+  const MultipleScatteringOctaves& octaves = {});
 
 /// The phase function with its asymmetry scaled by `factor` in [0, 1] (unchanged for isotropic
 /// and Rayleigh).

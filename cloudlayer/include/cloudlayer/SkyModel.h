@@ -63,10 +63,10 @@ class SkyModel
 public:
   using Settings = SkyModelSettings;
 
-  /// Builds the sky-irradiance table (about 0.5 s on the shared 2-core machine). Throws InputError for
-  /// settings out of range.
-  explicit SkyModel(
-    const Atmosphere& atmosphere = Atmosphere::earth(), const Settings& settings = {});
+  /// Builds the sky-irradiance table (about 0.5 s on the shared 2-core machine). Throws InputError
+  /// for settings out of range.
+  explicit SkyModel(const Atmosphere& atmosphere = Atmosphere::earth(),
+    const Settings& settings = {});
 
   /// The shared default sky over Atmosphere::earth(), built on first use.
   static const SkyModel& earth();
@@ -78,16 +78,21 @@ public:
   /// `maxDistanceM` (metres, >= 0; infinity for the whole ray) or where the ray leaves the air or
   /// meets the ground. `steps` <= 0 takes settings().viewSteps. The ground's own reflected light
   /// is not included (skyRadiance adds it).
-  ScatteringAlongRay scatteringAlongRay(double altitudeM, const glm::dvec3& viewDir,
-    const glm::dvec3& sunDir, double maxDistanceM, int steps = 0) const;
+  ScatteringAlongRay scatteringAlongRay(double altitudeM,
+    const glm::dvec3& viewDir,
+    const glm::dvec3& sunDir,
+    double maxDistanceM,
+    int steps = 0) const;
 
   /// Radiance of the sky (relative units) seen from altitude `observerAltitudeM` in `viewDir`:
   /// the in-scattered light of the whole ray plus, below the horizon, the sunlit ground seen
   /// through the air. Finite and >= 0 for every finite input; the sun's disc is not included.
   /// About 20 us per call (median, measured on the shared 2-core machine under load 12; the
   /// report test in AtmosphereReportTest.cpp): tabulate it for a sky dome, not per pixel.
-  glm::dvec3 skyRadiance(const glm::dvec3& viewDir, const glm::dvec3& sunDir,
-    double observerAltitudeM, int steps = 0) const;
+  glm::dvec3 skyRadiance(const glm::dvec3& viewDir,
+    const glm::dvec3& sunDir,
+    double observerAltitudeM,
+    int steps = 0) const;
 
   /// Sky light at altitude `altitudeM` for a sun at zenith cosine `sunCosZenith`, interpolated
   /// from the table (altitudes 0-30 km clamped, sun elevations -20 to 90 degrees; below -20 it is
@@ -97,8 +102,11 @@ public:
   /// The same by quadrature of skyRadiance over the sphere: `zenithNodes` Gauss-Legendre nodes
   /// in cos(zenith) per hemisphere, `azimuthNodes` midpoint nodes over the half circle (the sky
   /// is symmetric about the sun's vertical). Slow; the table is built with it.
-  SkyIrradiance skyIrradianceQuadrature(double altitudeM, double sunCosZenith,
-    int zenithNodes = 8, int azimuthNodes = 8, int steps = 0) const;
+  SkyIrradiance skyIrradianceQuadrature(double altitudeM,
+    double sunCosZenith,
+    int zenithNodes = 8,
+    int azimuthNodes = 8,
+    int steps = 0) const;
 
   static constexpr double TABLE_MAX_ALTITUDE_M = 30000.0;
   static constexpr double TABLE_MIN_SUN_ELEVATION_DEG = -20.0;

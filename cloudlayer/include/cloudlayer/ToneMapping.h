@@ -40,15 +40,20 @@ double exposureFromEv100(double ev100);
 /// luminance taken as no less than `minLuminance` (relative; default 1e-6, about 0.04 cd/m^2, a
 /// little under full moonlight on white), so that night stays dark instead of being brightened to
 /// day. All relative units; negative lightCosZenith counts as 0.
-double autoExposure(const glm::dvec3& direct, double lightCosZenith, const glm::dvec3& skyFromAbove,
-  double key = 0.8, double minLuminance = 1e-6);
+double autoExposure(const glm::dvec3& direct,
+  double lightCosZenith,
+  const glm::dvec3& skyFromAbove,
+  double key = 0.8,
+  double minLuminance = 1e-6);
 
 /// The tone curve on one value x >= 0 (negative and NaN give 0), in [0, 1].
 /// `whitePoint` is Reinhard's Lw (> 0); the other curves ignore it.
 double toneMap(double x, ToneCurve curve, double whitePoint = 4.0);
 
 /// Exposure then the curve, per channel.
-glm::dvec3 toneMap(const glm::dvec3& radiance, double exposure, ToneCurve curve,
+glm::dvec3 toneMap(const glm::dvec3& radiance,
+  double exposure,
+  ToneCurve curve,
   double whitePoint = 4.0);
 
 } // namespace cloudlayer
