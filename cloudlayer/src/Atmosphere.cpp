@@ -154,7 +154,10 @@ inline void smallCosSin(double x, double& c, double& s)
 }
 
 constexpr int DISC_STRIPS = 12;
-constexpr int TABLE_STEPS = 160;
+// Simpson steps per segment for the table nodes: 64 against 160 moves the table's worst error
+// against 256-step integration from 1.05e-3 to 1.25e-3 (it is the interpolation's) and builds in
+// 0.2 s instead of 0.55.
+constexpr int TABLE_STEPS = 64;
 // The table interpolates log(column + offset): columns near the horizon change exponentially
 // with the tangent altitude, so their logarithm is close to linear between nodes. The offset
 // (metres) keeps the log finite where a column is 0 (ozone above 40 km).

@@ -225,7 +225,7 @@ TEST(Atmosphere, FiniteEverywhere)
 
 // The table against direct integration, over altitudes 0-30 km and every direction above the
 // horizon: absolute error below 2e-3 and relative error below 0.5 % where the transmittance is
-// above 1e-3 (measured 1.05e-3 and 0.24 %, worst near the ozone peak's kink at 25 km; bilinear
+// above 1e-3 (measured 1.25e-3 and 0.31 %, worst near the ozone peak's kink at 25 km; bilinear
 // interpolation of log columns on the 128 x 256 grid).
 TEST(Atmosphere, TableMatchesDirectIntegration)
 {

@@ -72,7 +72,7 @@ struct RayExit
 };
 
 /// The clear-sky atmosphere: parameters plus a transmittance table built at construction
-/// (0.2-0.5 s measured on the shared 2-core machine; Atmosphere::earth() is built once per
+/// (0.2 s measured on the shared 2-core machine; Atmosphere::earth() is built once per
 /// process and shared).
 class Atmosphere
 {

@@ -63,7 +63,7 @@ class SkyModel
 public:
   using Settings = SkyModelSettings;
 
-  /// Builds the sky-irradiance table (about 0.5 s on the shared 2-core machine). Throws InputError
+  /// Builds the sky-irradiance table (about 0.8 s on the shared 2-core machine). Throws InputError
   /// for settings out of range.
   explicit SkyModel(const Atmosphere& atmosphere = Atmosphere::earth(),
     const Settings& settings = {});
