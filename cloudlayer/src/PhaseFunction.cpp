@@ -9,7 +9,10 @@
 #include <string>
 #include <system_error>
 
+#include <glm/geometric.hpp>
+
 #include "cloudlayer/Errors.h"
+#include "cloudlayer/Random.h"
 
 namespace cloudlayer
 {
@@ -142,6 +145,18 @@ bool parseNumbers(std::string_view text, std::array<double, N>& values)
     text.remove_prefix(std::min(text.size(), end + 1));
   }
   return true;
+}
+
+// HG's inverse CDF: mu = (1 + g^2 - ((1 - g^2) / (1 - g + 2 g u))^2) / (2 g); isotropic near
+// g = 0, where the closed form cancels (|g| < 1e-4: the HG density differs from 1 by < 3e-4).
+double sampleHg(double g, double u)
+{
+  if (std::abs(g) < 1e-4)
+  {
+    return 1.0 - 2.0 * u;
+  }
+  const double q = oneMinusSquare(g) / (1.0 - g + 2.0 * g * u);
+  return std::clamp((1.0 + g * g - q * q) / (2.0 * g), -1.0, 1.0);
 }
 
 bool inOpenUnit(double g)
@@ -321,6 +336,57 @@ double PhaseFunction::forwardConeFraction(double gammaSr) const
       break;
   }
   return std::clamp(f, 0.0, 1.0);
+}
+
+double PhaseFunction::sampleCosTheta(Random& rng) const
+{
+  switch (mKind)
+  {
+    case PhaseKind::Isotropic:
+      return 1.0 - 2.0 * rng.uniform();
+    case PhaseKind::Rayleigh:
+    {
+      // CDF (mu^3 + 3 mu + 4) / 8 = u: the depressed cubic mu^3 + 3 mu - z = 0, z = 8u - 4, has
+      // the one real root A - 1 / A with A = cbrt(z / 2 + sqrt(z^2 / 4 + 1)) (A >= 0.41).
+      const double z = 8.0 * rng.uniform() - 4.0;
+      const double a = std::cbrt(0.5 * z + std::sqrt(0.25 * z * z + 1.0));
+      return std::clamp(a - 1.0 / a, -1.0, 1.0);
+    }
+    case PhaseKind::HenyeyGreenstein:
+      return sampleHg(mG1, rng.uniform());
+    case PhaseKind::CornetteShanks:
+      for (;;)
+      {
+        const double mu = sampleHg(mG1, rng.uniform());
+        if (2.0 * rng.uniform() < 1.0 + mu * mu)
+        {
+          return mu;
+        }
+      }
+    case PhaseKind::TwoLobeHG:
+    {
+      const bool first = rng.uniform() < mWeight;
+      return sampleHg(first ? mG1 : mG2, rng.uniform());
+    }
+  }
+  return 1.0 - 2.0 * rng.uniform();
+}
+
+glm::dvec3 PhaseFunction::sample(const glm::dvec3& direction, Random& rng) const
+{
+  const double mu = sampleCosTheta(rng);
+  const double sinTheta = std::sqrt(std::max(0.0, 1.0 - mu * mu));
+  double c = 1.0;
+  double s = 0.0;
+  rng.unitCircle(c, s);
+  // An orthonormal frame around `direction` (Duff et al. 2017, branchless).
+  const glm::dvec3& n = direction;
+  const double sign = std::copysign(1.0, n.z);
+  const double a = -1.0 / (sign + n.z);
+  const double b = n.x * n.y * a;
+  const glm::dvec3 t1(1.0 + sign * n.x * n.x * a, sign * b, -sign * n.x);
+  const glm::dvec3 t2(b, sign + n.y * n.y * a, -n.y);
+  return glm::normalize(n * mu + (t1 * c + t2 * s) * sinTheta);
 }
 
 } // namespace cloudlayer

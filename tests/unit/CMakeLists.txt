@@ -8,3 +8,9 @@ target_link_libraries(cloudlayer_unit_tests PRIVATE
   cloudlayer_warnings)
 
 gtest_discover_tests(cloudlayer_unit_tests PROPERTIES LABELS unit)
+
+# Checks that take seconds (Monte Carlo convergence, ...): gtest names DISABLED_Slow*, skipped by
+# the unit tier, run here under the label `slow`.
+add_test(NAME cloudlayer_unit_slow
+  COMMAND cloudlayer_unit_tests --gtest_also_run_disabled_tests --gtest_filter=*.DISABLED_Slow*)
+set_tests_properties(cloudlayer_unit_slow PROPERTIES LABELS slow)

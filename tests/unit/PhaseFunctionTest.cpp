@@ -14,9 +14,13 @@
 #include "cloudlayer/PhaseFunction.h"
 
 #include "cloudlayer/Errors.h"
+#include "cloudlayer/Random.h"
+
+#include <glm/geometric.hpp>
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
@@ -587,6 +591,87 @@ TEST(PhaseParse, ErrorMessageNamesTheInputAndTheForms)
     EXPECT_EQ(std::string(e.what()),
       "error: phase function 'hg:1': expected isotropic, rayleigh, hg:G, cs:G, twolobe or "
       "twolobe:G1:G2:W with G in (-1, 1) and W in [0, 1]");
+  }
+}
+
+// ---- sampling ------------------------------------------------------------------------------------
+
+// Sampled cos(theta) against the density p(mu) / 2: 60 bins graded toward both ends (edges
+// sin(pi/2 sin(pi/2 x)) for x uniform: the end bins are 1e-6 wide, so HG 0.99's forward peak,
+// 1e-4 wide, is resolved), 200000 draws per case. Each bin's count is Poisson-like: within 5 of
+// its standard deviations (+3 for the smallest bins), and chi^2 over bins expecting >= 10 within
+// dof + 6 sqrt(2 dof).
+TEST(PhaseSample, SampledCosineMatchesThePdfForEveryKind)
+{
+  constexpr int BINS = 60;
+  constexpr int DRAWS = 200000;
+  std::array<double, BINS + 1> edges{};
+  for (int i = 0; i <= BINS; ++i)
+  {
+    const double x = -1.0 + 2.0 * i / BINS;
+    edges[static_cast<std::size_t>(i)] = std::sin(0.5 * PI * std::sin(0.5 * PI * x));
+  }
+  edges[0] = -1.0;
+  edges[BINS] = 1.0;
+  std::uint64_t seed = 1;
+  for (const PhaseCase& c : allCases())
+  {
+    cloudlayer::Random rng(seed++);
+    std::array<int, BINS> counts{};
+    double sumMu = 0.0;
+    for (int i = 0; i < DRAWS; ++i)
+    {
+      const double mu = c.phase.sampleCosTheta(rng);
+      ASSERT_TRUE(mu >= -1.0 && mu <= 1.0) << c.label;
+      sumMu += mu;
+      const auto bin = std::upper_bound(edges.begin(), edges.end(), mu) - edges.begin() - 1;
+      ++counts[static_cast<std::size_t>(std::clamp<long>(bin, 0, BINS - 1))];
+    }
+    double chi2 = 0.0;
+    int dof = 0;
+    for (int b = 0; b < BINS; ++b)
+    {
+      const auto k = static_cast<std::size_t>(b);
+      const double expected =
+        DRAWS * 0.5 * integrate([&](double mu) { return c.phase(mu); }, edges[k], edges[k + 1]);
+      const double observed = counts[k];
+      EXPECT_LE(std::abs(observed - expected), 5.0 * std::sqrt(expected) + 3.0)
+        << c.label << " bin " << b << " [" << edges[k] << ", " << edges[k + 1] << "]";
+      if (expected >= 10.0)
+      {
+        chi2 += (observed - expected) * (observed - expected) / expected;
+        ++dof;
+      }
+    }
+    EXPECT_LE(chi2, dof + 6.0 * std::sqrt(2.0 * dof)) << c.label << " dof " << dof;
+    // The mean cosine: within 5 standard errors (the variance of mu is at most 1).
+    EXPECT_NEAR(sumMu / DRAWS, c.meanCosine, 5.0 / std::sqrt(double(DRAWS))) << c.label;
+  }
+}
+
+TEST(PhaseSample, SampledDirectionsHaveTheCosineAndAUniformAzimuth)
+{
+  // Around a few axes (z, -z: the frame's two branches; a skew one): unit length, the mean
+  // cosine to the axis, and no preferred azimuth (the mean of the perpendicular part is 0).
+  const PhaseFunction p = PhaseFunction::henyeyGreenstein(0.6);
+  const glm::dvec3 axes[] = { { 0.0, 0.0, 1.0 }, { 0.0, 0.0, -1.0 },
+    glm::normalize(glm::dvec3(0.3, -0.8, 0.2)) };
+  cloudlayer::Random rng(99);
+  constexpr int DRAWS = 100000;
+  for (const glm::dvec3& axis : axes)
+  {
+    double sumMu = 0.0;
+    glm::dvec3 sumPerp(0.0);
+    for (int i = 0; i < DRAWS; ++i)
+    {
+      const glm::dvec3 d = p.sample(axis, rng);
+      ASSERT_NEAR(glm::length(d), 1.0, 1e-12);
+      const double mu = glm::dot(d, axis);
+      sumMu += mu;
+      sumPerp += d - mu * axis;
+    }
+    EXPECT_NEAR(sumMu / DRAWS, 0.6, 5.0 / std::sqrt(double(DRAWS)));
+    EXPECT_LT(glm::length(sumPerp / double(DRAWS)), 5.0 / std::sqrt(double(DRAWS)));
   }
 }
 

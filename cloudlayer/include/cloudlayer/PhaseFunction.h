@@ -7,8 +7,12 @@
 #include <string>
 #include <string_view>
 
+#include <glm/vec3.hpp>
+
 namespace cloudlayer
 {
+
+class Random;
 
 enum class PhaseKind
 {
@@ -54,6 +58,16 @@ public:
   /// (1 / 4 pi) * integral over the cone of p dw. In [0, 1]; 0 for gamma 0, 1 for 4 pi.
   /// Throws std::invalid_argument for gamma outside [0, 4 pi] or NaN.
   double forwardConeFraction(double gammaSr) const;
+
+  /// A cos(theta) drawn with density p(mu) / 2 on [-1, 1] (importance sampling, exact for every
+  /// kind): isotropic 1 - 2u; Rayleigh by the closed-form inverse of its cubic CDF; HG by its
+  /// inverse CDF; two-lobe HG picks a lobe with probability w; Cornette-Shanks by rejection from
+  /// HG(g), accepting with probability (1 + mu^2) / 2 (at least 2/3 of draws are kept).
+  double sampleCosTheta(Random& rng) const;
+
+  /// A unit direction d' with dot(direction, d') drawn by sampleCosTheta and a uniform azimuth:
+  /// its density over the sphere is p / (4 pi). `direction` must be a unit vector.
+  glm::dvec3 sample(const glm::dvec3& direction, Random& rng) const;
 
 private:
   PhaseKind mKind = PhaseKind::Isotropic;
