@@ -2,13 +2,16 @@
 // (CONTRACTS.md §9): build or load one cloud, shade it, and compare renderings. What exists so
 // far: the reference (the forward model ray marched through the continuous density field),
 // splats with CPU shading and splats with single scattering only (both composited on the CPU),
-// with their errors against the reference. The Monte Carlo reference and the GL read-back
-// shadings arrive with issue #4; shade.json lists them under "missing" instead of inventing them.
+// with their errors against the reference, and the Monte Carlo reference (full multiple
+// scattering, MonteCarloRenderer.h) when its estimated cost fits (runMonteCarlo below); every
+// rendering is compared with every reference. The GL read-back shadings arrive with issue #4;
+// shade.json lists what did not run under "missing" with the reason instead of inventing it.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
+#include <sstream>
 
 #include <glm/geometric.hpp>
 #include <nlohmann/json.hpp>
@@ -19,6 +22,7 @@
 #include "cloudlayer/ForwardScattering.h"
 #include "cloudlayer/FrameStatistics.h"
 #include "cloudlayer/ImageMetrics.h"
+#include "cloudlayer/MonteCarloRenderer.h"
 #include "cloudlayer/ParticleFile.h"
 #include "cloudlayer/PfmFile.h"
 #include "cloudlayer/ReferenceRenderer.h"
@@ -97,6 +101,100 @@ cloudlayer::Particles loadOrBuild(const ParsedArgs& parsed, ordered_json& cloudJ
   cloudJson = { { "type", std::string(cloudlayer::cloudTypeName(*type)) }, { "seed", options.seed } };
   return cloudlayer::buildCloud(options);
 }
+
+// The Monte Carlo reference: whether it runs, with how many samples per pixel, and why not.
+// Cost model, measured with this renderer on the shared 2-core development machine (sun at 35
+// degrees, framing view): a path costs about MC_PATH_S plus MC_PARTICLE_S per particle (3
+// particles, 32x32 px: 2.4 us per path; cumulus humilis, 2500 particles, 64x64 px: 63 us), so
+// seconds ~ pixels * spp * (MC_PATH_S + MC_PARTICLE_S * particles). Without --spp the largest
+// power of two up to MC_DEFAULT_MAX_SPP that fits MC_BUDGET_S runs, if at least MC_MIN_SPP
+// does; --spp N runs N (0: skip) whatever the estimate.
+constexpr double MC_PATH_S = 2.5e-6;
+constexpr double MC_PARTICLE_S = 2.5e-8;
+constexpr double MC_BUDGET_S = 60.0;
+constexpr int MC_DEFAULT_MAX_SPP = 256;
+constexpr int MC_MIN_SPP = 8;
+
+struct MonteCarloPlan
+{
+  int spp = 0; ///< 0: skipped
+  double estimateS = 0.0;
+  std::string why; ///< when skipped
+};
+
+MonteCarloPlan planMonteCarlo(std::size_t particles, int size, int sppOption)
+{
+  MonteCarloPlan plan;
+  const double unit = double(size) * double(size) * (MC_PATH_S + MC_PARTICLE_S * double(particles));
+  if (sppOption >= 0)
+  {
+    plan.spp = sppOption;
+    plan.estimateS = unit * plan.spp;
+    if (plan.spp == 0)
+    {
+      plan.why = "Monte Carlo reference: skipped (--spp 0)";
+    }
+    return plan;
+  }
+  int spp = MC_DEFAULT_MAX_SPP;
+  while (spp >= MC_MIN_SPP && unit * spp > MC_BUDGET_S)
+  {
+    spp /= 2;
+  }
+  if (spp < MC_MIN_SPP)
+  {
+    std::ostringstream why;
+    why << "Monte Carlo reference: skipped, estimated " << std::lround(unit * MC_MIN_SPP)
+        << " s at " << MC_MIN_SPP << " spp (" << particles << " particles x " << size << "^2 px) "
+        << "exceeds the " << MC_BUDGET_S << " s budget; pass --spp N to run it anyway, or a "
+        << "smaller --size";
+    plan.why = why.str();
+    plan.estimateS = unit * MC_MIN_SPP;
+    return plan;
+  }
+  plan.spp = spp;
+  plan.estimateS = unit * spp;
+  return plan;
+}
+
+// Renders the Monte Carlo reference per `plan` into `image`; its time in `ms`.
+void runMonteCarlo(const cloudlayer::Particles& particles, const glm::dvec3& toSun,
+  const cloudlayer::PinholeCamera& camera, const cloudlayer::PhaseFunction& phase,
+  const MonteCarloPlan& plan, cloudlayer::LinearImage& image, double& ms, ordered_json& info)
+{
+  const auto start = std::chrono::steady_clock::now();
+  cloudlayer::MonteCarloSettings settings;
+  settings.phase = phase;
+  settings.samplesPerPixel = plan.spp;
+  const cloudlayer::MonteCarloImage result =
+    cloudlayer::MonteCarloRenderer(particles, toSun, settings).render(camera);
+  ms = msSince(start);
+  image = result.image;
+  // The noise left: relative RMS of the per-pixel standard errors.
+  double se2 = 0.0;
+  double v2 = 0.0;
+  for (std::size_t i = 0; i < image.rgb.size(); ++i)
+  {
+    se2 += double(result.standardError.rgb[i]) * result.standardError.rgb[i];
+    v2 += double(image.rgb[i]) * image.rgb[i];
+  }
+  info = { { "spp", plan.spp }, { "estimated_s", plan.estimateS },
+    { "noise_rel_rmse", v2 > 0.0 ? std::sqrt(se2 / v2) : 0.0 }, { "paths", result.paths },
+    { "collisions_per_path", double(result.collisions) / double(std::max<std::uint64_t>(1, result.paths)) } };
+}
+
+// rel_rmse and max_abs on the linear images; PSNR on the 8-bit sRGB panels (one exposure).
+ordered_json metricsAgainst(const cloudlayer::LinearImage& image, const cloudlayer::vtk::RgbImage& shown,
+  const cloudlayer::LinearImage& reference, const cloudlayer::vtk::RgbImage& referenceShown)
+{
+  double maxAbs = 0.0;
+  for (std::size_t k = 0; k < reference.rgb.size(); ++k)
+  {
+    maxAbs = std::max(maxAbs, double(std::abs(image.rgb[k] - reference.rgb[k])));
+  }
+  return { { "rel_rmse", cloudlayer::relRmse(image.view(), reference.view()) },
+    { "psnr_db", cloudlayer::psnrDb(shown.view(), referenceShown.view()) }, { "max_abs", maxAbs } };
+}
 } // namespace
 
 int shadeCommand(const Args& args)
@@ -106,8 +204,9 @@ int shadeCommand(const Args& args)
     "Build or load one cloud, shade it for a sun direction, and write the renderings side by\n"
     "side (shade.png), as linear-radiance PFM images (sun irradiance 1) and a table (shade.json).\n"
     "Now: the ray-marched reference (reference.pfm), splats with CPU shading (splats_cpu.pfm)\n"
-    "and with single scattering only (single_scattering.pfm), with errors against the reference.\n"
-    "The Monte Carlo reference and the GL shadings: issue #4.",
+    "and with single scattering only (single_scattering.pfm), and the Monte Carlo reference\n"
+    "(montecarlo.pfm, when its estimated cost fits or --spp is given), each compared with each\n"
+    "reference. The GL shadings: issue #4.",
     { { "--type", "TYPE", "cloud type (CONTRACTS.md §3)" },
       { "--seed", "N", "builder seed, 0..2147483647 (default 1)" },
       { "--particles", "FILE", "particle file (docs/particle-format.md) or CSV x,y,z,radius,tau,albedo" },
@@ -120,7 +219,7 @@ int shadeCommand(const Args& args)
       { "--sun-elev", "DEG", "sun elevation, [-90, 90] (default 35)" },
       { "--sun-az", "DEG", "sun azimuth from north, clockwise, [0, 360] (default 135)" },
       { "--phase", "NAME", "rayleigh|isotropic|hg:G|cs:G|twolobe[:G1:G2:W] (default twolobe)" },
-      { "--spp", "N", "Monte Carlo samples per pixel (the Monte Carlo reference arrives with #4)" },
+      { "--spp", "N", "Monte Carlo samples per pixel, 0..1000000 (default: what fits about a minute; 0 skips it)" },
       { "--out", "DIR", "output folder (default out/shade)" } },
     0, "" };
   const ParsedArgs parsed = parseCommandLine(spec, args);
@@ -161,7 +260,7 @@ int shadeCommand(const Args& args)
     cloudlayer::PhaseFunction::parse(parsed.value("--phase").value_or("twolobe"));
   const int size = parsed.intValue("--size", 512, 16, 4096);
   const double fov = parsed.numberValue("--fov", 1e-3, 179.0, false).value_or(40.0);
-  const int spp = parsed.intValue("--spp", 0, 0, 1000000);
+  const int sppOption = parsed.has("--spp") ? parsed.intValue("--spp", 0, 0, 1000000) : -1;
 
   const cloudlayer::OrientedBox bounds = cloudlayer::fitBounds(particles);
   cloudlayer::PinholeCamera camera =
@@ -219,6 +318,15 @@ int shadeCommand(const Args& args)
     r.totalMs = msSince(start);
     cloudlayer::writePfm(r.image, out / (r.name + ".pfm"));
   }
+  const MonteCarloPlan mcPlan = planMonteCarlo(particles.size(), size, sppOption);
+  ordered_json mcInfo = { { "spp", mcPlan.spp }, { "estimated_s", mcPlan.estimateS } };
+  if (mcPlan.spp > 0)
+  {
+    Rendering mc{ "montecarlo", true, {}, 0, 0 };
+    runMonteCarlo(particles, toSun, camera, phase, mcPlan, mc.image, mc.totalMs, mcInfo);
+    cloudlayer::writePfm(mc.image, out / "montecarlo.pfm");
+    renderings.push_back(std::move(mc));
+  }
 
   // One exposure for all panels: the 99.5th percentile of the reference's lit pixels.
   std::vector<double> lit;
@@ -270,50 +378,81 @@ int shadeCommand(const Args& args)
     { "up", { camera.up.x, camera.up.y, camera.up.z } }, { "fov_deg", camera.fovYDeg },
     { "size", size } };
   json["png"] = "shade.png";
-  json["png_panels"] = { "reference", "splats_cpu", "single_scattering" };
+  json["png_panels"] = ordered_json::array();
+  for (const Rendering& r : renderings)
+  {
+    json["png_panels"].push_back(r.name);
+  }
   json["exposure"] = exposure;
+  json["montecarlo"] = mcInfo;
   json["renderings"] = ordered_json::array();
-  const cloudlayer::LinearImage& reference = renderings[0].image;
+  // The references: the forward model ray marched, and full multiple scattering when it ran.
+  // Top-level rel_rmse/psnr_db/max_abs are against "reference"; "against" holds every reference.
+  std::vector<std::size_t> references;
+  for (std::size_t i = 0; i < renderings.size(); ++i)
+  {
+    if (renderings[i].name == "reference" || renderings[i].name == "montecarlo")
+    {
+      references.push_back(i);
+    }
+  }
   for (std::size_t i = 0; i < renderings.size(); ++i)
   {
     const Rendering& r = renderings[i];
-    ordered_json row{ { "name", r.name }, { "file", r.name + ".pfm" },
-      { "compositing", r.name == "reference" ? "ray_march" : "cpu" }, { "ms", r.totalMs },
-      { "shading_ms", r.name == "reference" ? ordered_json(nullptr) : ordered_json(r.shadingMs) } };
-    if (r.name == "reference")
+    const char* compositing =
+      r.name == "reference" ? "ray_march" : (r.name == "montecarlo" ? "path_trace" : "cpu");
+    const bool isReference = r.name == "reference" || r.name == "montecarlo";
+    ordered_json row{ { "name", r.name }, { "file", r.name + ".pfm" }, { "compositing", compositing },
+      { "ms", r.totalMs }, { "shading_ms", isReference ? ordered_json(nullptr) : ordered_json(r.shadingMs) } };
+    ordered_json against = ordered_json::object();
+    for (std::size_t ref : references)
     {
-      row["against"] = ordered_json::object();
-    }
-    else
-    {
-      // rel_rmse and max_abs on the linear images; PSNR on the 8-bit sRGB panels (one exposure).
-      double maxAbs = 0.0;
-      for (std::size_t k = 0; k < reference.rgb.size(); ++k)
+      if (ref != i)
       {
-        maxAbs = std::max(maxAbs, double(std::abs(r.image.rgb[k] - reference.rgb[k])));
+        against[renderings[ref].name] =
+          metricsAgainst(r.image, shown[i], renderings[ref].image, shown[ref]);
       }
-      const double relRmse = cloudlayer::relRmse(r.image.view(), reference.view());
-      const double psnr = cloudlayer::psnrDb(shown[i].view(), shown[0].view());
-      row["rel_rmse"] = relRmse;
-      row["psnr_db"] = psnr;
-      row["max_abs"] = maxAbs;
-      row["against"] = { { "reference", { { "rel_rmse", relRmse }, { "psnr_db", psnr }, { "max_abs", maxAbs } } } };
     }
+    if (r.name != "reference")
+    {
+      for (const char* key : { "rel_rmse", "psnr_db", "max_abs" })
+      {
+        row[key] = against["reference"][key];
+      }
+    }
+    row["against"] = against;
     json["renderings"].push_back(row);
   }
-  json["references"] = { "reference" };
-  json["missing"] = ordered_json::array(
-    { { { "name", "montecarlo" },
-        { "why", "Monte Carlo reference: issue #4" + std::string(spp > 0 ? " (--spp given)" : "") } },
-      { { "name", "splats_gl_u8" }, { "why", "GPU read-back shading, 8-bit: issue #4" } },
-      { { "name", "splats_gl_f32" }, { "why", "GPU read-back shading, float: issue #4" } } });
+  json["references"] = ordered_json::array();
+  for (std::size_t ref : references)
+  {
+    json["references"].push_back(renderings[ref].name);
+  }
+  json["missing"] = ordered_json::array();
+  if (mcPlan.spp == 0)
+  {
+    json["missing"].push_back({ { "name", "montecarlo" }, { "why", mcPlan.why } });
+  }
+  json["missing"].push_back({ { "name", "splats_gl_u8" }, { "why", "GPU read-back shading, 8-bit: issue #4" } });
+  json["missing"].push_back({ { "name", "splats_gl_f32" }, { "why", "GPU read-back shading, float: issue #4" } });
   writeText((out / "shade.json").string(), json.dump(2) + "\n");
   std::cout << "sim_demo shade: " << particles.size() << " particles; reference "
             << renderings[0].totalMs << " ms; splats_cpu " << renderings[1].totalMs
             << " ms (shading " << renderings[1].shadingMs << " ms), rel_rmse "
             << json["renderings"][1]["rel_rmse"].get<double>() << "; single_scattering rel_rmse "
-            << json["renderings"][2]["rel_rmse"].get<double>() << " -> " << (out / "shade.png").string()
-            << "\n";
+            << json["renderings"][2]["rel_rmse"].get<double>();
+  if (mcPlan.spp > 0)
+  {
+    const ordered_json& mcRow = json["renderings"][renderings.size() - 1];
+    std::cout << "; montecarlo " << mcPlan.spp << " spp " << mcRow["ms"].get<double>()
+              << " ms, splats_cpu rel_rmse against it "
+              << json["renderings"][1]["against"]["montecarlo"]["rel_rmse"].get<double>();
+  }
+  else
+  {
+    std::cout << "; " << mcPlan.why;
+  }
+  std::cout << " -> " << (out / "shade.png").string() << "\n";
   return 0;
 }
 

@@ -129,8 +129,10 @@ sun_bad(unknown_option "unknown option '--latitude'"
   --latitude 0 --lon 0 --alt 0 ${SUN_TIME})
 
 # sim_demo shade (CONTRACTS.md §9): what exists so far, and its bad input.
-set(CLI_DEFS "-DSTDOUT_REGEX=sim_demo shade: [0-9]+ particles" -DFILE_EXISTS=${CLI_OUT}/shade_type/splats_cpu.pfm)
-cli_test(shade_type unit 0 shade --type cumulus_humilis --seed 3 --size 64 --out ${CLI_OUT}/shade_type)
+set(CLI_DEFS "-DSTDOUT_REGEX=sim_demo shade: [0-9]+ particles.*montecarlo 4 spp" -DFILE_EXISTS=${CLI_OUT}/shade_type/montecarlo.pfm)
+cli_test(shade_type unit 0 shade --type cumulus_humilis --seed 3 --size 64 --spp 4 --out ${CLI_OUT}/shade_type)
+set(CLI_DEFS "-DSTDOUT_REGEX=Monte Carlo reference: skipped \\(--spp 0\\)")
+cli_test(shade_no_montecarlo unit 0 shade --type cumulus_humilis --seed 3 --size 32 --spp 0 --out ${CLI_OUT}/shade_no_mc)
 set(CLI_DEFS "-DSTDOUT_REGEX=sim_demo shade: [0-9]+ particles" -DFILE_EXISTS=${CLI_OUT}/shade_csv/shade.json)
 cli_test(shade_csv unit 0 shade --particles ${CMAKE_CURRENT_LIST_DIR}/../data/particles/three.csv --size 32
   --sun-elev 10 --sun-az 200 --phase hg:0.85 --out ${CLI_OUT}/shade_csv)
