@@ -52,13 +52,16 @@ double noiseRelRmse(const LinearImage& standardError, const LinearImage& referen
   return std::sqrt(se2 / ref2);
 }
 
-// Standard error of the image's total from per-pixel standard errors (pixels independent).
+// Standard error of the image's total from per-pixel standard errors: pixels are independent,
+// a pixel's three channels come from the same paths, so their errors add (the bound for
+// perfectly correlated channels; with grey albedo they are).
 double totalError(const LinearImage& standardError)
 {
   double se2 = 0.0;
-  for (float v : standardError.rgb)
+  for (std::size_t p = 0; p + 2 < standardError.rgb.size(); p += 3)
   {
-    se2 += double(v) * v;
+    const double pixel = double(standardError.rgb[p]) + standardError.rgb[p + 1] + standardError.rgb[p + 2];
+    se2 += pixel * pixel;
   }
   return std::sqrt(se2);
 }

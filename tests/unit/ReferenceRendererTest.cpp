@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <vector>
 
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
@@ -284,5 +285,47 @@ TEST(ReferenceRenderer, DISABLED_ReferenceMediocrisTiming)
     }
     std::printf("\n");
     previous = image;
+  }
+}
+
+// The grid budget at high particle counts (issue #4 item 3): cumulus congestus with 100000
+// particles, 128x128, the default maxVoxels 2^23 against 2^25 and 2^26, with time and the change
+// against the finest. Minutes, not run by default:
+// --gtest_also_run_disabled_tests --gtest_filter='*ReferenceHundredThousand*'
+TEST(ReferenceRenderer, DISABLED_ReferenceHundredThousandBudget)
+{
+  CloudBuildOptions options;
+  options.type = CloudType::CumulusCongestus;
+  options.particleCount = 100000;
+  const Particles ps = buildCloud(options);
+  std::vector<double> sigmas;
+  for (float r : ps.radiusM)
+  {
+    sigmas.push_back(0.5 * double(r));
+  }
+  std::nth_element(sigmas.begin(), sigmas.begin() + std::ptrdiff_t(sigmas.size() / 2), sigmas.end());
+  const double medianS = sigmas[sigmas.size() / 2];
+  const glm::dvec3 toSun = glm::normalize(glm::dvec3(0.5, -0.4, 0.75));
+  const PinholeCamera camera =
+    framingCamera(fitBounds(ps), glm::normalize(glm::dvec3(0.3, -1.0, 0.25)), 40.0, 128, 128);
+  ReferenceSettings settings;
+  std::vector<LinearImage> images;
+  for (int log2 : { 23, 25, 26 })
+  {
+    settings.maxVoxels = std::size_t(1) << log2;
+    const auto t0 = std::chrono::steady_clock::now();
+    const ReferenceVolume volume(ps, toSun, settings);
+    const auto t1 = std::chrono::steady_clock::now();
+    images.push_back(volume.render(camera));
+    const auto t2 = std::chrono::steady_clock::now();
+    std::printf("congestus 100000 128x128 maxVoxels 2^%d: spacing %.3f m = %.3f median s, nodes "
+                "%zux%zux%zu, build %.2f s, render %.2f s\n",
+      log2, volume.spacingM(), volume.spacingM() / medianS, volume.nodes(0), volume.nodes(1),
+      volume.nodes(2), std::chrono::duration<double>(t1 - t0).count(),
+      std::chrono::duration<double>(t2 - t1).count());
+  }
+  for (std::size_t i = 0; i + 1 < images.size(); ++i)
+  {
+    std::printf("rel_rmse against 2^26: %.5f\n", relRmse(images[i].view(), images.back().view()));
   }
 }

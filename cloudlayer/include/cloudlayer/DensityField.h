@@ -40,8 +40,10 @@ struct DensityFieldSettings
   /// Each Gaussian is cut at this many s_k, in [3, 8] (see the error bounds above).
   double cutoffSigmas = 5.0;
   /// Cell edge as a multiple of the median s_k, in [0.25, 64]. Smaller: tighter majorants and
-  /// shorter lists per cell, more memory.
-  double cellFraction = 2.0;
+  /// shorter lists per cell, more memory (about 850 references per particle at 1). Measured on
+  /// cumulus humilis (2500 particles, Monte Carlo, 64x64): 1 is fastest; 2 takes about 3x as
+  /// long per path (twice the null collisions, longer lists), 0.5 builds 7x as many references.
+  double cellFraction = 1.0;
   /// Most cells (8 bytes each plus the majorant's 4), in [1, 2^28].
   std::size_t maxCells = std::size_t(1) << 24;
   /// Most particle references over all cells (4 bytes each), in [1, 2^31].

@@ -33,6 +33,13 @@
 //  O(h^2): halving stepFraction from the default 0.25 changes a 300-particle cumulus humilis
 //  image by 0.23% relative RMSE and a 6000-particle cumulus mediocris (256x256) by 0.19%
 //  (0.76% from 0.5 to 0.25); see ReferenceRendererTest.
+//  The grid budget (maxVoxels, default 2^23 nodes = 128 MB) binds above about 50k particles.
+//  Measured on a 100000-particle cumulus congestus (128x128, DISABLED_ReferenceHundredThousand-
+//  Budget): 2^23 gives h = 0.66 median s (build 1.3 s), 2^25 0.41 s (21 s), 2^26 0.33 s (40 s,
+//  1 GB); rel_rmse against 2^26: 0.91% (2^23) and 0.195% (2^25), which fits C h^2, so 2^23 is
+//  about 1.2% from the converged image. The default stays 2^23 (a stated 1-2% at 100k); raise
+//  maxVoxels for a finer reference. The exact field (DensityField.h) does not help here: the
+//  sunlight is integrated column by column on the nodes, and their count is the cost.
 // Deterministic: every value is summed in a fixed order; rays run in parallel, one per pixel.
 #include <cstddef>
 #include <vector>
