@@ -113,7 +113,7 @@ constexpr double MC_PATH_S = 2.5e-6;
 constexpr double MC_PARTICLE_S = 2.5e-8;
 constexpr double MC_BUDGET_S = 60.0;
 constexpr int MC_DEFAULT_MAX_SPP = 256;
-constexpr int MC_MIN_SPP = 8;
+constexpr int MC_MIN_SPP = 32; // fewer leave a reference noisier than the errors it measures
 
 struct MonteCarloPlan
 {
