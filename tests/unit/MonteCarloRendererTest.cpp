@@ -167,11 +167,13 @@ TEST(MonteCarloRenderer, EnergySanity)
   const LinearImage none = renderMonteCarlo(black, toSun, camera, mc);
   EXPECT_TRUE(std::all_of(none.rgb.begin(), none.rgb.end(), [](float v) { return v == 0.0f; }));
 
-  // A thin cloud (tau / 200; isotropic phase, so that no order has a larger phase weight than
-  // another): multiple scattering adds a fraction of the order of the optical depth (about 0.03
-  // here), so the full image converges to single scattering; a thick one (tau x 4) does not.
-  // The two renderings share a seed: their first collisions and sun samples are the same draws,
-  // so the noise of the difference is below the hypot of their errors used here.
+  // A thin cloud converges to single scattering; a thick one does not. Isotropic phase, albedo 1.
+  // The full and the order-1 renderings share a seed, so every path draws the same first
+  // collision and sun sample in both: full - single is exactly the higher orders, >= 0. Bound:
+  // with T = sum_k tau_k (no line crosses more optical depth), a scattered path collides again
+  // with probability <= 1 - e^-T <= T, each sun sample weighs <= 1/(4 pi) against >= e^-T/(4 pi)
+  // for order 1, so (full - single) / single <= T e^T / (1 - T) (all orders). Thin: tau / 250
+  // (T = 0.32, bound 0.65; measured 0.0105); thick: tau x 4, where they must add at least 30%.
   mc.phase = PhaseFunction::isotropic();
   const auto scaled = [&](float f) {
     Particles p = base;
@@ -179,30 +181,35 @@ TEST(MonteCarloRenderer, EnergySanity)
     std::fill(p.albedo.begin(), p.albedo.end(), 1.0f);
     return p;
   };
-  for (float f : { 0.005f, 4.0f })
+  for (float f : { 0.004f, 4.0f })
   {
     const Particles ps = scaled(f);
+    double sumTau = 0.0;
+    for (float t : ps.tau)
+    {
+      sumTau += double(t);
+    }
     MonteCarloSettings full = mc;
     full.samplesPerPixel = f < 1.0f ? 4096 : 64; // thin: few paths collide at all
     MonteCarloSettings single = full;
     single.maxOrder = 1;
     const MonteCarloImage all = MonteCarloRenderer(ps, toSun, full).render(camera);
     const MonteCarloImage one = MonteCarloRenderer(ps, toSun, single).render(camera);
-    for (const MonteCarloImage* image : { &all, &one })
+    for (std::size_t i = 0; i < all.image.rgb.size(); ++i)
     {
-      for (float v : image->image.rgb)
-      {
-        ASSERT_TRUE(std::isfinite(v) && v >= 0.0f);
-      }
+      ASSERT_TRUE(std::isfinite(all.image.rgb[i]) && std::isfinite(one.image.rgb[i]));
+      ASSERT_GE(all.image.rgb[i], one.image.rgb[i] * (1.0f - 1e-6f)) << i; // higher orders add
     }
     const double gain = total(all.image) / total(one.image) - 1.0;
-    const double noise =
-      std::hypot(totalError(all.standardError), totalError(one.standardError)) / total(one.image);
-    std::printf("tau x %.3f: multiple / single scattering - 1 = %.4f (noise %.4f)\n", double(f),
-      gain, noise);
+    const double bound = sumTau * std::exp(sumTau) / (1.0 - sumTau);
+    std::printf("tau x %.3f (sum tau %.3f): multiple / single scattering - 1 = %.3g; collisions "
+                "per path %.4g (order 1: %.4g)\n",
+      double(f), sumTau, gain, double(all.collisions) / double(all.paths),
+      double(one.collisions) / double(one.paths));
+    EXPECT_GT(total(one.image), 0.0);
     if (f < 1.0f)
     {
-      EXPECT_LT(std::abs(gain), 0.03 + 3.0 * noise);
+      EXPECT_LT(gain, bound);
     }
     else
     {
