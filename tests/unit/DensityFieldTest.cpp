@@ -12,6 +12,7 @@
 #include "cloudlayer/DensityField.h"
 #include "cloudlayer/Errors.h"
 #include "cloudlayer/Random.h"
+#include "cloudlayer/ReferenceRenderer.h"
 
 using namespace cloudlayer;
 
@@ -225,4 +226,64 @@ TEST(DensityField, EmptyAndBadInputs)
   EXPECT_THROW(DensityField(ps, with([](auto& s) { s.maxCells = 0; })), InputError);
   ps.radiusM[0] = -1.0f;
   EXPECT_THROW(DensityField{ ps }, InputError);
+}
+
+TEST(DensityField, TheRayMarchersOpticalDepthAgreesWithTheExactField)
+{
+  // The forward-model reference samples the field on a grid (trilinear, cut at 4 s); along lines
+  // through a real cloud its optical depth must agree with quadrature of the exact field. Its
+  // header states the trilinear flattening: at most 3 h^2 / (8 s^2) = 2.3% at h = s / 4 for the
+  // median particle, less on average (lines cross many particles at random offsets); the 4 s cut
+  // leaves out at most e^-8 = 3.4e-4 of each particle's tau. Accepted: 2.5% on each line and
+  // 1% on the mean, on lines of optical depth > 0.5 (measured: 0.9991 on the mean, worst line
+  // 0.88% off).
+  const Particles ps = humilis(300);
+  const DensityField field(ps);
+  const ReferenceVolume volume(ps, { 0.3, -0.4, 0.8 });
+  double smallest = INFINITY;
+  for (float r : ps.radiusM)
+  {
+    smallest = std::min(smallest, 0.5 * double(r));
+  }
+  Random rng(23);
+  double sumExact = 0.0;
+  double sumMarched = 0.0;
+  int lines = 0;
+  double worst = 0.0;
+  for (int i = 0; i < 60; ++i)
+  {
+    const glm::dvec3 through = testPoint(ps, field, rng, 0);
+    double dx = 0.0, dy = 0.0, dz = 0.0;
+    rng.unitBall(dx, dy, dz);
+    const glm::dvec3 d = glm::normalize(glm::dvec3(dx, dy, dz));
+    const glm::dvec3 o = through - 3000.0 * d;
+    double t0 = 0.0, t1 = 0.0;
+    if (!field.clip(o, d, t0, t1))
+    {
+      continue;
+    }
+    const double h = smallest / 10.0;
+    const int steps = int(std::ceil((t1 - t0) / h));
+    const double dt = (t1 - t0) / steps;
+    double exact = 0.0;
+    for (int k = 0; k <= steps; ++k)
+    {
+      exact += (k == 0 || k == steps ? 0.5 : 1.0) * dt * field.sigma(o + d * (t0 + k * dt));
+    }
+    if (exact < 0.5)
+    {
+      continue;
+    }
+    const double marched = volume.opticalDepth(o, d);
+    EXPECT_NEAR(marched, exact, 0.025 * exact) << i;
+    worst = std::max(worst, std::abs(marched / exact - 1.0));
+    sumExact += exact;
+    sumMarched += marched;
+    ++lines;
+  }
+  std::printf("ray marcher optical depth over %d lines: %.4f of the exact field's (worst line "
+              "%.4f off)\n",
+    lines, sumMarched / sumExact, worst);
+  EXPECT_GT(lines, 30);
+  EXPECT_NEAR(sumMarched / sumExact, 1.0, 0.01);
 }
