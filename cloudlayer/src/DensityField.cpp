@@ -20,16 +20,17 @@ void validateSettings(const DensityFieldSettings& s)
   if (!(s.cutoffSigmas >= 3.0 && s.cutoffSigmas <= 8.0))
   {
     throw InputError("density field: cutoff: expected a number of sigmas in [3, 8], found " +
-      std::to_string(s.cutoffSigmas));
+                     std::to_string(s.cutoffSigmas));
   }
   if (!(s.cellFraction >= 0.25 && s.cellFraction <= 64.0))
   {
     throw InputError("density field: cell fraction: expected a number in [0.25, 64], found " +
-      std::to_string(s.cellFraction));
+                     std::to_string(s.cellFraction));
   }
   if (!(s.maxCells >= 1 && s.maxCells <= (std::size_t(1) << 28)))
   {
-    throw InputError("density field: max cells: expected 1..2^28, found " + std::to_string(s.maxCells));
+    throw InputError(
+      "density field: max cells: expected 1..2^28, found " + std::to_string(s.maxCells));
   }
   if (!(s.maxEntries >= 1 && s.maxEntries <= (std::size_t(1) << 31)))
   {
@@ -100,7 +101,8 @@ DensityField::DensityField(const Particles& particles, const DensityFieldSetting
   {
     throw InputError("density field: expected fewer than 2^32 particles");
   }
-  std::nth_element(sigmas.begin(), sigmas.begin() + std::ptrdiff_t(sigmas.size() / 2), sigmas.end());
+  std::nth_element(
+    sigmas.begin(), sigmas.begin() + std::ptrdiff_t(sigmas.size() / 2), sigmas.end());
   double h = settings.cellFraction * sigmas[sigmas.size() / 2];
   const glm::dvec3 extent = hi - lo;
   // Grow h until the cells and the references fit.
@@ -147,7 +149,8 @@ DensityField::DensityField(const Particles& particles, const DensityFieldSetting
 
   // Visits every cell whose box the cut sphere of p reaches, with the squared distance from c_k
   // to the box.
-  const auto forCells = [&](const Packed& p, auto&& visit) {
+  const auto forCells = [&](const Packed& p, auto&& visit)
+  {
     const double r = std::sqrt(double(p.cut2));
     const glm::dvec3 pc(p.cx, p.cy, p.cz);
     std::size_t a[3], b[3];
@@ -155,7 +158,8 @@ DensityField::DensityField(const Particles& particles, const DensityFieldSetting
     {
       cellRange((pc[i] - r - lo[i]) / h, (pc[i] + r - lo[i]) / h, mDims[i], a[i], b[i]);
     }
-    const auto axisGap = [&](int axis, std::size_t cell) {
+    const auto axisGap = [&](int axis, std::size_t cell)
+    {
       const double c0 = lo[axis] + double(cell) * h;
       const double c1 = c0 + h;
       const double d = pc[axis] < c0 ? c0 - pc[axis] : (pc[axis] > c1 ? pc[axis] - c1 : 0.0);
@@ -199,10 +203,12 @@ DensityField::DensityField(const Particles& particles, const DensityFieldSetting
   for (std::size_t k = 0; k < mParticles.size(); ++k)
   {
     const Packed& p = mParticles[k];
-    forCells(p, [&](std::size_t cell, double gap2) {
-      mEntries[fill[cell]++] = std::uint32_t(k);
-      majorant[cell] += p.amplitude * std::exp(-gap2 * p.inv2s2);
-    });
+    forCells(p,
+      [&](std::size_t cell, double gap2)
+      {
+        mEntries[fill[cell]++] = std::uint32_t(k);
+        majorant[cell] += p.amplitude * std::exp(-gap2 * p.inv2s2);
+      });
   }
   mMajorant.resize(cellCount);
   for (std::size_t i = 0; i < cellCount; ++i)
@@ -318,8 +324,10 @@ bool DensityField::clip(const glm::dvec3& o, const glm::dvec3& d, double& t0, do
   return t0 < t1;
 }
 
-MajorantWalk::MajorantWalk(
-  const DensityField& field, const glm::dvec3& origin, const glm::dvec3& direction, double tMax)
+MajorantWalk::MajorantWalk(const DensityField& field,
+  const glm::dvec3& origin,
+  const glm::dvec3& direction,
+  double tMax)
   : mField(&field)
 {
   double t0 = 0.0;

@@ -34,11 +34,12 @@ void validateSettings(const MonteCarloSettings& s)
   if (!(s.samplesPerPixel >= 1 && s.samplesPerPixel <= (1 << 24)))
   {
     throw InputError("montecarlo: samples per pixel: expected 1..2^24, found " +
-      std::to_string(s.samplesPerPixel));
+                     std::to_string(s.samplesPerPixel));
   }
   if (!(s.maxOrder >= 1 && s.maxOrder <= 100000))
   {
-    throw InputError("montecarlo: max order: expected 1..100000, found " + std::to_string(s.maxOrder));
+    throw InputError(
+      "montecarlo: max order: expected 1..100000, found " + std::to_string(s.maxOrder));
   }
   if (!(s.rouletteOrder >= 1 && s.rouletteOrder <= 100000))
   {
@@ -50,8 +51,8 @@ void validateSettings(const MonteCarloSettings& s)
     const float v = s.sunlight[c];
     if (!(std::isfinite(v) && v >= 0.0f))
     {
-      throw InputError("montecarlo: sunlight: expected finite components >= 0, found " +
-        std::to_string(v));
+      throw InputError(
+        "montecarlo: sunlight: expected finite components >= 0, found " + std::to_string(v));
     }
   }
 }
@@ -72,7 +73,11 @@ struct Tracer
 
   // Delta tracking: the distance to the next real collision along o + t d, false if the ray
   // leaves the field first.
-  bool track(const glm::dvec3& o, const glm::dvec3& d, Random& rng, double& tHit, DensitySample& hit)
+  bool track(const glm::dvec3& o,
+    const glm::dvec3& d,
+    Random& rng,
+    double& tHit,
+    DensitySample& hit)
   {
     MajorantWalk walk(field, o, d);
     double t0 = 0.0;
@@ -204,8 +209,9 @@ std::size_t coprimeStride(std::size_t n)
 }
 } // namespace
 
-MonteCarloRenderer::MonteCarloRenderer(
-  const Particles& particles, const glm::dvec3& directionToSun, const MonteCarloSettings& settings)
+MonteCarloRenderer::MonteCarloRenderer(const Particles& particles,
+  const glm::dvec3& directionToSun,
+  const MonteCarloSettings& settings)
   : mSettings(settings)
   , mField((validateSettings(settings), particles), settings.field)
 {
@@ -252,31 +258,33 @@ MonteCarloImage MonteCarloRenderer::render(const PinholeCamera& camera) const
   std::vector<Sums> sums(items);
   const double cx = 0.5 * camera.width;
   const double cy = 0.5 * camera.height;
-  parallelFor(items, [&](std::size_t begin, std::size_t end) {
-    Tracer tracer{ mField, mSettings, mToSun };
-    for (std::size_t item = begin; item < end; ++item)
+  parallelFor(items,
+    [&](std::size_t begin, std::size_t end)
     {
-      const std::size_t q = item / replicas;
-      const std::size_t replica = item % replicas;
-      const std::size_t p = (q * stride) % pixels;
-      const double px = double(p % w) + 0.5 - cx;
-      const double py = double(p / w) + 0.5 - cy;
-      const glm::dvec3 d =
-        glm::normalize(basis.forward * basis.focalPx + basis.right * px + basis.up * py);
-      Sums& s = sums[p * replicas + replica];
-      tracer.queries = 0;
-      tracer.collisions = 0;
-      for (std::size_t k = replica; k < spp; k += replicas)
+      Tracer tracer{ mField, mSettings, mToSun };
+      for (std::size_t item = begin; item < end; ++item)
       {
-        Random rng = Random::stream(mSettings.seed, std::uint64_t(p) * spp + k);
-        const glm::dvec3 v = tracer.path(camera.eye, d, rng);
-        s.sum += v;
-        s.sumSq += v * v;
+        const std::size_t q = item / replicas;
+        const std::size_t replica = item % replicas;
+        const std::size_t p = (q * stride) % pixels;
+        const double px = double(p % w) + 0.5 - cx;
+        const double py = double(p / w) + 0.5 - cy;
+        const glm::dvec3 d =
+          glm::normalize(basis.forward * basis.focalPx + basis.right * px + basis.up * py);
+        Sums& s = sums[p * replicas + replica];
+        tracer.queries = 0;
+        tracer.collisions = 0;
+        for (std::size_t k = replica; k < spp; k += replicas)
+        {
+          Random rng = Random::stream(mSettings.seed, std::uint64_t(p) * spp + k);
+          const glm::dvec3 v = tracer.path(camera.eye, d, rng);
+          s.sum += v;
+          s.sumSq += v * v;
+        }
+        s.queries = tracer.queries;
+        s.collisions = tracer.collisions;
       }
-      s.queries = tracer.queries;
-      s.collisions = tracer.collisions;
-    }
-  });
+    });
   const double n = double(spp);
   for (std::size_t p = 0; p < pixels; ++p)
   {
@@ -294,7 +302,8 @@ MonteCarloImage MonteCarloRenderer::render(const PinholeCamera& camera) const
     for (int c = 0; c < 3; ++c)
     {
       out.image.rgb[p * 3 + std::size_t(c)] = float(mean[c]);
-      const double variance = spp > 1 ? std::max(0.0, (sumSq[c] - n * mean[c] * mean[c]) / (n - 1.0)) : 0.0;
+      const double variance =
+        spp > 1 ? std::max(0.0, (sumSq[c] - n * mean[c] * mean[c]) / (n - 1.0)) : 0.0;
       out.standardError.rgb[p * 3 + std::size_t(c)] = float(std::sqrt(variance / n));
     }
   }
@@ -303,7 +312,10 @@ MonteCarloImage MonteCarloRenderer::render(const PinholeCamera& camera) const
 }
 
 MonteCarloRenderer::Transmittance MonteCarloRenderer::estimateTransmittance(
-  const glm::dvec3& origin, const glm::dvec3& direction, int samples, std::uint64_t seed) const
+  const glm::dvec3& origin,
+  const glm::dvec3& direction,
+  int samples,
+  std::uint64_t seed) const
 {
   Tracer tracer{ mField, mSettings, mToSun };
   Transmittance out;
@@ -320,8 +332,10 @@ MonteCarloRenderer::Transmittance MonteCarloRenderer::estimateTransmittance(
   return out;
 }
 
-LinearImage renderMonteCarlo(const Particles& particles, const glm::dvec3& directionToSun,
-  const PinholeCamera& camera, const MonteCarloSettings& settings)
+LinearImage renderMonteCarlo(const Particles& particles,
+  const glm::dvec3& directionToSun,
+  const PinholeCamera& camera,
+  const MonteCarloSettings& settings)
 {
   cameraBasis(camera); // a bad camera fails before the field is built
   return MonteCarloRenderer(particles, directionToSun, settings).render(camera).image;

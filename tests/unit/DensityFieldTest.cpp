@@ -29,9 +29,9 @@ Particles humilis(std::size_t count)
 
 struct Brute
 {
-  double truncated = 0.0;   // the sum over particles within the cut
+  double truncated = 0.0; // the sum over particles within the cut
   glm::dvec3 scattering{ 0.0 };
-  double full = 0.0;        // the untruncated sum
+  double full = 0.0;         // the untruncated sum
   double omittedBound = 0.0; // exp(-c^2/2) * peak over the particles left out
 };
 
@@ -51,8 +51,8 @@ Brute brute(const Particles& ps, const glm::dvec3& x, double cut)
     }
     else
     {
-      b.omittedBound += std::exp(-0.5 * cut * cut) * double(ps.tau[k]) /
-        (s * std::sqrt(2.0 * std::numbers::pi));
+      b.omittedBound +=
+        std::exp(-0.5 * cut * cut) * double(ps.tau[k]) / (s * std::sqrt(2.0 * std::numbers::pi));
     }
   }
   return b;
@@ -112,7 +112,8 @@ TEST(DensityField, MatchesBruteForceSumsWithinTheTruncationBound)
     {
       // What the cut leaves out is a few e^-12.5 = 3.7e-6 of the field's peak.
       EXPECT_LT(worstOmitted, 2e-5 * peak);
-      std::printf("density field: cut 5 s: largest omitted density %.3g of the peak\n", worstOmitted / peak);
+      std::printf(
+        "density field: cut 5 s: largest omitted density %.3g of the peak\n", worstOmitted / peak);
     }
   }
 }
@@ -215,7 +216,8 @@ TEST(DensityField, EmptyAndBadInputs)
   EXPECT_FALSE(walk.next(t0, t1, m));
   Particles ps;
   ps.push_back({ glm::vec3(0.0f), 8.0f, 1.0f, 0.9f, glm::vec3(1.0f) });
-  const auto with = [](auto change) {
+  const auto with = [](auto change)
+  {
     DensityFieldSettings s;
     change(s);
     return s;
@@ -283,7 +285,9 @@ TEST(DensityField, TheRayMarchersOpticalDepthAgreesWithTheExactField)
   }
   std::printf("ray marcher optical depth over %d lines: %.4f of the exact field's (worst line "
               "%.4f off)\n",
-    lines, sumMarched / sumExact, worst);
+    lines,
+    sumMarched / sumExact,
+    worst);
   EXPECT_GT(lines, 30);
   EXPECT_NEAR(sumMarched / sumExact, 1.0, 0.01);
 }

@@ -60,7 +60,8 @@ double totalError(const LinearImage& standardError)
   double se2 = 0.0;
   for (std::size_t p = 0; p + 2 < standardError.rgb.size(); p += 3)
   {
-    const double pixel = double(standardError.rgb[p]) + standardError.rgb[p + 1] + standardError.rgb[p + 2];
+    const double pixel =
+      double(standardError.rgb[p]) + standardError.rgb[p + 1] + standardError.rgb[p + 2];
     se2 += pixel * pixel;
   }
   return std::sqrt(se2);
@@ -103,7 +104,12 @@ TEST(MonteCarloRenderer, SingleScatteringMatchesTheRayMarcherWithoutForwardScatt
   const double fluxNoise = totalError(traced.standardError) / total(marched);
   std::printf("montecarlo order 1 vs ray marcher: rel_rmse %.4f (noise %.4f), total %+.4f "
               "(noise %.4f); %.2f s, %.1f queries per path\n",
-    rel, noise, flux, fluxNoise, seconds(t0), double(traced.densityQueries) / double(traced.paths));
+    rel,
+    noise,
+    flux,
+    fluxNoise,
+    seconds(t0),
+    double(traced.densityQueries) / double(traced.paths));
   EXPECT_LT(rel, 0.01 + 3.0 * noise);
   EXPECT_LT(std::abs(flux), 0.01 + 3.0 * fluxNoise);
   EXPECT_LT(noise, 0.05); // the test has power
@@ -126,7 +132,8 @@ TEST(MonteCarloRenderer, TransmittanceEstimatorsMatchQuadratureOfTheField)
   }
   const glm::dvec3 centre = 0.5 * (field.lo() + field.hi());
   const glm::dvec3 dirs[] = { glm::normalize(glm::dvec3(1.0, 0.2, 0.1)),
-    glm::normalize(glm::dvec3(-0.3, 0.5, 0.8)), { 0.0, 0.0, 1.0 } };
+    glm::normalize(glm::dvec3(-0.3, 0.5, 0.8)),
+    { 0.0, 0.0, 1.0 } };
   constexpr int SAMPLES = 20000;
   for (const glm::dvec3& d : dirs)
   {
@@ -144,10 +151,14 @@ TEST(MonteCarloRenderer, TransmittanceEstimatorsMatchQuadratureOfTheField)
     const auto estimate = renderer.estimateTransmittance(centre, d, SAMPLES, 3);
     std::printf("transmittance: optical depth %.3f, exact %.5f, ratio tracking %.5f, delta "
                 "tracking %.5f\n",
-      depth, expected, estimate.ratioTracking, estimate.deltaTracking);
+      depth,
+      expected,
+      estimate.ratioTracking,
+      estimate.deltaTracking);
     EXPECT_GT(depth, 0.1); // a ray that actually crosses cloud
     EXPECT_NEAR(estimate.ratioTracking, expected, 5.0 * 0.5 / std::sqrt(SAMPLES) + 1e-4);
-    EXPECT_NEAR(estimate.deltaTracking, expected,
+    EXPECT_NEAR(estimate.deltaTracking,
+      expected,
       5.0 * std::sqrt(expected * (1.0 - expected) / SAMPLES) + 1e-4);
   }
 }
@@ -175,7 +186,8 @@ TEST(MonteCarloRenderer, EnergySanity)
   // for order 1, so (full - single) / single <= T e^T / (1 - T) (all orders). Thin: tau / 250
   // (T = 0.32, bound 0.65; measured 0.0105); thick: tau x 4, where they must add at least 30%.
   mc.phase = PhaseFunction::isotropic();
-  const auto scaled = [&](float f) {
+  const auto scaled = [&](float f)
+  {
     Particles p = base;
     std::transform(p.tau.begin(), p.tau.end(), p.tau.begin(), [f](float t) { return f * t; });
     std::fill(p.albedo.begin(), p.albedo.end(), 1.0f);
@@ -204,7 +216,10 @@ TEST(MonteCarloRenderer, EnergySanity)
     const double bound = sumTau * std::exp(sumTau) / (1.0 - sumTau);
     std::printf("tau x %.3f (sum tau %.3f): multiple / single scattering - 1 = %.3g; collisions "
                 "per path %.4g (order 1: %.4g)\n",
-      double(f), sumTau, gain, double(all.collisions) / double(all.paths),
+      double(f),
+      sumTau,
+      gain,
+      double(all.collisions) / double(all.paths),
       double(one.collisions) / double(one.paths));
     EXPECT_GT(total(one.image), 0.0);
     if (f < 1.0f)
@@ -234,8 +249,9 @@ TEST(MonteCarloRenderer, DISABLED_SlowErrorFallsAsOneOverRootSpp)
   // image's own noise (from its standard errors) taken out, for 4, 16 and 64 spp. 1/sqrt(spp)
   // predicts a factor 2 per step and 4 over both; accepted: 1.3 to 3 per step and 3 to 5.3 over
   // both (an RMS over a few hundred noisy values is itself uncertain by several per cent, more
-  // where a few pixels have long tails; measured 1.54 and 2.60). HG 0.5: a forward peak as high as the droplets'
-  // (p(0) = 57) gives the estimates a heavy tail, and at 4 spp a few pixels would decide the RMS.
+  // where a few pixels have long tails; measured 1.54 and 2.60). HG 0.5: a forward peak as high as
+  // the droplets' (p(0) = 57) gives the estimates a heavy tail, and at 4 spp a few pixels would
+  // decide the RMS.
   const Particles ps = humilis(25, 9);
   const PinholeCamera camera =
     framingCamera(fitBounds(ps), glm::normalize(glm::dvec3(0.2, -1.0, 0.3)), 40.0, 16, 16);
@@ -268,7 +284,10 @@ TEST(MonteCarloRenderer, DISABLED_SlowErrorFallsAsOneOverRootSpp)
     }
     mse /= double(image.rgb.size());
     const double rmse = std::sqrt(std::max(0.0, mse - truthNoise2));
-    std::printf("spp %d: rmse %.4g against 1024 spp (%.2f s)%s\n", spp, rmse, truthSeconds,
+    std::printf("spp %d: rmse %.4g against 1024 spp (%.2f s)%s\n",
+      spp,
+      rmse,
+      truthSeconds,
       previous > 0.0 ? (" ratio " + std::to_string(previous / rmse)).c_str() : "");
     if (previous > 0.0)
     {
@@ -285,6 +304,88 @@ TEST(MonteCarloRenderer, DISABLED_SlowErrorFallsAsOneOverRootSpp)
   EXPECT_LT(first / previous, 5.3);
 }
 
+// About 5 s: ctest label `slow`. With albedo 1 every bit of sunlight the cloud takes out of the
+// beam leaves it again, scattered once or many times: the power the cloud takes,
+// P_in = integral (1 - T) dA over the plane across the sun (sun irradiance 1; T by ratio tracking
+// on a 48x48 grid of lines), equals the power it radiates,
+// P_out = integral over directions of the radiant intensity I(w) = integral L dA, measured by 64
+// distant cameras on a Fibonacci sphere (I = sum of pixel radiance times pixel area at the
+// cloud). This checks every order at once: tracking, roulette, sun samples, phase sampling.
+// Tolerance 3%: direction quadrature (64 points of a smooth function, isotropic phase), pixel
+// quadrature (24x24 over soft edges), perspective (camera at 40 radii: depth spread +-2.5%, which
+// averages out to first order) and noise (measured below).
+TEST(MonteCarloRenderer, DISABLED_SlowScatteredPowerEqualsThePowerTakenFromTheSun)
+{
+  Particles ps = humilis(60);
+  std::fill(ps.albedo.begin(), ps.albedo.end(), 1.0f);
+  const glm::dvec3 toSun = glm::normalize(glm::dvec3(0.3, -0.5, 0.8));
+  for (const char* phaseName : { "isotropic", "rayleigh", "hg:0.5" })
+  {
+    MonteCarloSettings mc;
+    mc.phase = PhaseFunction::parse(phaseName);
+    mc.samplesPerPixel = 32;
+    const MonteCarloRenderer renderer(ps, toSun, mc);
+    const DensityField& field = renderer.field();
+    const glm::dvec3 centre = 0.5 * (field.lo() + field.hi());
+    const double radius = 0.5 * glm::length(field.hi() - field.lo());
+
+    // P_in: lines along the sun direction over a square of side 2 radius.
+    const glm::dvec3 a = glm::normalize(glm::cross(toSun, glm::dvec3(0.0, 0.0, 1.0)));
+    const glm::dvec3 b = glm::cross(toSun, a);
+    constexpr int LINES = 48;
+    const double cell = 2.0 * radius / LINES;
+    double powerIn = 0.0;
+    for (int i = 0; i < LINES; ++i)
+    {
+      for (int j = 0; j < LINES; ++j)
+      {
+        const glm::dvec3 o = centre + a * (-radius + (i + 0.5) * cell) +
+                             b * (-radius + (j + 0.5) * cell) + toSun * (2.0 * radius);
+        const double t =
+          renderer.estimateTransmittance(o, -toSun, 16, std::uint64_t(i * LINES + j)).ratioTracking;
+        powerIn += (1.0 - t) * cell * cell;
+      }
+    }
+
+    // P_out: 64 directions, each a narrow camera at 40 radii.
+    constexpr int DIRECTIONS = 64;
+    const double distance = 40.0 * radius;
+    double powerOut = 0.0;
+    double variance = 0.0;
+    for (int k = 0; k < DIRECTIONS; ++k)
+    {
+      const double z = 1.0 - (2.0 * k + 1.0) / DIRECTIONS;
+      const double phi = k * std::numbers::pi * (3.0 - std::sqrt(5.0));
+      const double rho = std::sqrt(1.0 - z * z);
+      const glm::dvec3 w(rho * std::cos(phi), rho * std::sin(phi), z);
+      PinholeCamera camera;
+      camera.eye = centre + w * distance;
+      camera.target = centre;
+      camera.up = std::abs(w.z) > 0.9 ? glm::dvec3(0.0, 1.0, 0.0) : glm::dvec3(0.0, 0.0, 1.0);
+      camera.fovYDeg = 2.0 * std::atan(radius / distance) * 180.0 / std::numbers::pi;
+      camera.width = camera.height = 24;
+      const double pixelArea = std::pow(2.0 * radius / camera.width, 2.0);
+      const MonteCarloImage image = renderer.render(camera);
+      double intensity = 0.0;
+      for (std::size_t p = 0; p < image.image.rgb.size(); p += 3)
+      {
+        intensity += image.image.rgb[p] * pixelArea;
+        variance += std::pow(
+          image.standardError.rgb[p] * pixelArea * 4.0 * std::numbers::pi / DIRECTIONS, 2.0);
+      }
+      powerOut += intensity * 4.0 * std::numbers::pi / DIRECTIONS;
+    }
+    std::printf("albedo 1, %s: power taken from the sun %.1f m^2, scattered out %.1f m^2 (ratio "
+                "%.4f, noise %.4f)\n",
+      phaseName,
+      powerIn,
+      powerOut,
+      powerOut / powerIn,
+      std::sqrt(variance) / powerIn);
+    EXPECT_NEAR(powerOut / powerIn, 1.0, 0.03) << phaseName;
+  }
+}
+
 TEST(MonteCarloRenderer, EmptyCloudAndBadInputs)
 {
   PinholeCamera camera;
@@ -294,7 +395,8 @@ TEST(MonteCarloRenderer, EmptyCloudAndBadInputs)
   EXPECT_TRUE(std::all_of(image.rgb.begin(), image.rgb.end(), [](float v) { return v == 0.0f; }));
   Particles ps;
   ps.push_back({ glm::vec3(0.0f), 8.0f, 1.0f, 0.9f, glm::vec3(1.0f) });
-  const auto with = [](auto change) {
+  const auto with = [](auto change)
+  {
     MonteCarloSettings s;
     change(s);
     return s;
@@ -302,11 +404,15 @@ TEST(MonteCarloRenderer, EmptyCloudAndBadInputs)
   const glm::dvec3 up(0.0, 0.0, 1.0);
   EXPECT_THROW(renderMonteCarlo(ps, { 0.0, 0.0, 0.0 }, camera), InputError);
   EXPECT_THROW(renderMonteCarlo(ps, { NAN, 0.0, 1.0 }, camera), InputError);
-  EXPECT_THROW(renderMonteCarlo(ps, up, camera, with([](auto& s) { s.samplesPerPixel = 0; })), InputError);
+  EXPECT_THROW(
+    renderMonteCarlo(ps, up, camera, with([](auto& s) { s.samplesPerPixel = 0; })), InputError);
   EXPECT_THROW(renderMonteCarlo(ps, up, camera, with([](auto& s) { s.maxOrder = 0; })), InputError);
-  EXPECT_THROW(renderMonteCarlo(ps, up, camera, with([](auto& s) { s.rouletteOrder = 0; })), InputError);
-  EXPECT_THROW(renderMonteCarlo(ps, up, camera, with([](auto& s) { s.sunlight.y = -1.0f; })), InputError);
-  EXPECT_THROW(renderMonteCarlo(ps, up, camera, with([](auto& s) { s.field.cutoffSigmas = 1.0; })), InputError);
+  EXPECT_THROW(
+    renderMonteCarlo(ps, up, camera, with([](auto& s) { s.rouletteOrder = 0; })), InputError);
+  EXPECT_THROW(
+    renderMonteCarlo(ps, up, camera, with([](auto& s) { s.sunlight.y = -1.0f; })), InputError);
+  EXPECT_THROW(renderMonteCarlo(ps, up, camera, with([](auto& s) { s.field.cutoffSigmas = 1.0; })),
+    InputError);
   PinholeCamera bad = camera;
   bad.width = 0;
   EXPECT_THROW(renderMonteCarlo(ps, up, bad), InputError);

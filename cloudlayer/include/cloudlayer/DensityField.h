@@ -3,9 +3,10 @@
 // acceleration structure over the particles for the Monte Carlo reference (MonteCarloRenderer.h)
 // and the tests that check the ray marcher (ReferenceRenderer.h).
 //
-//   sigma(x)  = sum_k sigma_k(x),  sigma_k(x) = tau_k exp(-|x - c_k|^2 / (2 s_k^2)) / (s_k sqrt(2 pi))
-//   beta_c(x) = sum_k a_k colour_kc sigma_k(x)      (scattering coefficient per channel)
-//   abar_c(x) = beta_c(x) / sigma(x)                (the density-weighted albedo; 0 where sigma is 0)
+//   sigma(x)  = sum_k sigma_k(x)
+//   sigma_k(x) = tau_k exp(-|x - c_k|^2 / (2 s_k^2)) / (s_k sqrt(2 pi))
+//   beta_c(x) = sum_k a_k colour_kc sigma_k(x)   (scattering coefficient per channel)
+//   abar_c(x) = beta_c(x) / sigma(x)             (density-weighted albedo; 0 where sigma is 0)
 //
 // Truncation: particle k is cut at |x - c_k| = R_k = cutoffSigmas * s_k (default 5). What that
 // leaves out, with c = cutoffSigmas:
@@ -53,8 +54,8 @@ struct DensityFieldSettings
 /// sigma and beta at one point.
 struct DensitySample
 {
-  double sigma = 0.0;              ///< extinction (1/m)
-  glm::dvec3 scattering{ 0.0 };    ///< beta_c (1/m), <= sigma per channel
+  double sigma = 0.0;           ///< extinction (1/m)
+  glm::dvec3 scattering{ 0.0 }; ///< beta_c (1/m), <= sigma per channel
 
   /// abar_c = beta_c / sigma, 0 where sigma is 0.
   glm::dvec3 albedo() const { return sigma > 0.0 ? scattering / sigma : glm::dvec3(0.0); }
@@ -92,10 +93,10 @@ private:
   struct Packed
   {
     float cx, cy, cz;
-    float cut2;      // R_k^2
-    double inv2s2;   // 1 / (2 s_k^2)
+    float cut2;       // R_k^2
+    double inv2s2;    // 1 / (2 s_k^2)
     double amplitude; // tau_k / (s_k sqrt(2 pi))
-    float tint[3];   // a_k colour_k
+    float tint[3];    // a_k colour_k
   };
   std::size_t cellIndex(const glm::dvec3& x, bool& inside) const;
 
@@ -104,9 +105,9 @@ private:
   glm::dvec3 mLo{ 0.0 };
   double mCell = 0.0;
   std::size_t mDims[3] = { 0, 0, 0 };
-  std::vector<std::uint32_t> mStart;   // cell c's particles: mEntries[mStart[c] .. mStart[c + 1])
+  std::vector<std::uint32_t> mStart; // cell c's particles: mEntries[mStart[c] .. mStart[c + 1])
   std::vector<std::uint32_t> mEntries;
-  std::vector<float> mMajorant;        // per cell, rounded up
+  std::vector<float> mMajorant; // per cell, rounded up
   double mMaxMajorant = 0.0;
 };
 
@@ -115,7 +116,9 @@ private:
 class MajorantWalk
 {
 public:
-  MajorantWalk(const DensityField& field, const glm::dvec3& origin, const glm::dvec3& direction,
+  MajorantWalk(const DensityField& field,
+    const glm::dvec3& origin,
+    const glm::dvec3& direction,
     double tMax = INFINITY);
   /// The next span [t0, t1] and its majorant; false when the ray has left the grid or passed tMax.
   bool next(double& t0, double& t1, double& majorant);

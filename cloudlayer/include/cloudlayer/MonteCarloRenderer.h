@@ -62,8 +62,8 @@ struct MonteCarloImage
   LinearImage image;
   LinearImage standardError;
   std::uint64_t paths = 0;
-  std::uint64_t collisions = 0;      ///< real scattering events
-  std::uint64_t densityQueries = 0;  ///< sigma evaluations (real and null collisions, shadow rays)
+  std::uint64_t collisions = 0;     ///< real scattering events
+  std::uint64_t densityQueries = 0; ///< sigma evaluations (real and null collisions, shadow rays)
 };
 
 /// The field, built once for one sun direction: render from many cameras.
@@ -72,7 +72,8 @@ class MonteCarloRenderer
 public:
   /// Throws InputError for invalid particles, a zero or non-finite sun direction, or settings
   /// out of range.
-  MonteCarloRenderer(const Particles& particles, const glm::dvec3& directionToSun,
+  MonteCarloRenderer(const Particles& particles,
+    const glm::dvec3& directionToSun,
     const MonteCarloSettings& settings = {});
 
   /// Throws InputError for an invalid camera.
@@ -86,8 +87,10 @@ public:
     double ratioTracking = 0.0;
     double deltaTracking = 0.0;
   };
-  Transmittance estimateTransmittance(const glm::dvec3& origin, const glm::dvec3& direction,
-    int samples, std::uint64_t seed) const;
+  Transmittance estimateTransmittance(const glm::dvec3& origin,
+    const glm::dvec3& direction,
+    int samples,
+    std::uint64_t seed) const;
 
   const DensityField& field() const { return mField; }
 
@@ -98,7 +101,9 @@ private:
 };
 
 /// MonteCarloRenderer(particles, directionToSun, settings).render(camera).image.
-LinearImage renderMonteCarlo(const Particles& particles, const glm::dvec3& directionToSun,
-  const PinholeCamera& camera, const MonteCarloSettings& settings = {});
+LinearImage renderMonteCarlo(const Particles& particles,
+  const glm::dvec3& directionToSun,
+  const PinholeCamera& camera,
+  const MonteCarloSettings& settings = {});
 
 } // namespace cloudlayer
