@@ -130,9 +130,11 @@ sun_bad(unknown_option "unknown option '--latitude'"
 
 # sim_demo shade (CONTRACTS.md §9): what exists so far, and its bad input.
 # shade opens a GL context for the GPU read-back shadings (splats_gl_u8, splats_gl_f32): label gl.
-set(CLI_DEFS "-DSTDOUT_REGEX=sim_demo shade: [0-9]+ particles.*splats_gl_u8 .*rel_rmse.*splats_gl_f32 .*rel_rmse"
-  -DFILE_EXISTS=${CLI_OUT}/shade_type/splats_gl_f32.pfm)
-cli_test(shade_type gl 0 shade --type cumulus_humilis --seed 3 --size 64 --out ${CLI_OUT}/shade_type)
+set(CLI_DEFS "-DSTDOUT_REGEX=sim_demo shade: [0-9]+ particles.*montecarlo 4 spp.*splats_gl_u8 .*rel_rmse.*splats_gl_f32 .*rel_rmse"
+  -DFILE_EXISTS=${CLI_OUT}/shade_type/montecarlo.pfm)
+cli_test(shade_type gl 0 shade --type cumulus_humilis --seed 3 --size 64 --spp 4 --out ${CLI_OUT}/shade_type)
+set(CLI_DEFS "-DSTDOUT_REGEX=Monte Carlo reference: skipped \\(--spp 0\\)")
+cli_test(shade_no_montecarlo gl 0 shade --type cumulus_humilis --seed 3 --size 32 --spp 0 --out ${CLI_OUT}/shade_no_mc)
 set(CLI_DEFS "-DSTDOUT_REGEX=sim_demo shade: [0-9]+ particles" -DFILE_EXISTS=${CLI_OUT}/shade_csv/shade.json)
 cli_test(shade_csv gl 0 shade --particles ${CMAKE_CURRENT_LIST_DIR}/../data/particles/three.csv --size 32
   --sun-elev 10 --sun-az 200 --phase hg:0.85 --out ${CLI_OUT}/shade_csv)
