@@ -27,6 +27,7 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
   FiltersCore FiltersSources FiltersGeneral
   RenderingCore RenderingOpenGL2 IOImage ImagingCore InteractionStyle RenderingUI glew)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(tomlplusplus 3 REQUIRED CONFIG) # configuration files (TOML), core library only
 
 # Warnings for our own targets only (never for a consumer of the installed targets).
 add_library(cloudlayer_warnings INTERFACE)

@@ -14,7 +14,7 @@ target_include_directories(cloudlayer PUBLIC
 find_package(Threads REQUIRED) # parallelFor
 target_link_libraries(cloudlayer
   PUBLIC glm::glm Threads::Threads
-  PRIVATE cloudlayer::GeographicLib cloudlayer::Erfa
+  PRIVATE cloudlayer::GeographicLib cloudlayer::Erfa tomlplusplus::tomlplusplus
     $<BUILD_INTERFACE:cloudlayer_warnings>)
 target_compile_features(cloudlayer PUBLIC cxx_std_20)
 

@@ -11,8 +11,8 @@ PACKAGES=(
   libosmesa6 libegl-mesa0 libglx-mesa0 libgl1-mesa-dri xvfb xauth
   # maths, geography, astronomy (ERFA: sun and moon ephemeris)
   libglm-dev libgeographiclib-dev liberfa-dev
-  # JSON output, tests
-  nlohmann-json3-dev libgtest-dev
+  # JSON output, configuration files (TOML), tests
+  nlohmann-json3-dev libtomlplusplus-dev libgtest-dev
   # report plots (Debian's /usr/bin/python3)
   python3 python3-matplotlib
 )

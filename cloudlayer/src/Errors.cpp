@@ -63,6 +63,25 @@ std::size_t validSequenceLength(std::string_view text, std::size_t i)
 }
 } // namespace
 
+std::size_t findInvalidUtf8(std::string_view text)
+{
+  for (std::size_t i = 0; i < text.size();)
+  {
+    if (static_cast<unsigned char>(text[i]) < 0x80)
+    {
+      ++i;
+      continue;
+    }
+    const std::size_t length = validSequenceLength(text, i);
+    if (length == 0)
+    {
+      return i;
+    }
+    i += length;
+  }
+  return std::string_view::npos;
+}
+
 std::string escapeForMessage(std::string_view text)
 {
   std::string out;
@@ -102,8 +121,14 @@ InputError::InputError(std::string_view file, int line, int column, std::string_
 {
 }
 
-std::string InputError::formatLine(std::string_view file, int line, int column,
-  std::string_view keyPath, std::string_view expected, std::string_view found)
+InputError::InputError(std::string_view file, int line, int column, std::string_view message)
+  : std::runtime_error(formatLine(file, line, column, message))
+{
+}
+
+namespace
+{
+std::string locationPrefix(std::string_view file, int line, int column)
 {
   std::string out = escapeForMessage(file);
   if (line > 0)
@@ -114,7 +139,20 @@ std::string InputError::formatLine(std::string_view file, int line, int column,
       out += ':' + std::to_string(column);
     }
   }
-  out += ": error: ";
+  return out + ": error: ";
+}
+} // namespace
+
+std::string InputError::formatLine(std::string_view file, int line, int column,
+  std::string_view message)
+{
+  return locationPrefix(file, line, column) + escapeForMessage(message);
+}
+
+std::string InputError::formatLine(std::string_view file, int line, int column,
+  std::string_view keyPath, std::string_view expected, std::string_view found)
+{
+  std::string out = locationPrefix(file, line, column);
   if (!keyPath.empty())
   {
     out += escapeForMessage(keyPath) + ": ";

@@ -339,6 +339,24 @@ std::string formatCaseName(const testing::TestParamInfo<FormatCase>& info)
 
 INSTANTIATE_TEST_SUITE_P(Reference, InputErrorFormatTable, testing::ValuesIn(FORMAT_CASES), formatCaseName);
 
+TEST(InputError, FileLocationWithAFreeMessage)
+{
+  EXPECT_STREQ(InputError("w.toml", 3, 7, "invalid TOML: \x01").what(),
+    "w.toml:3:7: error: invalid TOML: \\x01");
+  EXPECT_STREQ(InputError("w.toml", 0, 0, "m").what(), "w.toml: error: m");
+}
+
+TEST(FindInvalidUtf8, FirstBadByte)
+{
+  using cloudlayer::findInvalidUtf8;
+  EXPECT_EQ(findInvalidUtf8(""), std::string_view::npos);
+  EXPECT_EQ(findInvalidUtf8("caf\xC3\xA9 \x01\x7F"), std::string_view::npos); // controls are UTF-8
+  EXPECT_EQ(findInvalidUtf8("caf\xE9"), 3u);
+  EXPECT_EQ(findInvalidUtf8("\xC3\xA9\xC0\xAF"), 2u);      // overlong '/'
+  EXPECT_EQ(findInvalidUtf8("ab\xED\xA0\x80"), 2u);         // surrogate U+D800
+  EXPECT_EQ(findInvalidUtf8("\xF0\x9F\x98"), 0u);           // truncated 4-byte form
+}
+
 TEST(InputError, MessageOnly)
 {
   const InputError error("unknown command 'fly'");

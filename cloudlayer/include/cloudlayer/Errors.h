@@ -14,6 +14,11 @@ namespace cloudlayer
 /// or truncated sequence, an overlong form, a surrogate or a code point above U+10FFFF.
 std::string escapeForMessage(std::string_view text);
 
+/// Offset of the first byte of `text` that is not part of a valid UTF-8 sequence (by the rules
+/// above: overlong forms, surrogates and code points above U+10FFFF are invalid), or
+/// std::string_view::npos when all of it is valid UTF-8. Control characters are valid UTF-8.
+std::size_t findInvalidUtf8(std::string_view text);
+
 /// Bad input from a file, a report or the command line. `what()` is the full one-line message:
 /// `FILE:LINE:COL: error: KEY.PATH: expected ..., found ...` when a file location is known,
 /// `error: ...` otherwise. Every part is escaped with escapeForMessage.
@@ -26,9 +31,15 @@ public:
   /// them). `keyPath` may be empty.
   InputError(std::string_view file, int line, int column, std::string_view keyPath,
     std::string_view expected, std::string_view found);
+  /// An error in a file whose message is not of the expected/found form (a syntax error):
+  /// `FILE:LINE:COL: error: MESSAGE`.
+  InputError(std::string_view file, int line, int column, std::string_view message);
 
   static std::string formatLine(std::string_view file, int line, int column,
     std::string_view keyPath, std::string_view expected, std::string_view found);
+  /// `FILE:LINE:COL: error: MESSAGE` (line and column omitted when 0), escaped.
+  static std::string formatLine(std::string_view file, int line, int column,
+    std::string_view message);
 };
 
 /// A failure that is not the user's input: a rendering backend that cannot start, an I/O
