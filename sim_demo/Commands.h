@@ -17,6 +17,7 @@ int benchCommand(const Args& args);
 int viewCommand(const Args& args);
 int shadeCommand(const Args& args);
 int sunCommand(const Args& args);
+int weatherCommand(const Args& args);
 /// Commands whose issue has not landed yet: `--help` works; running them says which issue.
 int pendingCommand(const std::string& name, const Args& args);
 

@@ -21,9 +21,6 @@ struct Pending
 const std::map<std::string, Pending>& pendingCommands()
 {
   static const std::map<std::string, Pending> commands{
-    { "weather", { "sim_demo weather FILE [--elevation-m M] | sim_demo weather --metar \"REPORT\" [--elevation-m M]",
-                   "Validate a weather file or a METAR report and print its cloud layers as JSON.",
-                   "#6" } },
     { "explain", { "sim_demo explain SCENE", "The effect plan of a scene, with the reason for each effect.",
                    "#8" } },
     { "accuracy", { "sim_demo accuracy [--out DIR]", "The accuracy-vs-time study.", "#8" } },

@@ -28,7 +28,7 @@ commands:
   bench [--suite smoke|standard] [--out DIR]   benchmark suites: bench.json and a report
   shade (--type T --seed N | --particles F)   one cloud: splats vs references (references: #4)
   sun --lat --lon --alt --utc          sun and moon position as JSON
-  weather FILE | --metar "REPORT"      validate weather, print cloud layers as JSON (issue #6)
+  weather FILE | --metar "REPORT"      validate weather, print cloud layers as JSON
   explain SCENE                        the effect plan of a scene (issue #8)
   accuracy [--out DIR]                 the accuracy-vs-time study (issue #8)
   view [SCENE]                         interactive window (X)
@@ -78,6 +78,10 @@ int dispatch(const std::vector<std::string>& words)
   if (command == "sun")
   {
     return sim_demo::sunCommand(rest);
+  }
+  if (command == "weather")
+  {
+    return sim_demo::weatherCommand(rest);
   }
   if (sim_demo::isPendingCommand(command))
   {
