@@ -174,7 +174,7 @@ int weatherCommand(const Args& args)
   if (!metar && parsed.positionals.empty())
   {
     throw cloudlayer::InputError("sim_demo weather: expected a weather FILE or --metar \"REPORT\", "
-                                 "found nothing; see sim_demo weather --help");
+                                 "found nothing (see sim_demo weather --help)");
   }
   const cloudlayer::Weather weather = metar
     ? cloudlayer::weatherFromMetar(cloudlayer::parseMetar(*metar), elevationM)

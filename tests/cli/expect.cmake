@@ -1,6 +1,6 @@
 # Runs one command and checks its exit code and output (the error paths of CONTRACTS.md §1).
 #   cmake -DCOMMAND="a|b|c" -DEXPECT_RC=2 [-DSTDERR_REGEX=...] [-DSTDOUT_REGEX=...]
-#         [-DSTDERR_LINES=1] [-DFILE_EXISTS=path] [-DENV="K=V;K2=V2"] [-DUNSET_ENV="K;K2"] -P expect.cmake
+#         [-DSTDERR_EXACT=line] [-DSTDERR_LINES=1] [-DFILE_EXISTS=path] [-DENV="K=V;K2=V2"] [-DUNSET_ENV="K;K2"] -P expect.cmake
 foreach(kv IN LISTS ENV)
   string(FIND "${kv}" "=" eq)
   string(SUBSTRING "${kv}" 0 ${eq} key)
@@ -19,6 +19,9 @@ if(NOT "${rc}" STREQUAL "${EXPECT_RC}")
 endif()
 if(DEFINED STDERR_REGEX AND NOT err MATCHES "${STDERR_REGEX}")
   message(FATAL_ERROR "stderr does not match '${STDERR_REGEX}'\n${context}")
+endif()
+if(DEFINED STDERR_EXACT AND NOT err STREQUAL "${STDERR_EXACT}\n")
+  message(FATAL_ERROR "stderr is not exactly the line\n${STDERR_EXACT}\n${context}")
 endif()
 if(DEFINED STDOUT_REGEX AND NOT out MATCHES "${STDOUT_REGEX}")
   message(FATAL_ERROR "stdout does not match '${STDOUT_REGEX}'\n${context}")

@@ -144,3 +144,6 @@ set(CLI_DEFS "-DSTDERR_REGEX=^error: sim_demo shade: --sun-dir: expected X,Y,Z \
 cli_test(shade_bad_vector unit 2 shade --type stratus --sun-dir 1,2)
 set(CLI_DEFS "-DSTDERR_REGEX=^error: phase function 'hg:2'" -DSTDERR_LINES=1)
 cli_test(shade_bad_phase unit 2 shade --type stratus --phase hg:2)
+
+# sim_demo weather (CONTRACTS.md §4): weather files, METAR reports, the bad-file corpus.
+include(${CMAKE_CURRENT_LIST_DIR}/weather.cmake)

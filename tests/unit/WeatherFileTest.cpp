@@ -184,11 +184,11 @@ TEST(WeatherFile, BadValues)
   const std::string layer = "[[layers]]\ntype = \"stratus\"\ncover = \"OVC\"\n";
   EXPECT_EQ(messageOf(layer + "base_agl_m = 300.0\ntop_agl_m = 600.0\nregion = { lat_min = 10.0, "
                               "lat_max = 5.0, lon_west = 0.0, lon_east = 1.0 }\n"),
-    "w.toml:6:37: error: layers[0].region.lat_max: expected a latitude above lat_min (10), found "
+    "w.toml:6:38: error: layers[0].region.lat_max: expected a latitude above lat_min (10), found "
     "5.0");
   EXPECT_EQ(messageOf(layer + "base_agl_m = 300.0\ntop_agl_m = 600.0\nregion = { lat_min = 1.0, "
                               "lat_max = 5.0, lon_west = 20.0, lon_east = 20.0 }\n"),
-    "w.toml:6:68: error: layers[0].region.lon_east: expected a longitude other than lon_west (a "
+    "w.toml:6:70: error: layers[0].region.lon_east: expected a longitude other than lon_west (a "
     "box across the antimeridian has lon_west > lon_east), found 20.0");
   EXPECT_EQ(messageOf(layer + "base_agl_m = 300.0\ntop_agl_m = 600.0\nregion = { lat_min = 1.0, "
                               "radius_m = 5.0 }\n"),
@@ -197,7 +197,7 @@ TEST(WeatherFile, BadValues)
     "both");
   EXPECT_EQ(messageOf(layer + "base_agl_m = 300.0\ntop_agl_m = 600.0\nregion = { centre_lat = "
                               "1.0, centre_lon = 2.0, radius_m = 0.0 }\n"),
-    "w.toml:6:54: error: layers[0].region.radius_m: expected a number in (0, 5e+06] (metres), "
+    "w.toml:6:59: error: layers[0].region.radius_m: expected a number in (0, 5e+06] (metres), "
     "found 0.0");
   EXPECT_EQ(messageOf(layer + "base_agl_m = -10.0\ntop_agl_m = 600.0\n"),
     "w.toml:4:14: error: layers[0].base_agl_m: expected a number in [0, 25000] (metres), found "
