@@ -6,6 +6,8 @@ set -euo pipefail
 PACKAGES=(
   # toolchain (g++ brings libasan8 and libubsan1 for the sanitizer build)
   build-essential cmake ninja-build pkg-config git
+  # fuzz targets (scripts/run-fuzz.sh): clang-14 and its libFuzzer/sanitizer runtimes
+  clang-14 libclang-rt-14-dev
   # rendering: VTK 9.1 (an X/GLX build with GLEW) and Mesa: EGL surfaceless, OSMesa, X/Xvfb
   libvtk9-dev libglew-dev libgl-dev libegl-dev libx11-dev libosmesa6-dev
   libosmesa6 libegl-mesa0 libglx-mesa0 libgl1-mesa-dri xvfb xauth

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs what is missing (Debian 12), builds, and runs the whole test suite: every CTest tier
 # (unit, gl, slow), the sanitizer build (ASan + UBSan) of the unit and gl tests, and the smoke
-# benchmark. CLOUDLAYER_WERROR=ON (as .ci/run sets) turns warnings into errors.
+# benchmark, and the fuzz targets (libFuzzer, clang-14) for CLOUDLAYER_FUZZ_SECONDS each (default
+# 60). CLOUDLAYER_WERROR=ON (as .ci/run sets) turns warnings into errors.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -27,6 +28,10 @@ ctest --test-dir build-asan --output-on-failure -j "$jobs" -L unit | tee build-a
 ASAN_OPTIONS=detect_leaks=0 ctest --test-dir build-asan --output-on-failure -j "$jobs" -L gl -LE slow \
   | tee build-asan/ctest-asan-gl.log
 
+echo "== fuzzing (libFuzzer, clang-14, ASan + UBSan): METAR reports, configuration files"
+mkdir -p build-fuzz
+./scripts/run-fuzz.sh "${CLOUDLAYER_FUZZ_SECONDS:-60}" | tee build-fuzz/run-fuzz.log
+
 echo "== smoke benchmark"
 ./build/sim_demo/sim_demo bench --suite smoke --out build/bench-smoke
 
@@ -34,3 +39,4 @@ echo "== summary"
 echo "all tiers:  $(grep -E 'tests passed' build/ctest-all.log)"
 echo "sanitizers, unit: $(grep -E 'tests passed' build-asan/ctest-asan-unit.log)"
 echo "sanitizers, gl:   $(grep -E 'tests passed' build-asan/ctest-asan-gl.log)"
+echo "fuzzing:          $(tail -n 1 build-fuzz/run-fuzz.log)"

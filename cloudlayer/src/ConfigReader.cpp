@@ -696,29 +696,177 @@ ConfigDocument::ConfigDocument(std::shared_ptr<const ConfigValue::Document> docu
 {
 }
 
+namespace
+{
+// Line and column (from 1) of byte `offset`, counting columns in characters as the TOML parser
+// does.
+std::pair<int, int> positionOf(std::string_view text, std::size_t offset)
+{
+  int line = 1;
+  int column = 1;
+  for (std::size_t i = 0; i < offset && i < text.size(); ++i)
+  {
+    const auto byte = static_cast<unsigned char>(text[i]);
+    if (byte == '\n')
+    {
+      ++line;
+      column = 1;
+    }
+    else if ((byte & 0xC0u) != 0x80u)
+    {
+      ++column;
+    }
+  }
+  return { line, column };
+}
+
+bool isAscii(char c)
+{
+  return static_cast<unsigned char>(c) < 0x80;
+}
+
+// The UTF-8 character at `offset` (the text is valid UTF-8 by then).
+std::string characterAt(std::string_view text, std::size_t offset)
+{
+  std::size_t end = offset + 1;
+  while (end < text.size() && (static_cast<unsigned char>(text[end]) & 0xC0u) == 0x80u)
+  {
+    ++end;
+  }
+  return std::string(text.substr(offset, end - offset));
+}
+
+[[noreturn]] void nonAsciiError(std::string_view text, std::size_t offset, std::string_view fileName,
+  std::string_view where)
+{
+  const auto [line, column] = positionOf(text, offset);
+  throw InputError(fileName, line, column,
+    std::string("invalid TOML: expected ") + std::string(where) + ", found '" +
+      characterAt(text, offset) + "'");
+}
+
+bool startsWithAt(std::string_view text, std::size_t i, std::string_view prefix)
+{
+  return text.substr(i, prefix.size()) == prefix;
+}
+
+// Non-ASCII text is valid TOML only inside strings and comments. Debian's toml++ 3.3.0 reaches
+// __builtin_unreachable() (undefined behaviour, found by fuzz/fuzz_weather_file) when it tests a
+// non-ASCII character for whitespace: outside strings and comments, and in a multi-line basic
+// string right after a line-ending backslash. A small lexer of strings and comments refuses
+// those inputs before the parser sees them; the first case is invalid TOML anyway, the second
+// is refused as a limit of the parser.
+void checkNonAsciiPlacement(std::string_view text, std::string_view fileName)
+{
+  const std::size_t n = text.size();
+  std::size_t i = 0;
+  while (i < n)
+  {
+    const char c = text[i];
+    if (c == '#')
+    {
+      while (i < n && text[i] != '\n')
+      {
+        ++i;
+      }
+    }
+    else if (startsWithAt(text, i, "\"\"\""))
+    {
+      i += 3;
+      while (i < n)
+      {
+        if (text[i] == '\\')
+        {
+          ++i;
+          if (i < n && !isAscii(text[i]))
+          {
+            nonAsciiError(text, i, fileName, "an escape sequence after a backslash");
+          }
+          std::size_t j = i;
+          while (j < n && (text[j] == ' ' || text[j] == '\t'))
+          {
+            ++j;
+          }
+          if (j < n && (text[j] == '\n' || text[j] == '\r'))
+          {
+            while (j < n && (text[j] == ' ' || text[j] == '\t' || text[j] == '\n' || text[j] == '\r'))
+            {
+              ++j;
+            }
+            if (j < n && !isAscii(text[j]))
+            {
+              nonAsciiError(text, j, fileName,
+                "an ASCII character first after a line-ending backslash (a limit of the TOML "
+                "parser)");
+            }
+            i = j;
+          }
+          else
+          {
+            ++i;
+          }
+          continue;
+        }
+        if (startsWithAt(text, i, "\"\"\""))
+        {
+          i += 3;
+          for (int extra = 0; extra < 2 && i < n && text[i] == '"'; ++extra)
+          {
+            ++i;
+          }
+          break;
+        }
+        ++i;
+      }
+    }
+    else if (startsWithAt(text, i, "'''"))
+    {
+      i += 3;
+      while (i < n && !startsWithAt(text, i, "'''"))
+      {
+        ++i;
+      }
+      i += 3;
+      for (int extra = 0; extra < 2 && i < n && text[i] == '\''; ++extra)
+      {
+        ++i;
+      }
+    }
+    else if (c == '"' || c == '\'')
+    {
+      // A one-line string: to its closing quote or the end of the line (the parser reports an
+      // unterminated one).
+      ++i;
+      while (i < n && text[i] != c && text[i] != '\n')
+      {
+        i += (c == '"' && text[i] == '\\' && i + 1 < n && text[i + 1] != '\n') ? 2 : 1;
+      }
+      if (i < n && text[i] == c)
+      {
+        ++i;
+      }
+    }
+    else if (!isAscii(c))
+    {
+      nonAsciiError(text, i, fileName, "ASCII outside strings and comments");
+    }
+    else
+    {
+      ++i;
+    }
+  }
+}
+} // namespace
+
 ConfigDocument ConfigDocument::parse(std::string_view text, std::string_view fileName)
 {
   if (const std::size_t bad = findInvalidUtf8(text); bad != std::string_view::npos)
   {
-    // Line and column of the bad byte, counting columns in characters as the TOML parser does.
-    int line = 1;
-    int column = 1;
-    for (std::size_t i = 0; i < bad; ++i)
-    {
-      const auto byte = static_cast<unsigned char>(text[i]);
-      if (byte == '\n')
-      {
-        ++line;
-        column = 1;
-      }
-      else if ((byte & 0xC0u) != 0x80u)
-      {
-        ++column;
-      }
-    }
+    const auto [line, column] = positionOf(text, bad);
     throw InputError(fileName, line, column, "", "UTF-8 text",
       "the byte " + std::string(1, text[bad]));
   }
+  checkNonAsciiPlacement(text, fileName);
   auto document = std::make_shared<ConfigValue::Document>();
   document->fileName = std::string(fileName);
   try

@@ -299,6 +299,18 @@ INSTANTIATE_TEST_SUITE_P(ConfigReader, ConfigReaderBadText,
     BadText{ "overlong", "a = \"\xc0\xaf\"\n", "t.toml:1:6: error: expected UTF-8 text, found the byte \\xc0" },
     BadText{ "nulByte", "a = 1\0\n"sv,
       "t.toml:1:6: error: invalid TOML (decimal integer): expected digit, saw '\\u0000'" },
+    BadText{ "nonAsciiKey", "\xc4\xb0 = 1\n",
+      "t.toml:1:1: error: invalid TOML: expected ASCII outside strings and comments, found "
+      "'\xc4\xb0'" },
+    BadText{ "nonAsciiAfterValue", "a = \"x\" # ok \xc3\xa9\nb = 1 \xc2\xa0\n",
+      "t.toml:2:7: error: invalid TOML: expected ASCII outside strings and comments, found "
+      "'\xc2\xa0'" },
+    BadText{ "nonAsciiAfterLineEndingBackslash", "a = \"\"\"x\\\n  \xc4\xb0\"\"\"\n",
+      "t.toml:2:3: error: invalid TOML: expected an ASCII character first after a line-ending "
+      "backslash (a limit of the TOML parser), found '\xc4\xb0'" },
+    BadText{ "nonAsciiEscape", "a = \"\"\"x\\\xc4\xb0\"\"\"\n",
+      "t.toml:1:10: error: invalid TOML: expected an escape sequence after a backslash, found "
+      "'\xc4\xb0'" },
     BadText{ "empty", "", "t.toml:1:1: error: expected KEY = VALUE lines (TOML), found an empty file" },
     BadText{ "blank", " \n\n\t\r\n",
       "t.toml:1:1: error: expected KEY = VALUE lines (TOML), found an empty file" },
@@ -310,6 +322,17 @@ TEST_P(ConfigReaderBadText, ThrowsInputErrorWithTheExactMessage)
 {
   EXPECT_EQ(messageOf([&] { ConfigDocument::parse(GetParam().text, "t.toml"); }),
     GetParam().message);
+}
+
+TEST(ConfigReader, NonAsciiInStringsAndCommentsIsRead)
+{
+  const ConfigTable root = rootOf("# caf\xc3\xa9\n\"cl\xc3\xa9\" = \"\xc4\xb0\\\"\xc4\xb0\" # \xc4\xb0\n"
+                                  "b = '\xc4\xb0'\nc = \"\"\"\n\xc4\xb0\\\n  x\xc4\xb0\"\"\"\"\n"
+                                  "d = '''\xc4\xb0'''''\n");
+  EXPECT_EQ(root.string("cl\xc3\xa9"), "\xc4\xb0\"\xc4\xb0");
+  EXPECT_EQ(root.string("b"), "\xc4\xb0");
+  EXPECT_EQ(root.string("c"), "\xc4\xb0x\xc4\xb0\"");
+  EXPECT_EQ(root.string("d"), "\xc4\xb0''");
 }
 
 TEST(ConfigReader, FileNamesAreEscaped)
