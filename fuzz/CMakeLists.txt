@@ -25,6 +25,7 @@ endif()
 set(ROOT ${CMAKE_CURRENT_SOURCE_DIR}/..)
 find_package(glm REQUIRED)
 include(${ROOT}/cmake/cloudlayerGeographicLib.cmake)
+include(${ROOT}/cmake/cloudlayerErfa.cmake) # UtcTime (leap seconds)
 # toml++ header-only here, so that its parser is instrumented too and the fuzzer can find its
 # way into valid TOML (the main build links Debian's shared library).
 find_path(TOMLPLUSPLUS_INCLUDE_DIR toml++/toml.h REQUIRED)
@@ -36,13 +37,15 @@ add_library(cloudlayer_parsers STATIC
   ${ROOT}/cloudlayer/src/ConfigReader.cpp
   ${ROOT}/cloudlayer/src/Errors.cpp
   ${ROOT}/cloudlayer/src/Metar.cpp
+  ${ROOT}/cloudlayer/src/SceneFile.cpp
   ${ROOT}/cloudlayer/src/Suggest.cpp
+  ${ROOT}/cloudlayer/src/UtcTime.cpp
   ${ROOT}/cloudlayer/src/Weather.cpp
   ${ROOT}/cloudlayer/src/WeatherFile.cpp)
 target_include_directories(cloudlayer_parsers PUBLIC ${ROOT}/cloudlayer/include)
 target_include_directories(cloudlayer_parsers SYSTEM PRIVATE ${TOMLPLUSPLUS_INCLUDE_DIR})
 target_compile_definitions(cloudlayer_parsers PRIVATE TOML_HEADER_ONLY=1)
-target_link_libraries(cloudlayer_parsers PUBLIC glm::glm PRIVATE cloudlayer::GeographicLib)
+target_link_libraries(cloudlayer_parsers PUBLIC glm::glm PRIVATE cloudlayer::GeographicLib cloudlayer::Erfa)
 # fuzzer-no-link: instrument the library; the targets link libFuzzer's main.
 target_compile_options(cloudlayer_parsers PRIVATE -fsanitize=fuzzer-no-link,address,undefined
   -fno-sanitize-recover=all -fno-omit-frame-pointer)

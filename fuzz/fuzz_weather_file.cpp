@@ -1,7 +1,7 @@
 // libFuzzer target: any bytes as a configuration file. ConfigDocument::parse and the weather
-// file reader either succeed or throw InputError with a one-line printable message; the generic
-// walk reads every value of every table with each typed accessor, so the validation layer's
-// type and range checks see every kind of value. Another exception, a sanitizer report or a
+// and scene file readers either succeed or throw InputError with a one-line printable message;
+// the generic walk reads every value of every table with each typed accessor, so the validation
+// layer's type and range checks see every kind of value. Another exception, a sanitizer report or a
 // broken invariant is a bug.
 #include <cstdint>
 #include <cstdlib>
@@ -9,6 +9,7 @@
 #include <string_view>
 
 #include "cloudlayer/ConfigReader.h"
+#include "cloudlayer/SceneFile.h"
 #include "cloudlayer/WeatherFile.h"
 #include "FuzzChecks.h"
 
@@ -69,7 +70,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string_view text(reinterpret_cast<const char*>(data), size);
   try
   {
-    const cloudlayer::ConfigDocument document = cloudlayer::ConfigDocument::parse(text, "fuzz.toml");
+    const cloudlayer::ConfigDocument document =
+      cloudlayer::ConfigDocument::parse(text, "fuzz.toml");
     walk(document.root().value(), 0);
     try
     {
@@ -78,6 +80,20 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     catch (const cloudlayer::InputError& e)
     {
       checkMessage(e.what());
+    }
+    // As a scene. Its bare weather and path names resolve under /nonexistent, to nothing; an
+    // input with a '/' could name a real file (an absolute path), so it is not read as a scene,
+    // to keep the fuzzer away from the machine's files.
+    if (text.find('/') == std::string_view::npos)
+    {
+      try
+      {
+        cloudlayer::readSceneFile(document, "/nonexistent/scenes", "/nonexistent");
+      }
+      catch (const cloudlayer::InputError& e)
+      {
+        checkMessage(e.what());
+      }
     }
   }
   catch (const cloudlayer::InputError& e)

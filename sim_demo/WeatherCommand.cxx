@@ -1,5 +1,5 @@
-// `sim_demo weather FILE [--elevation-m M]` / `sim_demo weather --metar "REPORT" [--elevation-m M]`:
-// validates a weather file or a METAR report and prints its cloud layers as the JSON of
+// `sim_demo weather FILE [--elevation-m M]` / `sim_demo weather --metar "REPORT" [--elevation-m
+// M]`: validates a weather file or a METAR report and prints its cloud layers as the JSON of
 // CONTRACTS.md §4 (cloudlayer/WeatherFile.h and cloudlayer/Metar.h do the reading).
 #include <cmath>
 #include <iostream>
@@ -73,7 +73,8 @@ ordered_json layerJson(const cloudlayer::CloudLayer& layer, std::optional<double
   j["base_agl_m"] = optionalJson(baseAgl, 10.0);
   j["base_msl_m"] =
     optionalJson(layer.base ? heightMslM(*layer.base, elevationM) : std::nullopt, 10.0);
-  j["top_msl_m"] = optionalJson(layer.top ? heightMslM(*layer.top, elevationM) : std::nullopt, 10.0);
+  j["top_msl_m"] =
+    optionalJson(layer.top ? heightMslM(*layer.top, elevationM) : std::nullopt, 10.0);
   j["type"] = std::string(cloudlayer::cloudTypeName(layer.type));
   switch (layer.convective)
   {
@@ -88,7 +89,8 @@ ordered_json layerJson(const cloudlayer::CloudLayer& layer, std::optional<double
       break;
   }
   // Beyond §4: what a scene builds the layer's clouds from.
-  j["top_agl_m"] = optionalJson(layer.top ? heightAglM(*layer.top, elevationM) : std::nullopt, 10.0);
+  j["top_agl_m"] =
+    optionalJson(layer.top ? heightAglM(*layer.top, elevationM) : std::nullopt, 10.0);
   if (layer.estimatedBaseAglM)
   {
     j["estimated_base_agl_m"] = rounded(*layer.estimatedBaseAglM, 10.0);
@@ -146,17 +148,20 @@ ordered_json weatherJson(const cloudlayer::Weather& weather)
 int weatherCommand(const Args& args)
 {
   const CommandSpec spec{ "weather",
-    "sim_demo weather FILE [--elevation-m M] | sim_demo weather --metar \"REPORT\" [--elevation-m M]",
+    "sim_demo weather FILE [--elevation-m M] | sim_demo weather --metar \"REPORT\" [--elevation-m "
+    "M]",
     "Validate a weather file (config/weather/*.toml, format in config/README.md) or a METAR\n"
     "report and print its cloud layers as JSON (CONTRACTS.md §4), lowest first. METAR heights\n"
     "are above the aerodrome; --elevation-m gives the MSL heights. Bad input: one line,\n"
     "FILE:LINE:COL: error: ... for files, exit code 2.",
     { { "--metar", "REPORT", "a METAR or SPECI report, in quotes, instead of FILE" },
-      { "--elevation-m", "M",
+      { "--elevation-m",
+        "M",
         "ground (aerodrome) elevation, metres MSL, in " +
           rangeText(cloudlayer::WEATHER_MIN_ELEVATION_M, cloudlayer::WEATHER_MAX_ELEVATION_M) +
           "; replaces a file's elevation_m" } },
-    1, "FILE" };
+    1,
+    "FILE" };
   const ParsedArgs parsed = parseCommandLine(spec, args);
   if (parsed.has("--help"))
   {
@@ -164,7 +169,9 @@ int weatherCommand(const Args& args)
     return 0;
   }
   const std::optional<double> elevationM = parsed.numberValue("--elevation-m",
-    cloudlayer::WEATHER_MIN_ELEVATION_M, cloudlayer::WEATHER_MAX_ELEVATION_M, false);
+    cloudlayer::WEATHER_MIN_ELEVATION_M,
+    cloudlayer::WEATHER_MAX_ELEVATION_M,
+    false);
   const std::optional<std::string> metar = parsed.value("--metar");
   if (metar && !parsed.positionals.empty())
   {
@@ -176,9 +183,9 @@ int weatherCommand(const Args& args)
     throw cloudlayer::InputError("sim_demo weather: expected a weather FILE or --metar \"REPORT\", "
                                  "found nothing (see sim_demo weather --help)");
   }
-  const cloudlayer::Weather weather = metar
-    ? cloudlayer::weatherFromMetar(cloudlayer::parseMetar(*metar), elevationM)
-    : cloudlayer::loadWeatherFile(parsed.positionals.front(), elevationM);
+  const cloudlayer::Weather weather =
+    metar ? cloudlayer::weatherFromMetar(cloudlayer::parseMetar(*metar), elevationM)
+          : cloudlayer::loadWeatherFile(parsed.positionals.front(), elevationM);
   std::cout << weatherJson(weather).dump(2) << "\n";
   return 0;
 }

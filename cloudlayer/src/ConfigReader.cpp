@@ -30,13 +30,13 @@ const toml::node& nodeOf(const void* node)
 
 bool isBareKey(std::string_view key)
 {
-  return !key.empty() &&
-    std::all_of(key.begin(), key.end(),
-      [](char c)
-      {
-        return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') ||
-          c == '_' || c == '-';
-      });
+  return !key.empty() && std::all_of(key.begin(),
+                           key.end(),
+                           [](char c)
+                           {
+                             return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') ||
+                                    (c >= '0' && c <= '9') || c == '_' || c == '-';
+                           });
 }
 
 // A key as a path shows it: bare keys as they are, others quoted as TOML would write them.
@@ -96,7 +96,7 @@ std::string syntaxMessage(std::string_view description)
     if (const std::size_t colon = rest.find(": "); colon != std::string_view::npos)
     {
       return "invalid TOML (" + std::string(rest.substr(0, colon)) +
-        "): " + std::string(rest.substr(colon + 2));
+             "): " + std::string(rest.substr(colon + 2));
     }
   }
   std::string text(description);
@@ -128,7 +128,10 @@ NumberRange NumberRange::atLeast(double min, std::string unit)
 NumberRange NumberRange::finite(std::string unit)
 {
   return NumberRange{ -std::numeric_limits<double>::infinity(),
-    std::numeric_limits<double>::infinity(), false, false, std::move(unit) };
+    std::numeric_limits<double>::infinity(),
+    false,
+    false,
+    std::move(unit) };
 }
 
 bool NumberRange::contains(double value) const
@@ -150,7 +153,7 @@ std::string NumberRange::describe() const
   if (hasMin && hasMax)
   {
     out += std::string(" in ") + (minExclusive ? "(" : "[") + formatNumber(min) + ", " +
-      formatNumber(max) + (maxExclusive ? ")" : "]");
+           formatNumber(max) + (maxExclusive ? ")" : "]");
   }
   else if (hasMin)
   {
@@ -188,7 +191,8 @@ std::string formatNumber(double value)
 
 // ---- ConfigValue ------------------------------------------------------------------------------
 
-ConfigValue::ConfigValue(std::shared_ptr<const Document> document, const void* node,
+ConfigValue::ConfigValue(std::shared_ptr<const Document> document,
+  const void* node,
   std::string keyPath)
   : mDocument(std::move(document))
   , mNode(node)
@@ -339,8 +343,7 @@ double ConfigValue::number(const NumberRange& range) const
 
 std::int64_t ConfigValue::integer(std::int64_t min, std::int64_t max, std::string_view unit) const
 {
-  std::string expected =
-    "an integer in [" + std::to_string(min) + ", " + std::to_string(max) + "]";
+  std::string expected = "an integer in [" + std::to_string(min) + ", " + std::to_string(max) + "]";
   if (!unit.empty())
   {
     expected += " (" + std::string(unit) + ")";
@@ -465,7 +468,9 @@ std::vector<KeyInFile> keysInFileOrder(const toml::table& table)
     keys.push_back(
       KeyInFile{ std::string(key.str()), static_cast<int>(at.line), static_cast<int>(at.column) });
   }
-  std::stable_sort(keys.begin(), keys.end(), [](const KeyInFile& a, const KeyInFile& b)
+  std::stable_sort(keys.begin(),
+    keys.end(),
+    [](const KeyInFile& a, const KeyInFile& b)
     { return a.line != b.line ? a.line < b.line : a.column < b.column; });
   return keys;
 }
@@ -511,7 +516,8 @@ ConfigValue ConfigTable::get(std::string_view key, std::string_view expected) co
   return *value;
 }
 
-void ConfigTable::fail(std::string_view keyPath, std::string_view expected,
+void ConfigTable::fail(std::string_view keyPath,
+  std::string_view expected,
   std::string_view found) const
 {
   throw InputError(fileName(), line(), column(), keyPath, expected, found);
@@ -540,13 +546,18 @@ void ConfigTable::checkKeys(std::span<const std::string> known) const
     {
       expected += " (one of " + listText(known, ", ") + ")";
     }
-    throw InputError(fileName(), k.line, k.column, pathOf(k.key), expected,
+    throw InputError(fileName(),
+      k.line,
+      k.column,
+      pathOf(k.key),
+      expected,
       "unknown key '" + shortened(k.key) + "'");
   }
 }
 
 std::optional<std::string> ConfigTable::whichOf(
-  std::initializer_list<std::string_view> alternatives, bool required) const
+  std::initializer_list<std::string_view> alternatives,
+  bool required) const
 {
   const std::vector<std::string> names = toStrings(alternatives);
   const toml::table& table = tableOf(mValue.mNode);
@@ -568,7 +579,10 @@ std::optional<std::string> ConfigTable::whichOf(
   }
   if (present.size() > 1)
   {
-    throw InputError(fileName(), present[1].line, present[1].column, pathOf(present[1].key),
+    throw InputError(fileName(),
+      present[1].line,
+      present[1].column,
+      pathOf(present[1].key),
       "only one of " + listText(names, " or "),
       "both " + present[0].key + " and " + present[1].key);
   }
@@ -596,14 +610,18 @@ std::string integerText(std::int64_t min, std::int64_t max, std::string_view uni
 }
 } // namespace
 
-std::int64_t ConfigTable::integer(std::string_view key, std::int64_t min, std::int64_t max,
+std::int64_t ConfigTable::integer(std::string_view key,
+  std::int64_t min,
+  std::int64_t max,
   std::string_view unit) const
 {
   return get(key, integerText(min, max, unit)).integer(min, max, unit);
 }
 
-std::optional<std::int64_t> ConfigTable::optionalInteger(std::string_view key, std::int64_t min,
-  std::int64_t max, std::string_view unit) const
+std::optional<std::int64_t> ConfigTable::optionalInteger(std::string_view key,
+  std::int64_t min,
+  std::int64_t max,
+  std::string_view unit) const
 {
   const std::optional<ConfigValue> value = find(key);
   return value ? std::optional<std::int64_t>(value->integer(min, max, unit)) : std::nullopt;
@@ -660,7 +678,7 @@ std::vector<ConfigTable> ConfigTable::tables(std::string_view key, std::size_t m
   if (minCount > 0)
   {
     expected = "an array of at least " + std::to_string(minCount) +
-      (minCount == 1 ? " table" : " tables") + " ([[" + keyText(key) + "]] sections)";
+               (minCount == 1 ? " table" : " tables") + " ([[" + keyText(key) + "]] sections)";
   }
   const std::optional<ConfigValue> value = find(key);
   if (!value)
@@ -736,11 +754,15 @@ std::string characterAt(std::string_view text, std::size_t offset)
   return std::string(text.substr(offset, end - offset));
 }
 
-[[noreturn]] void nonAsciiError(std::string_view text, std::size_t offset, std::string_view fileName,
+[[noreturn]] void nonAsciiError(std::string_view text,
+  std::size_t offset,
+  std::string_view fileName,
   std::string_view where)
 {
   const auto [line, column] = positionOf(text, offset);
-  throw InputError(fileName, line, column,
+  throw InputError(fileName,
+    line,
+    column,
     std::string("invalid TOML: expected ") + std::string(where) + ", found '" +
       characterAt(text, offset) + "'");
 }
@@ -789,13 +811,16 @@ void checkNonAsciiPlacement(std::string_view text, std::string_view fileName)
           }
           if (j < n && (text[j] == '\n' || text[j] == '\r'))
           {
-            while (j < n && (text[j] == ' ' || text[j] == '\t' || text[j] == '\n' || text[j] == '\r'))
+            while (
+              j < n && (text[j] == ' ' || text[j] == '\t' || text[j] == '\n' || text[j] == '\r'))
             {
               ++j;
             }
             if (j < n && !isAscii(text[j]))
             {
-              nonAsciiError(text, j, fileName,
+              nonAsciiError(text,
+                j,
+                fileName,
                 "an ASCII character first after a line-ending backslash (a limit of the TOML "
                 "parser)");
             }
@@ -863,8 +888,8 @@ ConfigDocument ConfigDocument::parse(std::string_view text, std::string_view fil
   if (const std::size_t bad = findInvalidUtf8(text); bad != std::string_view::npos)
   {
     const auto [line, column] = positionOf(text, bad);
-    throw InputError(fileName, line, column, "", "UTF-8 text",
-      "the byte " + std::string(1, text[bad]));
+    throw InputError(
+      fileName, line, column, "", "UTF-8 text", "the byte " + std::string(1, text[bad]));
   }
   checkNonAsciiPlacement(text, fileName);
   auto document = std::make_shared<ConfigValue::Document>();
@@ -875,14 +900,21 @@ ConfigDocument ConfigDocument::parse(std::string_view text, std::string_view fil
   }
   catch (const toml::parse_error& e)
   {
-    throw InputError(fileName, static_cast<int>(e.source().begin.line),
-      static_cast<int>(e.source().begin.column), syntaxMessage(e.description()));
+    throw InputError(fileName,
+      static_cast<int>(e.source().begin.line),
+      static_cast<int>(e.source().begin.column),
+      syntaxMessage(e.description()));
   }
   if (document->root.empty())
   {
-    const bool blank = std::all_of(text.begin(), text.end(),
+    const bool blank = std::all_of(text.begin(),
+      text.end(),
       [](char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; });
-    throw InputError(fileName, 1, 1, "", "KEY = VALUE lines (TOML)",
+    throw InputError(fileName,
+      1,
+      1,
+      "",
+      "KEY = VALUE lines (TOML)",
       blank ? "an empty file" : "no key (only comments)");
   }
   return ConfigDocument(std::move(document));

@@ -8,12 +8,25 @@
 namespace cloudlayer
 {
 
-MetarSyntaxError::MetarSyntaxError(std::string token, std::size_t word, std::size_t column,
+namespace
+{
+// `'TOKEN' (word N, column C)`, or `nothing` for an empty report.
+std::string foundTextOf(const std::string& token, std::size_t word, std::size_t column)
+{
+  if (token.empty())
+  {
+    return "nothing";
+  }
+  return "'" + token + "' (word " + std::to_string(word) + ", column " + std::to_string(column) +
+         ")";
+}
+} // namespace
+
+MetarSyntaxError::MetarSyntaxError(std::string token,
+  std::size_t word,
+  std::size_t column,
   std::string expected)
-  : InputError("METAR: expected " + expected + ", found " +
-      (token.empty() ? std::string("nothing")
-                     : "'" + token + "' (word " + std::to_string(word) + ", column " +
-                         std::to_string(column) + ")"))
+  : InputError("METAR: expected " + expected + ", found " + foundTextOf(token, word, column))
   , mToken(std::move(token))
   , mWord(word)
   , mColumn(column)
@@ -23,12 +36,7 @@ MetarSyntaxError::MetarSyntaxError(std::string token, std::size_t word, std::siz
 
 std::string MetarSyntaxError::foundText() const
 {
-  if (mToken.empty())
-  {
-    return "nothing";
-  }
-  return "'" + mToken + "' (word " + std::to_string(mWord) + ", column " +
-    std::to_string(mColumn) + ")";
+  return foundTextOf(mToken, mWord, mColumn);
 }
 
 namespace
@@ -48,20 +56,20 @@ std::vector<Token> splitWords(std::string_view report)
   while (i < report.size())
   {
     while (i < report.size() &&
-      (report[i] == ' ' || report[i] == '\t' || report[i] == '\n' || report[i] == '\r'))
+           (report[i] == ' ' || report[i] == '\t' || report[i] == '\n' || report[i] == '\r'))
     {
       ++i;
     }
     const std::size_t start = i;
     while (i < report.size() &&
-      !(report[i] == ' ' || report[i] == '\t' || report[i] == '\n' || report[i] == '\r'))
+           !(report[i] == ' ' || report[i] == '\t' || report[i] == '\n' || report[i] == '\r'))
     {
       ++i;
     }
     if (i > start)
     {
-      tokens.push_back(Token{ std::string(report.substr(start, i - start)), tokens.size() + 1,
-        start + 1 });
+      tokens.push_back(
+        Token{ std::string(report.substr(start, i - start)), tokens.size() + 1, start + 1 });
     }
   }
   // The end-of-message marker of bulletins: "... Q1013=".
@@ -127,9 +135,37 @@ bool isWeatherPhenomenon(std::string_view s)
   {
     s.remove_prefix(2);
   }
-  static constexpr std::array<std::string_view, 31> CODES{ "MI", "BC", "PR", "DR", "BL", "SH",
-    "TS", "FZ", "DZ", "RA", "SN", "SG", "IC", "PL", "GR", "GS", "UP", "BR", "FG", "FU", "VA", "DU",
-    "SA", "HZ", "PY", "PO", "SQ", "FC", "SS", "DS", "TS" };
+  static constexpr std::array<std::string_view, 31> CODES{ "MI",
+    "BC",
+    "PR",
+    "DR",
+    "BL",
+    "SH",
+    "TS",
+    "FZ",
+    "DZ",
+    "RA",
+    "SN",
+    "SG",
+    "IC",
+    "PL",
+    "GR",
+    "GS",
+    "UP",
+    "BR",
+    "FG",
+    "FU",
+    "VA",
+    "DU",
+    "SA",
+    "HZ",
+    "PY",
+    "PO",
+    "SQ",
+    "FC",
+    "SS",
+    "DS",
+    "TS" };
   if (s.empty() || s.size() % 2 != 0 || s.size() > 8)
   {
     return false;
@@ -147,14 +183,14 @@ bool isWeatherPhenomenon(std::string_view s)
 bool isStation(std::string_view s)
 {
   return s.size() == 4 && isUpper(s[0]) &&
-    std::all_of(s.begin() + 1, s.end(), [](char c) { return isUpper(c) || isDigit(c); }) &&
-    s != "AUTO" && !isWeatherPhenomenon(s);
+         std::all_of(s.begin() + 1, s.end(), [](char c) { return isUpper(c) || isDigit(c); }) &&
+         s != "AUTO" && !isWeatherPhenomenon(s);
 }
 
 bool isTrendOrRemark(std::string_view s)
 {
   return s == "RMK" || s == "NOSIG" || s == "BECMG" || s == "TEMPO" || s == "PROB30" ||
-    s == "PROB40";
+         s == "PROB40";
 }
 
 // Runway visual range R24/P2000N, R06L/0800V1200U, runway state R24/290050, R/SNOCLO.
@@ -181,7 +217,7 @@ bool isSeaGroup(std::string_view s)
 {
   const std::size_t slash = s.find('/');
   return s.size() >= 5 && s[0] == 'W' && slash != std::string_view::npos && slash + 1 < s.size() &&
-    (s[slash + 1] == 'S' || s[slash + 1] == 'H');
+         (s[slash + 1] == 'S' || s[slash + 1] == 'H');
 }
 
 [[noreturn]] void garbled(const Token& t, const std::string& expected)
@@ -323,7 +359,7 @@ bool isVariableSector(std::string_view s)
 bool isCompassDirection(std::string_view s)
 {
   return s == "N" || s == "NE" || s == "E" || s == "SE" || s == "S" || s == "SW" || s == "W" ||
-    s == "NW" || s == "NDV";
+         s == "NW" || s == "NDV";
 }
 
 // "1/2", "3/4", "5/16": a proper fraction with a denominator of 2, 4, 8 or 16.
@@ -331,14 +367,14 @@ bool readFraction(std::string_view s, double& value)
 {
   const std::size_t slash = s.find('/');
   if (slash == std::string_view::npos || !allDigits(s.substr(0, slash)) ||
-    !allDigits(s.substr(slash + 1)) || slash > 2 || s.size() - slash - 1 > 2)
+      !allDigits(s.substr(slash + 1)) || slash > 2 || s.size() - slash - 1 > 2)
   {
     return false;
   }
   const int numerator = toInt(s.substr(0, slash));
   const int denominator = toInt(s.substr(slash + 1));
   if (!(denominator == 2 || denominator == 4 || denominator == 8 || denominator == 16) ||
-    numerator <= 0 || numerator >= denominator)
+      numerator <= 0 || numerator >= denominator)
   {
     return false;
   }
@@ -470,7 +506,8 @@ MetarReport parseMetar(std::string_view text)
   const std::vector<Token> tokens = splitWords(text);
   if (tokens.empty())
   {
-    throw MetarSyntaxError("", 0, 0, "a METAR report (e.g. 'KJFK 141751Z 27010KT 10SM FEW040 18/12 A3001')");
+    throw MetarSyntaxError(
+      "", 0, 0, "a METAR report (e.g. 'KJFK 141751Z 27010KT 10SM FEW040 18/12 A3001')");
   }
   MetarReport report;
   std::size_t i = 0;
@@ -599,9 +636,10 @@ MetarReport parseMetar(std::string_view text)
       double miles = 0.0;
       // "1 1/2SM": a whole number of miles, then the fraction.
       if (allDigits(s) && s.size() <= 2 && i + 1 < tokens.size() &&
-        endsWith(tokens[i + 1].text, "SM") && !startsWith(tokens[i + 1].text, "M") &&
-        !startsWith(tokens[i + 1].text, "P") && tokens[i + 1].text.find('/') != std::string::npos &&
-        readStatuteMiles(tokens[i + 1].text, miles))
+          endsWith(tokens[i + 1].text, "SM") && !startsWith(tokens[i + 1].text, "M") &&
+          !startsWith(tokens[i + 1].text, "P") &&
+          tokens[i + 1].text.find('/') != std::string::npos &&
+          readStatuteMiles(tokens[i + 1].text, miles))
       {
         miles += toInt(s);
         ++i;
@@ -626,7 +664,7 @@ MetarReport parseMetar(std::string_view text)
       continue;
     }
     if (isWeatherPhenomenon(s) ||
-      (startsWith(s, "RE") && s.size() > 2 && isWeatherPhenomenon(s.substr(2))))
+        (startsWith(s, "RE") && s.size() > 2 && isWeatherPhenomenon(s.substr(2))))
     {
       continue;
     }
@@ -634,7 +672,7 @@ MetarReport parseMetar(std::string_view text)
     {
       // Wind shear: WS R24, WS RWY24, WS ALL RWY.
       while (i + 1 < tokens.size() &&
-        (startsWith(tokens[i + 1].text, "R") || tokens[i + 1].text == "ALL"))
+             (startsWith(tokens[i + 1].text, "R") || tokens[i + 1].text == "ALL"))
       {
         ++i;
       }
@@ -659,8 +697,8 @@ MetarReport parseMetar(std::string_view text)
           garbled(t, "no cloud group after " + clearToken->text);
         }
         const bool vv = group.cover == CloudCover::VerticalVisibility;
-        const bool hadVv = !report.clouds.empty() &&
-          report.clouds.front().cover == CloudCover::VerticalVisibility;
+        const bool hadVv =
+          !report.clouds.empty() && report.clouds.front().cover == CloudCover::VerticalVisibility;
         if ((vv && !report.clouds.empty()) || hadVv)
         {
           garbled(t, "a vertical visibility VVhhh alone, without other cloud groups");
@@ -671,12 +709,13 @@ MetarReport parseMetar(std::string_view text)
       }
     }
     if (const std::size_t slash = s.find('/'); slash != std::string_view::npos && s.size() > 1 &&
-      s.size() <= 7 && s.find('/', slash + 1) == std::string_view::npos)
+                                               s.size() <= 7 &&
+                                               s.find('/', slash + 1) == std::string_view::npos)
     {
       std::optional<double> temperature;
       std::optional<double> dewPoint;
       if (readTemperature(s.substr(0, slash), temperature) &&
-        readTemperature(s.substr(slash + 1), dewPoint))
+          readTemperature(s.substr(slash + 1), dewPoint))
       {
         if (haveTemperature)
         {
@@ -693,7 +732,7 @@ MetarReport parseMetar(std::string_view text)
       }
     }
     if (s.size() == 5 && (s[0] == 'Q' || s[0] == 'A') &&
-      (allDigits(s.substr(1)) || s.substr(1) == "////"))
+        (allDigits(s.substr(1)) || s.substr(1) == "////"))
     {
       if (haveAltimeter)
       {
@@ -712,7 +751,9 @@ MetarReport parseMetar(std::string_view text)
   return report;
 }
 
-CloudType metarCloudType(CloudCover cover, std::optional<double> baseAglFt, Convective convective,
+CloudType metarCloudType(CloudCover cover,
+  std::optional<double> baseAglFt,
+  Convective convective,
   std::optional<double> depthAvailableFt)
 {
   if (convective == Convective::Cumulonimbus)
@@ -759,7 +800,8 @@ std::optional<double> cumulusBaseFromDewPointM(double temperatureC, double dewPo
   return CUMULUS_BASE_M_PER_DEG_C * (temperatureC - dewPointC);
 }
 
-Weather weatherFromMetar(const MetarReport& report, std::optional<double> elevationM,
+Weather weatherFromMetar(const MetarReport& report,
+  std::optional<double> elevationM,
   std::uint64_t seed)
 {
   Weather weather;
@@ -797,7 +839,8 @@ Weather weatherFromMetar(const MetarReport& report, std::optional<double> elevat
     weather.layers.push_back(layer);
   }
   // Lowest first; unknown bases last, in report order.
-  std::stable_sort(weather.layers.begin(), weather.layers.end(),
+  std::stable_sort(weather.layers.begin(),
+    weather.layers.end(),
     [](const CloudLayer& a, const CloudLayer& b)
     {
       const double ha = a.base ? a.base->metres : std::numeric_limits<double>::infinity();
@@ -807,8 +850,8 @@ Weather weatherFromMetar(const MetarReport& report, std::optional<double> elevat
   for (std::size_t k = 0; k < weather.layers.size(); ++k)
   {
     CloudLayer& layer = weather.layers[k];
-    std::optional<double> baseM = layer.base ? std::optional<double>(layer.base->metres)
-                                             : layer.estimatedBaseAglM;
+    std::optional<double> baseM =
+      layer.base ? std::optional<double>(layer.base->metres) : layer.estimatedBaseAglM;
     std::optional<double> depthFt;
     if (baseM)
     {
@@ -824,9 +867,9 @@ Weather weatherFromMetar(const MetarReport& report, std::optional<double> elevat
     }
     // Feet rounded to a micrometre's worth, so that 65 hundred feet is exactly 6,500 at the
     // rule's thresholds after the trip through metres.
-    const std::optional<double> baseFt = baseM
-      ? std::optional<double>(std::round(*baseM / METRES_PER_FOOT * 1e6) / 1e6)
-      : std::nullopt;
+    const std::optional<double> baseFt =
+      baseM ? std::optional<double>(std::round(*baseM / METRES_PER_FOOT * 1e6) / 1e6)
+            : std::nullopt;
     layer.type = metarCloudType(layer.cover, baseFt, layer.convective, depthFt);
     layer.seed = seed + k;
   }

@@ -27,8 +27,11 @@ std::string_view cloudCoverCode(CloudCover cover)
 
 std::optional<CloudCover> parseCloudCoverCode(std::string_view code)
 {
-  for (CloudCover cover : { CloudCover::Few, CloudCover::Scattered, CloudCover::Broken,
-         CloudCover::Overcast, CloudCover::VerticalVisibility })
+  for (CloudCover cover : { CloudCover::Few,
+         CloudCover::Scattered,
+         CloudCover::Broken,
+         CloudCover::Overcast,
+         CloudCover::VerticalVisibility })
   {
     if (code == cloudCoverCode(cover))
     {
@@ -123,7 +126,8 @@ bool LayerRegion::contains(double latDeg, double lonDeg) const
     case Shape::Circle:
     {
       double distanceM = 0.0;
-      GeographicLib::Geodesic::WGS84().Inverse(centreLatDeg, centreLonDeg, latDeg, lonDeg, distanceM);
+      GeographicLib::Geodesic::WGS84().Inverse(
+        centreLatDeg, centreLonDeg, latDeg, lonDeg, distanceM);
       return distanceM <= radiusM;
     }
   }

@@ -12,11 +12,26 @@ namespace cloudlayer
 
 namespace
 {
-const std::vector<std::string> TOP_KEYS{ "description", "station", "elevation_m", "seed",
-  "visibility_m", "metar", "layers" };
-const std::vector<std::string> LAYER_KEYS{ "type", "cover", "oktas", "coverage", "base_msl_m",
-  "base_agl_m", "base_msl_ft", "base_agl_ft", "top_msl_m", "top_agl_m", "top_msl_ft", "top_agl_ft",
-  "thickness_m", "region", "seed", "density_scale", "particle_size_scale", "wind" };
+const std::vector<std::string>
+  TOP_KEYS{ "description", "station", "elevation_m", "seed", "visibility_m", "metar", "layers" };
+const std::vector<std::string> LAYER_KEYS{ "type",
+  "cover",
+  "oktas",
+  "coverage",
+  "base_msl_m",
+  "base_agl_m",
+  "base_msl_ft",
+  "base_agl_ft",
+  "top_msl_m",
+  "top_agl_m",
+  "top_msl_ft",
+  "top_agl_ft",
+  "thickness_m",
+  "region",
+  "seed",
+  "density_scale",
+  "particle_size_scale",
+  "wind" };
 const std::vector<std::string> COVER_CODES{ "FEW", "SCT", "BKN", "OVC" };
 constexpr std::int64_t MAX_SEED = std::numeric_limits<std::int64_t>::max();
 
@@ -46,16 +61,18 @@ struct ReadHeight
 };
 
 // One of PREFIX_msl_m, PREFIX_agl_m, PREFIX_msl_ft, PREFIX_agl_ft.
-std::optional<ReadHeight> readHeight(const ConfigTable& layer, const std::string& prefix,
-  bool required, bool allowThickness)
+std::optional<ReadHeight> readHeight(const ConfigTable& layer,
+  const std::string& prefix,
+  bool required,
+  bool allowThickness)
 {
   const std::string mslM = prefix + "_msl_m";
   const std::string aglM = prefix + "_agl_m";
   const std::string mslFt = prefix + "_msl_ft";
   const std::string aglFt = prefix + "_agl_ft";
-  const std::optional<std::string> which = allowThickness
-    ? layer.whichOf({ mslM, aglM, mslFt, aglFt, "thickness_m" }, required)
-    : layer.whichOf({ mslM, aglM, mslFt, aglFt }, required);
+  const std::optional<std::string> which =
+    allowThickness ? layer.whichOf({ mslM, aglM, mslFt, aglFt, "thickness_m" }, required)
+                   : layer.whichOf({ mslM, aglM, mslFt, aglFt }, required);
   if (!which || *which == "thickness_m")
   {
     return std::nullopt;
@@ -69,7 +86,7 @@ std::optional<ReadHeight> readHeight(const ConfigTable& layer, const std::string
   {
     // The feet limits in round numbers: -1,600 ft and 82,000 ft are -488 m and 24,994 m.
     metres = value.number(NumberRange::closed(aboveGround ? 0.0 : -1600.0, 82000.0, "feet")) *
-      METRES_PER_FOOT;
+             METRES_PER_FOOT;
   }
   else
   {
@@ -102,10 +119,10 @@ LayerRegion readRegion(const ConfigValue& value)
     value.fail(expected);
   }
   const ConfigTable table = value.table();
-  table.checkKeys({ "lat_min", "lat_max", "lon_west", "lon_east", "centre_lat", "centre_lon",
-    "radius_m" });
-  const bool box = table.has("lat_min") || table.has("lat_max") || table.has("lon_west") ||
-    table.has("lon_east");
+  table.checkKeys(
+    { "lat_min", "lat_max", "lon_west", "lon_east", "centre_lat", "centre_lon", "radius_m" });
+  const bool box =
+    table.has("lat_min") || table.has("lat_max") || table.has("lon_west") || table.has("lon_east");
   const bool circle = table.has("centre_lat") || table.has("centre_lon") || table.has("radius_m");
   if (box == circle)
   {
@@ -120,7 +137,8 @@ LayerRegion readRegion(const ConfigValue& value)
     region.latNorthDeg = table.number("lat_max", latitude);
     if (!(region.latNorthDeg > region.latSouthDeg))
     {
-      table.find("lat_max")->fail("a latitude above lat_min (" + formatNumber(region.latSouthDeg) + ")");
+      table.find("lat_max")->fail(
+        "a latitude above lat_min (" + formatNumber(region.latSouthDeg) + ")");
     }
     region.lonWestDeg = table.number("lon_west", longitude);
     region.lonEastDeg = table.number("lon_east", longitude);
@@ -152,7 +170,7 @@ LayerWind readWind(const ConfigTable& layer)
   else
   {
     w.speedMps = wind.number("speed_kt", NumberRange::closed(0.0, 290.0, "knots")) *
-      METRES_PER_SECOND_PER_KNOT;
+                 METRES_PER_SECOND_PER_KNOT;
   }
   return w;
 }
@@ -169,9 +187,9 @@ FileLayer readLayer(const ConfigTable& t, std::uint64_t defaultSeed)
   CloudLayer layer;
   static const std::vector<std::string> TYPES = cloudTypeNames();
   layer.type = *parseCloudType(t.choice("type", TYPES));
-  layer.convective = layer.type == CloudType::Cumulonimbus ? Convective::Cumulonimbus
-    : layer.type == CloudType::CumulusCongestus            ? Convective::ToweringCumulus
-                                                           : Convective::None;
+  layer.convective = layer.type == CloudType::Cumulonimbus       ? Convective::Cumulonimbus
+                     : layer.type == CloudType::CumulusCongestus ? Convective::ToweringCumulus
+                                                                 : Convective::None;
 
   const std::string amount = *t.whichOf({ "cover", "oktas", "coverage" }, true);
   if (amount == "cover")
@@ -203,16 +221,15 @@ FileLayer readLayer(const ConfigTable& t, std::uint64_t defaultSeed)
     // A top and base of different references compare once the elevation is known
     // (readWeatherFile).
     if (top->height.aboveGround == base.height.aboveGround &&
-      !(top->height.metres > base.height.metres))
+        !(top->height.metres > base.height.metres))
     {
       top->value.fail("a top above the base (" + formatNumber(base.height.metres) + " m " +
-        referenceName(base.height) + ")");
+                      referenceName(base.height) + ")");
     }
   }
   else
   {
-    const double thickness =
-      t.number("thickness_m", positiveUpTo(WEATHER_MAX_HEIGHT_M, "metres"));
+    const double thickness = t.number("thickness_m", positiveUpTo(WEATHER_MAX_HEIGHT_M, "metres"));
     layer.top = LayerHeight{ base.height.metres + thickness, base.height.aboveGround };
   }
 
@@ -236,22 +253,27 @@ FileLayer readLayer(const ConfigTable& t, std::uint64_t defaultSeed)
 // The elevation a mixed MSL/AGL file needs.
 [[noreturn]] void needsElevation(const ConfigValue& value, const char* what)
 {
-  value.fail(std::string("an elevation_m (or --elevation-m) to compare ") + what +
-      " given MSL and AGL",
+  value.fail(
+    std::string("an elevation_m (or --elevation-m) to compare ") + what + " given MSL and AGL",
     "no elevation");
 }
 } // namespace
 
 Weather readWeatherFile(const ConfigDocument& document, std::optional<double> elevationM)
 {
-  const ConfigTable root = document.root();
+  return readWeatherTable(document.root(), elevationM);
+}
+
+Weather readWeatherTable(const ConfigTable& root, std::optional<double> elevationM)
+{
   root.checkKeys(TOP_KEYS);
   Weather weather;
   const NumberRange elevationRange =
     NumberRange::closed(WEATHER_MIN_ELEVATION_M, WEATHER_MAX_ELEVATION_M, "metres MSL");
   const std::optional<double> fileElevation = root.optionalNumber("elevation_m", elevationRange);
   weather.elevationM = elevationM ? elevationM : fileElevation;
-  const auto seed = static_cast<std::uint64_t>(root.optionalInteger("seed", 0, MAX_SEED).value_or(1));
+  const auto seed =
+    static_cast<std::uint64_t>(root.optionalInteger("seed", 0, MAX_SEED).value_or(1));
   root.optionalString("description");
 
   if (root.whichOf({ "metar", "layers" }, true) == "metar")
@@ -319,7 +341,8 @@ Weather readWeatherFile(const ConfigDocument& document, std::optional<double> el
     weather.layers.push_back(l.layer);
   }
   const std::optional<double> elevation = weather.elevationM;
-  std::stable_sort(weather.layers.begin(), weather.layers.end(),
+  std::stable_sort(weather.layers.begin(),
+    weather.layers.end(),
     [&](const CloudLayer& a, const CloudLayer& b)
     {
       const double ha = elevation ? *heightMslM(*a.base, elevation) : a.base->metres;

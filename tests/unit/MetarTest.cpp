@@ -103,9 +103,8 @@ TEST(Metar, ClearSkyCodes)
 {
   for (const char* code : { "SKC", "CLR", "NSC", "NCD" })
   {
-    const Weather w = weatherFromMetar(parseMetar(std::string("KORD 141751Z 31015KT P6SM ") + code +
-                                         " 05/M03 A3022"),
-      std::nullopt);
+    const Weather w = weatherFromMetar(
+      parseMetar(std::string("KORD 141751Z 31015KT P6SM ") + code + " 05/M03 A3022"), std::nullopt);
     EXPECT_EQ(w.sky, Sky::Clear) << code;
     EXPECT_TRUE(w.layers.empty()) << code;
     EXPECT_NEAR(*w.visibilityM, 6 * SM, EPS) << code;
@@ -145,7 +144,8 @@ TEST(Metar, VerticalVisibilityObscuresTheSky)
   EXPECT_NEAR(w.layers[0].base->metres, 100 * FT, EPS);
   EXPECT_EQ(w.layers[0].type, CloudType::Stratus);
 
-  const Weather unknown = weatherFromMetar(parseMetar("SPECI KXYZ 141805Z 00000KT 0000 FG VV/// 05/05 A3000"), std::nullopt);
+  const Weather unknown = weatherFromMetar(
+    parseMetar("SPECI KXYZ 141805Z 00000KT 0000 FG VV/// 05/05 A3000"), std::nullopt);
   EXPECT_EQ(unknown.sky, Sky::Obscured);
   EXPECT_FALSE(unknown.layers[0].base.has_value());
   EXPECT_FALSE(unknown.layers[0].estimatedBaseAglM.has_value()); // fog: no convective base
@@ -153,7 +153,8 @@ TEST(Metar, VerticalVisibilityObscuresTheSky)
 
 TEST(Metar, ConvectiveGroups)
 {
-  const MetarReport r = parseMetar("KMIA 141753Z 09012KT 10SM FEW025CB SCT030TCU BKN080 31/24 A2995");
+  const MetarReport r =
+    parseMetar("KMIA 141753Z 09012KT 10SM FEW025CB SCT030TCU BKN080 31/24 A2995");
   EXPECT_EQ(r.clouds[0].convective, Convective::Cumulonimbus);
   EXPECT_EQ(r.clouds[1].convective, Convective::ToweringCumulus);
   const Weather w = weatherFromMetar(r, std::nullopt);
@@ -179,7 +180,8 @@ TEST(Metar, UnmeasuredGroupsAreCountedNotBuilt)
 
 TEST(Metar, UnknownBaseGetsTheDewPointEstimate)
 {
-  const Weather w = weatherFromMetar(parseMetar("LEMD 141800Z 03005KT 9999 SCT/// 20/08 Q1020"), 610.0);
+  const Weather w =
+    weatherFromMetar(parseMetar("LEMD 141800Z 03005KT 9999 SCT/// 20/08 Q1020"), 610.0);
   ASSERT_EQ(w.layers.size(), 1u);
   EXPECT_FALSE(w.layers[0].base.has_value());
   // 12 degrees of spread at 125 m per degree.
@@ -235,8 +237,9 @@ TEST(Metar, CorrectionRunwayVisualRangeAndWeatherAreSkipped)
   EXPECT_EQ(r.station, "KBOS");
   EXPECT_TRUE(r.corrected);
   EXPECT_EQ(r.clouds.size(), 2u);
-  const MetarReport s = parseMetar("RJTT 141800Z 34012KT 4000 1500SW +TSRA VCSH RERA WS R34L FEW015CB "
-                                   "BKN020 25/22 Q1008 W25/S4");
+  const MetarReport s =
+    parseMetar("RJTT 141800Z 34012KT 4000 1500SW +TSRA VCSH RERA WS R34L FEW015CB "
+               "BKN020 25/22 Q1008 W25/S4");
   EXPECT_EQ(s.visibilityM, 4000.0); // 1500SW is the minimum towards the south-west
   EXPECT_EQ(s.clouds.size(), 2u);
 }
@@ -259,15 +262,22 @@ TEST(Metar, NoCloudGroupIsAClearSky)
 TEST(MetarCloudType, ThresholdsOfTheRule)
 {
   using cloudlayer::metarCloudType;
-  EXPECT_EQ(metarCloudType(CloudCover::Few, 16500.0, Convective::None, std::nullopt), CloudType::Cirrus);
+  EXPECT_EQ(
+    metarCloudType(CloudCover::Few, 16500.0, Convective::None, std::nullopt), CloudType::Cirrus);
   EXPECT_EQ(metarCloudType(CloudCover::Overcast, 16499.0, Convective::None, std::nullopt),
     CloudType::Altocumulus);
-  EXPECT_EQ(metarCloudType(CloudCover::Broken, 6500.0, Convective::None, std::nullopt), CloudType::Altocumulus);
-  EXPECT_EQ(metarCloudType(CloudCover::Broken, 6499.0, Convective::None, std::nullopt), CloudType::Stratocumulus);
-  EXPECT_EQ(metarCloudType(CloudCover::Overcast, 500.0, Convective::None, std::nullopt), CloudType::Stratus);
-  EXPECT_EQ(metarCloudType(CloudCover::Scattered, 3000.0, Convective::None, 2999.0), CloudType::CumulusHumilis);
-  EXPECT_EQ(metarCloudType(CloudCover::Scattered, 3000.0, Convective::None, 3000.0), CloudType::CumulusMediocris);
-  EXPECT_EQ(metarCloudType(CloudCover::Few, 3000.0, Convective::None, std::nullopt), CloudType::CumulusMediocris);
+  EXPECT_EQ(metarCloudType(CloudCover::Broken, 6500.0, Convective::None, std::nullopt),
+    CloudType::Altocumulus);
+  EXPECT_EQ(metarCloudType(CloudCover::Broken, 6499.0, Convective::None, std::nullopt),
+    CloudType::Stratocumulus);
+  EXPECT_EQ(metarCloudType(CloudCover::Overcast, 500.0, Convective::None, std::nullopt),
+    CloudType::Stratus);
+  EXPECT_EQ(metarCloudType(CloudCover::Scattered, 3000.0, Convective::None, 2999.0),
+    CloudType::CumulusHumilis);
+  EXPECT_EQ(metarCloudType(CloudCover::Scattered, 3000.0, Convective::None, 3000.0),
+    CloudType::CumulusMediocris);
+  EXPECT_EQ(metarCloudType(CloudCover::Few, 3000.0, Convective::None, std::nullopt),
+    CloudType::CumulusMediocris);
   // CB and TCU win over height.
   EXPECT_EQ(metarCloudType(CloudCover::Overcast, 20000.0, Convective::Cumulonimbus, std::nullopt),
     CloudType::Cumulonimbus);
@@ -317,50 +327,66 @@ class MetarGarbled : public testing::TestWithParam<Garbled>
 {
 };
 
-INSTANTIATE_TEST_SUITE_P(Metar, MetarGarbled,
+INSTANTIATE_TEST_SUITE_P(Metar,
+  MetarGarbled,
   testing::Values(
-    Garbled{ "badCloudHeight", "KJFK 141751Z 27010KT 10SM BKN0X0 18/12",
+    Garbled{ "badCloudHeight",
+      "KJFK 141751Z 27010KT 10SM BKN0X0 18/12",
       "error: METAR: expected a cloud group: FEW, SCT, BKN or OVC, the base in hundreds of feet (3 "
       "digits or ///), optionally CB or TCU (e.g. BKN030, SCT025CB), found 'BKN0X0' (word 5, "
       "column 27)" },
-    Garbled{ "empty", "  ",
+    Garbled{ "empty",
+      "  ",
       "error: METAR: expected a METAR report (e.g. 'KJFK 141751Z 27010KT 10SM FEW040 18/12 "
       "A3001'), found nothing" },
-    Garbled{ "windDirection", "KJFK 141751Z 37010KT",
+    Garbled{ "windDirection",
+      "KJFK 141751Z 37010KT",
       "error: METAR: expected a wind direction in [0, 360] degrees, found '37010KT' (word 3, "
       "column 14)" },
-    Garbled{ "twoWinds", "KJFK 141751Z 27010KT 27012KT",
+    Garbled{ "twoWinds",
+      "KJFK 141751Z 27010KT 27012KT",
       "error: METAR: expected one wind group, found '27012KT' (word 4, column 22)" },
-    Garbled{ "nil", "KJFK 141751Z NIL",
+    Garbled{ "nil",
+      "KJFK 141751Z NIL",
       "error: METAR: expected a report (NIL: the report is missing), found 'NIL' (word 3, column "
       "14)" },
-    Garbled{ "dewAboveTemperature", "KJFK 141751Z 18/22",
+    Garbled{ "dewAboveTemperature",
+      "KJFK 141751Z 18/22",
       "error: METAR: expected a dew point at or below the temperature, found '18/22' (word 3, "
       "column 14)" },
-    Garbled{ "cloudAfterClear", "SKC BKN030",
+    Garbled{ "cloudAfterClear",
+      "SKC BKN030",
       "error: METAR: expected no cloud group after SKC, found 'BKN030' (word 2, column 5)" },
-    Garbled{ "unknownGroup", "KJFK 141751Z 27010KT 10SM FEW040 18/12 A3001 XYZ",
+    Garbled{ "unknownGroup",
+      "KJFK 141751Z 27010KT 10SM FEW040 18/12 A3001 XYZ",
       "error: METAR: expected a METAR group (station, DDHHMMZ, wind, visibility, weather, clouds, "
       "TT/DD, Qhhhh, or RMK/NOSIG/BECMG/TEMPO), found 'XYZ' (word 8, column 46)" },
-    Garbled{ "sectorWithoutWind", "KJFK 141751Z 210V280",
+    Garbled{ "sectorWithoutWind",
+      "KJFK 141751Z 210V280",
       "error: METAR: expected a variable wind sector dddVddd right after the wind group, found "
       "'210V280' (word 3, column 14)" },
-    Garbled{ "vvWithClouds", "FEW040 VV002",
+    Garbled{ "vvWithClouds",
+      "FEW040 VV002",
       "error: METAR: expected a vertical visibility VVhhh alone, without other cloud groups, found "
       "'VV002' (word 2, column 8)" },
-    Garbled{ "controlByte", "KJFK \x01",
+    Garbled{ "controlByte",
+      "KJFK \x01",
       "error: METAR: expected a METAR group (station, DDHHMMZ, wind, visibility, weather, clouds, "
       "TT/DD, Qhhhh, or RMK/NOSIG/BECMG/TEMPO), found '\\x01' (word 2, column 6)" },
-    Garbled{ "badFraction", "3/5SM",
+    Garbled{ "badFraction",
+      "3/5SM",
       "error: METAR: expected a visibility in statute miles (e.g. 10SM, 3/4SM, 1 1/2SM, M1/4SM, "
       "P6SM), found '3/5SM' (word 1, column 1)" },
-    Garbled{ "badTemperature", "M05/M1",
+    Garbled{ "badTemperature",
+      "M05/M1",
       "error: METAR: expected a temperature and dew point group TT/DD in whole degrees C, M for "
       "minus (e.g. 18/12, M05/M10), found 'M05/M1' (word 1, column 1)" },
-    Garbled{ "twoVisibilities", "9999 8000",
+    Garbled{ "twoVisibilities",
+      "9999 8000",
       "error: METAR: expected one prevailing visibility (a second one needs a direction, e.g. "
       "1500SW), found '8000' (word 2, column 6)" },
-    Garbled{ "latin1", "LFPG CAVOK \xe9t\xe9",
+    Garbled{ "latin1",
+      "LFPG CAVOK \xe9t\xe9",
       "error: METAR: expected a METAR group (station, DDHHMMZ, wind, visibility, weather, clouds, "
       "TT/DD, Qhhhh, or RMK/NOSIG/BECMG/TEMPO), found '\\xe9t\\xe9' (word 3, column 12)" }),
   [](const testing::TestParamInfo<Garbled>& param) { return std::string(param.param.name); });

@@ -176,7 +176,8 @@ TEST(WeatherFile, MixedReferencesWithElevation)
   EXPECT_EQ(w.layers[1].type, CloudType::Stratus);
   EXPECT_EQ(messageOf("elevation_m = 100.0\n[[layers]]\ntype = \"stratus\"\ncover = \"OVC\"\n"
                       "base_agl_m = 300.0\ntop_msl_m = 350.0\n"),
-    "w.toml:6:13: error: layers[0].top_msl_m: expected a top above the base (400 m MSL), found 350.0");
+    "w.toml:6:13: error: layers[0].top_msl_m: expected a top above the base (400 m MSL), found "
+    "350.0");
 }
 
 TEST(WeatherFile, BadValues)
@@ -224,7 +225,8 @@ TEST(WeatherFile, BadValues)
     "w.toml:2:16: error: visibility_m: expected no visibility_m with metar (the report gives it), "
     "found 3.0");
   EXPECT_EQ(messageOf("metar = 5\n"), "w.toml:1:9: error: metar: expected a string, found 5");
-  EXPECT_EQ(messageOf(layer + "base_agl_m = 300.0\ntop_agl_m = 600.0\nwind = { from_deg = 10.0 }\n"),
+  EXPECT_EQ(
+    messageOf(layer + "base_agl_m = 300.0\ntop_agl_m = 600.0\nwind = { from_deg = 10.0 }\n"),
     "w.toml:6:8: error: layers[0].wind: expected one of speed_mps or speed_kt, found none of them");
 }
 

@@ -16,7 +16,8 @@
 //     for (const ConfigTable& layer : root.tables("layers", 1))
 //     {
 //       layer.checkKeys({ "type", "base_msl_m" });
-//       const double baseM = layer.number("base_msl_m", NumberRange::closed(-500, 20000, "metres"));
+//       const double baseM = layer.number("base_msl_m", NumberRange::closed(-500, 20000,
+//       "metres"));
 //     }
 #include <cstdint>
 #include <filesystem>
@@ -165,10 +166,14 @@ public:
 
   double number(std::string_view key, const NumberRange& range) const;
   std::optional<double> optionalNumber(std::string_view key, const NumberRange& range) const;
-  std::int64_t integer(std::string_view key, std::int64_t min, std::int64_t max,
+  std::int64_t integer(std::string_view key,
+    std::int64_t min,
+    std::int64_t max,
     std::string_view unit = {}) const;
-  std::optional<std::int64_t> optionalInteger(std::string_view key, std::int64_t min,
-    std::int64_t max, std::string_view unit = {}) const;
+  std::optional<std::int64_t> optionalInteger(std::string_view key,
+    std::int64_t min,
+    std::int64_t max,
+    std::string_view unit = {}) const;
   std::string string(std::string_view key) const;
   std::optional<std::string> optionalString(std::string_view key) const;
   std::string choice(std::string_view key, std::span<const std::string> options) const;
@@ -183,7 +188,8 @@ public:
   std::vector<ConfigTable> tables(std::string_view key, std::size_t minCount = 0) const;
 
   /// Throws InputError located at the table itself (e.g. a rule between two of its keys).
-  [[noreturn]] void fail(std::string_view keyPath, std::string_view expected,
+  [[noreturn]] void fail(std::string_view keyPath,
+    std::string_view expected,
     std::string_view found) const;
 
   /// The table as a value (for describe()).

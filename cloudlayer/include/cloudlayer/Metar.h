@@ -83,7 +83,9 @@ MetarReport parseMetar(std::string_view report);
 /// available above the base (up to the next layer's base): cumulus_humilis when less than
 /// CUMULUS_HUMILIS_MAX_DEPTH_FT, else cumulus_mediocris (also when nothing lies above, or the
 /// base is unknown).
-CloudType metarCloudType(CloudCover cover, std::optional<double> baseAglFt, Convective convective,
+CloudType metarCloudType(CloudCover cover,
+  std::optional<double> baseAglFt,
+  Convective convective,
   std::optional<double> depthAvailableFt);
 inline constexpr double CIRRUS_MIN_BASE_FT = 16500.0;
 inline constexpr double ALTOCUMULUS_MIN_BASE_FT = 6500.0;
@@ -107,7 +109,8 @@ inline constexpr double CUMULUS_BASE_M_PER_DEG_C = 125.0;
 /// report has both temperatures, and that estimate stands in for the base in the type rule.
 /// Bases are AGL (METAR heights are above the aerodrome); `elevationM` (metres MSL, e.g. from
 /// --elevation-m or a scene) is stored so MSL heights follow. Layer i gets seed `seed + i`.
-Weather weatherFromMetar(const MetarReport& report, std::optional<double> elevationM,
+Weather weatherFromMetar(const MetarReport& report,
+  std::optional<double> elevationM,
   std::uint64_t seed = 1);
 
 } // namespace cloudlayer

@@ -76,7 +76,7 @@ struct LayerRegion
   Shape shape = Shape::Everywhere;
   double latSouthDeg = 0.0; ///< box, in [-90, 90], below latNorthDeg
   double latNorthDeg = 0.0;
-  double lonWestDeg = 0.0;  ///< box, in [-180, 180]
+  double lonWestDeg = 0.0; ///< box, in [-180, 180]
   double lonEastDeg = 0.0;
   double centreLatDeg = 0.0; ///< circle, in [-90, 90]
   double centreLonDeg = 0.0; ///< circle, in [-180, 180]
@@ -91,7 +91,8 @@ struct LayerRegion
 /// The wind a layer's clouds drift with.
 struct LayerWind
 {
-  double fromDeg = 0.0; ///< direction the wind blows from, degrees clockwise from true north, [0, 360]
+  double fromDeg =
+    0.0; ///< direction the wind blows from, degrees clockwise from true north, [0, 360]
   double speedMps = 0.0; ///< metres per second, >= 0
 };
 

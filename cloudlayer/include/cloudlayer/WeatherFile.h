@@ -26,7 +26,12 @@ inline constexpr double WEATHER_MAX_REGION_RADIUS_M = 5.0e6;
 /// file's `elevation_m` when given. Layers come out lowest first (by MSL base when an elevation is
 /// known). A METAR in the file (`metar = "..."`) is parsed by parseMetar and turned into layers by
 /// weatherFromMetar; a garbled one is reported at the `metar` value.
-Weather readWeatherFile(const ConfigDocument& document, std::optional<double> elevationM = std::nullopt);
+Weather readWeatherFile(const ConfigDocument& document,
+  std::optional<double> elevationM = std::nullopt);
+
+/// Reads the weather of one table with the keys of a weather file: the root of a weather file,
+/// or a scene's inline `[weather]` table (SceneFile.h).
+Weather readWeatherTable(const ConfigTable& table, std::optional<double> elevationM);
 
 /// Loads and reads a weather file.
 Weather loadWeatherFile(const std::filesystem::path& path,
