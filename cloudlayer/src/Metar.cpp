@@ -189,8 +189,8 @@ bool isStation(std::string_view s)
 
 bool isTrendOrRemark(std::string_view s)
 {
-  return s == "RMK" || s == "NOSIG" || s == "BECMG" || s == "TEMPO" || s == "PROB30" ||
-         s == "PROB40";
+  return s == "RMK" || s == "NOSIG" || s == "BECMG" || s == "TEMPO" || s == "INTER" ||
+         s == "PROB30" || s == "PROB40";
 }
 
 // Runway visual range R24/P2000N, R06L/0800V1200U, runway state R24/290050, R/SNOCLO.

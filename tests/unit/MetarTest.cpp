@@ -84,6 +84,14 @@ TEST(Metar, EuropeanAutoReportWithGustsSectorAndTrend)
   EXPECT_FALSE(w.elevationM.has_value());
 }
 
+TEST(Metar, AustralianInterGroupIsATrend)
+{
+  const MetarReport r = parseMetar("YSSY 141800Z 17015KT 9999 SCT030 19/12 Q1021 INTER 1800/2000 "
+                                   "4000 SHRA BKN012");
+  ASSERT_EQ(r.clouds.size(), 1u);
+  EXPECT_EQ(r.clouds[0].heightHundredsFt, 30);
+}
+
 TEST(Metar, CavokIsAClearSky)
 {
   const MetarReport r = parseMetar("LFPG 141730Z 00000KT CAVOK M02/M05 Q1030 NOSIG");

@@ -16,8 +16,8 @@
 //     for (const ConfigTable& layer : root.tables("layers", 1))
 //     {
 //       layer.checkKeys({ "type", "base_msl_m" });
-//       const double baseM = layer.number("base_msl_m", NumberRange::closed(-500, 20000,
-//       "metres"));
+//       const double baseM =
+//         layer.number("base_msl_m", NumberRange::closed(-500, 20000, "metres"));
 //     }
 #include <cstdint>
 #include <filesystem>

@@ -10,8 +10,8 @@
 // dew point (M for minus), altimeter (Qhhhh, Aiiii).
 // Skipped: runway visual range and runway state (R..), present and recent weather (+TSRA, VCSH,
 // REDZ, //), wind shear (WS ...), sea state (W../S..), and everything from the first trend or
-// remark group on (NOSIG, BECMG, TEMPO, PROB30/40, RMK): their groups forecast or annotate, they
-// do not describe the sky now. A trailing '=' is dropped.
+// remark group on (NOSIG, BECMG, TEMPO, INTER, PROB30/40, RMK): their groups forecast or
+// annotate, they do not describe the sky now. A trailing '=' is dropped.
 // Anything else is a garbled report: MetarSyntaxError names the token and where it is.
 #include <cstdint>
 #include <optional>
