@@ -42,7 +42,7 @@ struct SceneCamera
   double fovDeg = 60.0; ///< vertical field of view, in (0, 180)
 };
 
-/// Which effects a run uses; all on by default (`sim_demo explain` gives the reasons).
+/// Which effects a run may use; all on by default. (The renderer does not read them yet.)
 struct SceneEffects
 {
   bool impostors = true;                 ///< dynamic impostors for distant clouds
