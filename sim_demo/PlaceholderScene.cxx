@@ -147,6 +147,10 @@ PlaceholderScene::PlaceholderScene(vtkRenderWindow* window, const PlaceholderSet
   };
   for (const auto& blob : mBlobs)
   {
+    cloudlayer::OrientedBox bounds;
+    bounds.centre = blob.centre;
+    bounds.halfExtentsM = glm::dvec3(blob.radiusM);
+    mBounds.push_back(bounds);
     vtkNew<vtkSphereSource> sphere;
     sphere->SetCenter(blob.centre.x, blob.centre.y, blob.centre.z);
     sphere->SetRadius(blob.radiusM);
@@ -186,9 +190,7 @@ void PlaceholderScene::update(double simTimeS)
 
 cloudlayer::FlightSegment PlaceholderScene::segmentAt(double simTimeS) const
 {
-  const double distance =
-    cloudlayer::signedDistanceToNearest(mBlobs, mPath.cameraPosition(simTimeS));
-  return cloudlayer::classifyFlightSegment(distance, cloudlayer::DEFAULT_SWITCH_DISTANCE_M);
+  return cloudlayer::flightSegmentAt(mBounds, mPath.cameraPosition(simTimeS));
 }
 
 } // namespace sim_demo

@@ -9,12 +9,20 @@
 #include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
 
+#include "cloudlayer/Cloud.h"
 #include "cloudlayer/FlightSegments.h"
 
 class vtkRenderWindow;
 
 namespace sim_demo
 {
+
+/// A translucent sphere standing in for a cloud; its cloud bounds are the box around it.
+struct PlaceholderBlob
+{
+  glm::dvec3 centre{ 0.0 };
+  double radiusM = 0.0;
+};
 
 struct PlaceholderSettings
 {
@@ -41,15 +49,18 @@ public:
   /// Places the camera and the aircraft for simulation time `simTimeS` (seconds).
   void update(double simTimeS);
 
-  const std::vector<cloudlayer::SphereBounds>& blobs() const { return mBlobs; }
+  const std::vector<PlaceholderBlob>& blobs() const { return mBlobs; }
+  /// The blobs' cloud bounds (axis-aligned cubes around the spheres), as the segments see them.
+  const std::vector<cloudlayer::OrientedBox>& bounds() const { return mBounds; }
   const PlaceholderPath& path() const { return mPath; }
-  /// The flight segment at `simTimeS`, from the camera's distance to the blobs.
+  /// The flight segment at `simTimeS`, from the camera's distance to the blobs' bounds.
   cloudlayer::FlightSegment segmentAt(double simTimeS) const;
   vtkRenderer* renderer() const { return mRenderer; }
 
 private:
   PlaceholderPath mPath;
-  std::vector<cloudlayer::SphereBounds> mBlobs;
+  std::vector<PlaceholderBlob> mBlobs;
+  std::vector<cloudlayer::OrientedBox> mBounds;
   vtkSmartPointer<vtkRenderer> mRenderer;
   std::vector<vtkSmartPointer<vtkActor>> mAircraft;
 };

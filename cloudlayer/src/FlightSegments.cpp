@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <limits>
 
-#include <glm/geometric.hpp>
-
 namespace cloudlayer
 {
 
@@ -35,14 +33,21 @@ FlightSegment classifyFlightSegment(double distanceToNearestBoundsM, double swit
   return FlightSegment::Outside;
 }
 
-double signedDistanceToNearest(std::span<const SphereBounds> spheres, const glm::dvec3& point)
+double signedDistanceToNearest(std::span<const OrientedBox> bounds, const glm::dvec3& point)
 {
   double best = std::numeric_limits<double>::infinity();
-  for (const SphereBounds& s : spheres)
+  for (const OrientedBox& box : bounds)
   {
-    best = std::min(best, glm::length(point - s.centre) - s.radiusM);
+    best = std::min(best, box.signedDistance(point));
   }
   return best;
+}
+
+FlightSegment flightSegmentAt(std::span<const OrientedBox> bounds,
+  const glm::dvec3& point,
+  double switchDistanceM)
+{
+  return classifyFlightSegment(signedDistanceToNearest(bounds, point), switchDistanceM);
 }
 
 } // namespace cloudlayer

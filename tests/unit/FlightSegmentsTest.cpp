@@ -1,5 +1,5 @@
-// Unit tests of cloudlayer/FlightSegments.h: segment names, classifyFlightSegment and
-// signedDistanceToNearest over sphere bounds.
+// Unit tests of cloudlayer/FlightSegments.h: segment names, classifyFlightSegment, and
+// signedDistanceToNearest / flightSegmentAt over clouds' oriented bounds.
 #include "cloudlayer/FlightSegments.h"
 
 #include <gtest/gtest.h>
@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -24,9 +25,9 @@ namespace
 
 using cloudlayer::classifyFlightSegment;
 using cloudlayer::FlightSegment;
+using cloudlayer::OrientedBox;
 using cloudlayer::signedDistanceToNearest;
-using cloudlayer::SphereBounds;
-using Spheres = std::vector<SphereBounds>;
+using Boxes = std::vector<OrientedBox>;
 
 constexpr double NaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double INF = std::numeric_limits<double>::infinity();
@@ -82,7 +83,7 @@ const ClassifyCase CLASSIFY_CASES[] = {
   { "FarAway", 1e7, 500.0, FlightSegment::Outside },
   { "ZeroSwitchMeansNoApproach", 1e-9, 0.0, FlightSegment::Outside },
   { "NegativeSwitchMeansNoApproach", 1.0, -5.0, FlightSegment::Outside },
-  // No cloud at all: +infinity (signedDistanceToNearest of no spheres) and NaN are outside.
+  // No cloud at all: +infinity (signedDistanceToNearest of no boxes) and NaN are outside.
   { "PlusInfinity", INF, 500.0, FlightSegment::Outside },
   { "NaNDistance", NaN, 500.0, FlightSegment::Outside },
   { "NaNDistanceZeroSwitch", NaN, 0.0, FlightSegment::Outside },
@@ -94,7 +95,10 @@ std::string classifyCaseName(const testing::TestParamInfo<ClassifyCase>& info)
   return info.param.name;
 }
 
-INSTANTIATE_TEST_SUITE_P(Reference, ClassifyFlightSegmentTable, testing::ValuesIn(CLASSIFY_CASES), classifyCaseName);
+INSTANTIATE_TEST_SUITE_P(Reference,
+  ClassifyFlightSegmentTable,
+  testing::ValuesIn(CLASSIFY_CASES),
+  classifyCaseName);
 
 TEST(ClassifyFlightSegment, SweepAlongAPath)
 {
@@ -104,18 +108,31 @@ TEST(ClassifyFlightSegment, SweepAlongAPath)
   for (int step = 0; step <= 60; ++step)
   {
     const double d = 2000.0 - 50.0 * step; // 2000 .. -1000, all exact
-    const FlightSegment expected =
-      d <= 0.0 ? FlightSegment::Inside : d <= switchM ? FlightSegment::Approach : FlightSegment::Outside;
+    const FlightSegment expected = d <= 0.0       ? FlightSegment::Inside
+                                   : d <= switchM ? FlightSegment::Approach
+                                                  : FlightSegment::Outside;
     EXPECT_EQ(classifyFlightSegment(d, switchM), expected) << "d = " << d;
   }
 }
 
-// ---- signedDistanceToNearest ----------------------------------------------------------------
+// ---- signedDistanceToNearest over oriented boxes ---------------------------------------------
+
+OrientedBox box(const glm::dvec3& centre, const glm::dvec3& half, double yawDeg = 0.0)
+{
+  const double a = yawDeg * std::numbers::pi / 180.0;
+  OrientedBox b;
+  b.centre = centre;
+  b.axes = glm::dmat3(glm::dvec3(std::cos(a), std::sin(a), 0.0),
+    glm::dvec3(-std::sin(a), std::cos(a), 0.0),
+    glm::dvec3(0.0, 0.0, 1.0));
+  b.halfExtentsM = half;
+  return b;
+}
 
 struct DistanceCase
 {
   const char* name;
-  Spheres spheres;
+  Boxes boxes;
   glm::dvec3 point;
   double expectedM;
 };
@@ -132,62 +149,76 @@ class SignedDistanceTable : public testing::TestWithParam<DistanceCase>
 TEST_P(SignedDistanceTable, MatchesReference)
 {
   const DistanceCase& c = GetParam();
-  const double d = signedDistanceToNearest(c.spheres, c.point);
+  const double d = signedDistanceToNearest(c.boxes, c.point);
   if (std::isinf(c.expectedM))
   {
     EXPECT_EQ(d, c.expectedM);
   }
   else
   {
-    EXPECT_NEAR(d, c.expectedM, 1e-9 * std::max(1.0, std::abs(c.expectedM)));
+    // Relative 1e-9: rounding of the box transform (exact for axis-aligned boxes; cos 45 and
+    // Earth-centred coordinates of 6.4e6 m lose a few ulps).
+    EXPECT_NEAR(d, c.expectedM, 1e-9 * std::max(1.0, std::abs(c.expectedM)) + 1e-9);
   }
 }
 
-TEST_P(SignedDistanceTable, IndependentOfSphereOrder)
+TEST_P(SignedDistanceTable, IndependentOfBoxOrder)
 {
   const DistanceCase& c = GetParam();
-  const Spheres reversed(c.spheres.rbegin(), c.spheres.rend());
-  EXPECT_EQ(signedDistanceToNearest(reversed, c.point), signedDistanceToNearest(c.spheres, c.point));
+  const Boxes reversed(c.boxes.rbegin(), c.boxes.rend());
+  EXPECT_EQ(signedDistanceToNearest(reversed, c.point), signedDistanceToNearest(c.boxes, c.point));
 }
 
-const SphereBounds UNIT_AT_ORIGIN{ glm::dvec3(0.0), 1.0 };
+// A box at the origin, half extents 10 (x), 20 (y), 5 (z).
+const OrientedBox FLAT = box(glm::dvec3(0.0), glm::dvec3(10.0, 20.0, 5.0));
 
 const DistanceCase DISTANCE_CASES[] = {
-  { "NoSpheres", {}, glm::dvec3(0.0), INF },
-  // One sphere of radius 10 at the origin.
-  { "OutsideOnAxis", { { glm::dvec3(0.0), 10.0 } }, glm::dvec3(20.0, 0.0, 0.0), 10.0 },
-  { "AtTheCentre", { { glm::dvec3(0.0), 10.0 } }, glm::dvec3(0.0), -10.0 },
-  { "OnTheSurface", { { glm::dvec3(0.0), 10.0 } }, glm::dvec3(0.0, 10.0, 0.0), 0.0 },
-  { "InsideOffCentre", { { glm::dvec3(0.0), 10.0 } }, glm::dvec3(0.0, 0.0, -4.0), -6.0 },
-  // 3-4-5 triangle: centre (1, 2, 3), point (4, 6, 3), radius 1 -> 5 - 1.
-  { "ThreeFourFive", { { glm::dvec3(1.0, 2.0, 3.0), 1.0 } }, glm::dvec3(4.0, 6.0, 3.0), 4.0 },
-  // Diagonal (1, 2, 2) has length 3; a zero radius is the distance to the centre.
-  { "ZeroRadiusDiagonal", { { glm::dvec3(0.0), 0.0 } }, glm::dvec3(1.0, 2.0, 2.0), 3.0 },
-  { "ZeroRadiusAtTheCentre", { { glm::dvec3(5.0), 0.0 } }, glm::dvec3(5.0), 0.0 },
-  // Two spheres: A at the origin r 1, B at (10, 0, 0) r 5; from (7, 0, 0): A 6, B -2.
-  { "InsideTheSecond", { UNIT_AT_ORIGIN, { glm::dvec3(10.0, 0.0, 0.0), 5.0 } }, glm::dvec3(7.0, 0.0, 0.0), -2.0 },
-  // Nearest by surface, not by centre: from (5, 0, 0) A's centre is 5 away (surface 4), B's centre
-  // (20, 0, 0) is 15 away but its radius 14 puts its surface 1 away.
-  { "NearestSurfaceNotNearestCentre", { UNIT_AT_ORIGIN, { glm::dvec3(20.0, 0.0, 0.0), 14.0 } },
-    glm::dvec3(5.0, 0.0, 0.0), 1.0 },
-  // Overlapping spheres: the deepest penetration wins. From the origin: A -1, B at (1, 0, 0) r 3 -> -2.
-  { "OverlappingDeepestWins", { UNIT_AT_ORIGIN, { glm::dvec3(1.0, 0.0, 0.0), 3.0 } }, glm::dvec3(0.0), -2.0 },
-  // Many spheres on a line at x = 100 k, r 10; from (1234, 0, 0) the nearest centre is 1200: 34 - 10.
-  { "ManyOnALine",
-    [] {
-      Spheres s;
-      for (int k = 0; k < 50; ++k)
-      {
-        s.push_back({ glm::dvec3(100.0 * k, 0.0, 0.0), 10.0 });
-      }
-      return s;
-    }(),
-    glm::dvec3(1234.0, 0.0, 0.0), 24.0 },
-  // Earth-centred coordinates (metres, ~6.4e6 from the origin): centre (6378137, 0, 0) r 1000,
-  // camera 1500 m further out along x and 2000 m along y: sqrt(1500^2 + 2000^2) - 1000 = 1500.
-  { "EarthCentredCoordinates", { { glm::dvec3(6378137.0, 0.0, 0.0), 1000.0 } },
-    glm::dvec3(6379637.0, 2000.0, 0.0), 1500.0 },
-  { "FarAway", { { glm::dvec3(0.0), 500.0 } }, glm::dvec3(0.0, 0.0, 1e9), 1e9 - 500.0 },
+  { "NoBoxes", {}, glm::dvec3(0.0), INF },
+  { "OutsideTheXFace", { FLAT }, glm::dvec3(15.0, 0.0, 0.0), 5.0 },
+  { "OnTheXFace", { FLAT }, glm::dvec3(10.0, 3.0, -2.0), 0.0 },
+  // Inside: minus the distance to the nearest face (z, 5 m away from the centre).
+  { "AtTheCentre", { FLAT }, glm::dvec3(0.0), -5.0 },
+  { "InsideNearTheXFace", { FLAT }, glm::dvec3(8.0, 0.0, 0.0), -2.0 },
+  // Beyond an edge: 3-4-5 in x and y past the faces.
+  { "BeyondAnEdge", { FLAT }, glm::dvec3(13.0, -24.0, 0.0), 5.0 },
+  // Beyond a corner: (1, 2, 2) past the faces, length 3.
+  { "BeyondACorner", { FLAT }, glm::dvec3(-11.0, 22.0, 7.0), 3.0 },
+  // A box turned 45 degrees about z (a cloud's bounds along its principal axis), half extents
+  // 10 x 1 x 1 at (100, 0, 0): along its long axis 13 m out is 3 m off its end; 5 m along world
+  // x is 5 / sqrt 2 across it, 5 / sqrt 2 - 1 off its side.
+  { "TurnedBoxAlongItsAxis",
+    { box(glm::dvec3(100.0, 0.0, 0.0), glm::dvec3(10.0, 1.0, 1.0), 45.0) },
+    glm::dvec3(100.0 + 13.0 / std::sqrt(2.0), 13.0 / std::sqrt(2.0), 0.0),
+    3.0 },
+  { "TurnedBoxOffItsSide",
+    { box(glm::dvec3(100.0, 0.0, 0.0), glm::dvec3(10.0, 1.0, 1.0), 45.0) },
+    glm::dvec3(105.0, 0.0, 0.0),
+    5.0 / std::sqrt(2.0) - 1.0 },
+  // Two boxes: A at the origin, half 1; B at (10, 0, 0), half 5. From (7, 0, 0): A 6, B -2.
+  { "InsideTheSecond",
+    { box(glm::dvec3(0.0), glm::dvec3(1.0)), box(glm::dvec3(10.0, 0.0, 0.0), glm::dvec3(5.0)) },
+    glm::dvec3(7.0, 0.0, 0.0),
+    -2.0 },
+  // Nearest by surface, not by centre: from (5, 0, 0) A's centre is 5 away (surface 4), B's
+  // centre (20, 0, 0) is 15 away but its half extent 14 puts its face 1 away.
+  { "NearestSurfaceNotNearestCentre",
+    { box(glm::dvec3(0.0), glm::dvec3(1.0)), box(glm::dvec3(20.0, 0.0, 0.0), glm::dvec3(14.0)) },
+    glm::dvec3(5.0, 0.0, 0.0),
+    1.0 },
+  // Overlapping boxes: the deepest penetration wins. From the origin: A -1, B (1, 0, 0) half 3: -2.
+  { "OverlappingDeepestWins",
+    { box(glm::dvec3(0.0), glm::dvec3(1.0)), box(glm::dvec3(1.0, 0.0, 0.0), glm::dvec3(3.0)) },
+    glm::dvec3(0.0),
+    -2.0 },
+  // A zero box is a point: the distance to its centre.
+  { "ZeroBoxIsAPoint", { box(glm::dvec3(0.0), glm::dvec3(0.0)) }, glm::dvec3(1.0, 2.0, 2.0), 3.0 },
+  // Earth-centred coordinates (metres, ~6.4e6 from the origin): a 2 km cube at (6378137, 0, 0),
+  // the camera 1,500 m past its centre in x (500 m past the face) and 500 m along y (inside the
+  // y slab): 500 m.
+  { "EarthCentredCoordinates",
+    { box(glm::dvec3(6378137.0, 0.0, 0.0), glm::dvec3(1000.0)) },
+    glm::dvec3(6379637.0, 500.0, 0.0),
+    500.0 },
 };
 
 std::string distanceCaseName(const testing::TestParamInfo<DistanceCase>& info)
@@ -195,36 +226,57 @@ std::string distanceCaseName(const testing::TestParamInfo<DistanceCase>& info)
   return info.param.name;
 }
 
-INSTANTIATE_TEST_SUITE_P(Reference, SignedDistanceTable, testing::ValuesIn(DISTANCE_CASES), distanceCaseName);
+INSTANTIATE_TEST_SUITE_P(Reference,
+  SignedDistanceTable,
+  testing::ValuesIn(DISTANCE_CASES),
+  distanceCaseName);
 
-TEST(SignedDistanceToNearest, NoSpheresClassifiesAsOutside)
+TEST(SignedDistanceToNearest, NoBoxesClassifiesAsOutside)
 {
-  const double d = signedDistanceToNearest(Spheres{}, glm::dvec3(1.0, 2.0, 3.0));
+  const double d = signedDistanceToNearest(Boxes{}, glm::dvec3(1.0, 2.0, 3.0));
   EXPECT_EQ(d, INF);
   EXPECT_EQ(classifyFlightSegment(d, 1000.0), FlightSegment::Outside);
+  EXPECT_EQ(cloudlayer::flightSegmentAt(Boxes{}, glm::dvec3(0.0)), FlightSegment::Outside);
 }
 
-TEST(SignedDistanceToNearest, SegmentsAroundOneSphere)
+TEST(FlightSegmentAt, SegmentsAroundACloudsOwnBounds)
 {
-  // Sphere r 100 at the origin, switch distance 50: inside within 100, approach to 150.
-  const Spheres s = { { glm::dvec3(0.0), 100.0 } };
+  // A cloud of three particles along x (radius 50 m): fitBounds holds every particle's sphere,
+  // so the box spans x in [-250, 250], y and z in [-50, 50] (z from the builders' base centre).
+  cloudlayer::Particles particles;
+  for (float x : { -200.0f, 0.0f, 200.0f })
+  {
+    cloudlayer::Particle p;
+    p.centre = glm::vec3(x, 0.0f, 0.0f);
+    p.radiusM = 50.0f;
+    particles.push_back(p);
+  }
+  const Boxes bounds = { cloudlayer::fitBounds(particles) };
+  ASSERT_NEAR(signedDistanceToNearest(bounds, glm::dvec3(0.0)), -50.0, 1e-3);
+  // With the default switch distance (200 m): along the cloud's length from 1 km out.
   struct Probe
   {
-    glm::dvec3 point;
+    double x;
     FlightSegment expected;
   };
   const Probe probes[] = {
-    { glm::dvec3(0.0), FlightSegment::Inside },
-    { glm::dvec3(0.0, 100.0, 0.0), FlightSegment::Inside },
-    { glm::dvec3(0.0, 0.0, 120.0), FlightSegment::Approach },
-    { glm::dvec3(90.0, 120.0, 0.0), FlightSegment::Approach }, // |p| = 150: on the boundary
-    { glm::dvec3(0.0, -151.0, 0.0), FlightSegment::Outside },
+    { 1000.0, FlightSegment::Outside },
+    { 451.0, FlightSegment::Outside },  // 201 m from the end face
+    { 449.0, FlightSegment::Approach }, // 199 m
+    { 251.0, FlightSegment::Approach },
+    { 249.0, FlightSegment::Inside },
+    { 0.0, FlightSegment::Inside },
   };
   for (const Probe& p : probes)
   {
-    EXPECT_EQ(classifyFlightSegment(signedDistanceToNearest(s, p.point), 50.0), p.expected)
-      << "point (" << p.point.x << ", " << p.point.y << ", " << p.point.z << ")";
+    EXPECT_EQ(cloudlayer::flightSegmentAt(bounds, glm::dvec3(p.x, 0.0, 0.0)), p.expected)
+      << "x = " << p.x;
   }
+  // A sphere bounds of the same cloud (radius 250) would call (240, 0, 60) inside; the box,
+  // 10 m above its top face, calls it approach.
+  EXPECT_EQ(
+    cloudlayer::flightSegmentAt(bounds, glm::dvec3(240.0, 0.0, 60.0)), FlightSegment::Approach);
+  EXPECT_EQ(cloudlayer::DEFAULT_SWITCH_DISTANCE_M, 200.0);
 }
 
 } // namespace

@@ -1,10 +1,14 @@
 #pragma once
 // Segments of a flight (CONTRACTS.md §6): a property of the path, the same for every benchmark
-// case that flies it.
+// case that flies it. A camera is `inside` a cloud when it is inside the cloud's own bounds (its
+// OrientedBox, Cloud.h: fitBounds of the particles), in `approach` within the fly-through switch
+// distance of the nearest bounds, `outside` otherwise.
 #include <span>
 #include <string_view>
 
 #include <glm/vec3.hpp>
+
+#include "cloudlayer/Cloud.h"
 
 namespace cloudlayer
 {
@@ -28,16 +32,16 @@ inline constexpr double DEFAULT_SWITCH_DISTANCE_M = 200.0;
 /// NaN distance counts as outside (no cloud).
 FlightSegment classifyFlightSegment(double distanceToNearestBoundsM, double switchDistanceM);
 
-/// A sphere bounds (centre, radius in metres): the placeholder scene's stand-in for a cloud's
-/// bounds until oriented bounds arrive with the cloud model.
-struct SphereBounds
-{
-  glm::dvec3 centre{ 0.0 };
-  double radiusM = 0.0;
-};
+/// Signed distance (metres) from `point` to the nearest cloud bounds: the minimum over the boxes
+/// of OrientedBox::signedDistance (Cloud.h; negative inside, so where boxes overlap the deepest
+/// wins); +infinity when there are no boxes. `point` and the boxes in one frame (a cloud's bounds
+/// placed in the scene's local frame, or all in ECEF).
+double signedDistanceToNearest(std::span<const OrientedBox> bounds, const glm::dvec3& point);
 
-/// Signed distance from `point` to the nearest sphere's surface (negative inside); +infinity
-/// when there are no spheres.
-double signedDistanceToNearest(std::span<const SphereBounds> spheres, const glm::dvec3& point);
+/// The segment of a camera at `point` among clouds with `bounds`: classifyFlightSegment of
+/// signedDistanceToNearest, with the default switch distance unless another is given.
+FlightSegment flightSegmentAt(std::span<const OrientedBox> bounds,
+  const glm::dvec3& point,
+  double switchDistanceM = DEFAULT_SWITCH_DISTANCE_M);
 
 } // namespace cloudlayer
