@@ -6,5 +6,9 @@ target_link_libraries(cloudlayer_unit_tests PRIVATE
   cloudlayer::cloudlayer
   GTest::gtest_main
   cloudlayer_warnings)
+# The shipped configuration files, which tests parse (CONVENTIONS: every file in config/ is
+# parsed by a test).
+target_compile_definitions(cloudlayer_unit_tests PRIVATE
+  CLOUDLAYER_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
 
 gtest_discover_tests(cloudlayer_unit_tests PROPERTIES LABELS unit)

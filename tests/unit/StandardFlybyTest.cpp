@@ -6,10 +6,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <numbers>
 #include <vector>
 
 #include "cloudlayer/Errors.h"
+#include "cloudlayer/FlightPathFile.h"
 #include "cloudlayer/Random.h"
 
 namespace
@@ -113,6 +115,26 @@ TEST_P(StandardFlybyFields, SegmentsComeOutAsIntended)
 }
 
 INSTANTIATE_TEST_SUITE_P(Seeds, StandardFlybyFields, testing::Values(1u, 2u, 3u, 2026u));
+
+TEST(StandardFlyby, ShippedFileIsThePlanForTheReferenceField)
+{
+  // config/paths/standard_flyby.toml is the plan for the seed-2026 field at ORIGIN. Tolerances
+  // 1e-9 degree (0.1 mm) and 1e-6 m: the file holds the plan's doubles exactly; the margin is
+  // for another compiler's last-bit differences in the trigonometry.
+  const cloudlayer::StandardFlyby plan =
+    cloudlayer::planStandardFlyby(cumulusField(150, 2026), ORIGIN);
+  const cloudlayer::FlightPathFile file = cloudlayer::loadFlightPathFile(
+    std::filesystem::path(CLOUDLAYER_CONFIG_DIR) / "paths" / "standard_flyby.toml");
+  ASSERT_EQ(file.waypoints.size(), plan.waypoints.size());
+  for (std::size_t i = 0; i < plan.waypoints.size(); ++i)
+  {
+    EXPECT_EQ(file.waypoints[i].timeS, plan.waypoints[i].timeS);
+    EXPECT_NEAR(file.waypoints[i].latitudeDeg, plan.waypoints[i].latitudeDeg, 1e-9);
+    EXPECT_NEAR(file.waypoints[i].longitudeDeg, plan.waypoints[i].longitudeDeg, 1e-9);
+    EXPECT_NEAR(file.waypoints[i].altitudeMslM, plan.waypoints[i].altitudeMslM, 1e-6);
+    EXPECT_EQ(file.waypoints[i].attitude.mode, cloudlayer::AttitudeMode::AlongPath);
+  }
+}
 
 TEST(StandardFlyby, TwoCloudsInARow)
 {
