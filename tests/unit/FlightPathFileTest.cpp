@@ -19,6 +19,10 @@
 namespace
 {
 
+// The shipped configuration (this file is tests/unit/*.cpp).
+const std::filesystem::path CONFIG_DIR =
+  std::filesystem::path(__FILE__).parent_path().parent_path().parent_path() / "config";
+
 using cloudlayer::AttitudeMode;
 using cloudlayer::ConfigDocument;
 using cloudlayer::FlightPathFile;
@@ -234,7 +238,7 @@ TEST(FlightPathFile, WriterRoundTripsExactly)
 
 // ---- the shipped paths ------------------------------------------------------------------------
 
-const std::filesystem::path PATHS = std::filesystem::path(CLOUDLAYER_CONFIG_DIR) / "paths";
+const std::filesystem::path PATHS = CONFIG_DIR / "paths";
 
 TEST(ShippedFlightPaths, EveryFileParsesAndFlies)
 {

@@ -17,6 +17,10 @@
 namespace
 {
 
+// The shipped configuration (this file is tests/unit/*.cpp).
+const std::filesystem::path CONFIG_DIR =
+  std::filesystem::path(__FILE__).parent_path().parent_path().parent_path() / "config";
+
 using cloudlayer::FlightSegment;
 using cloudlayer::OrientedBox;
 
@@ -123,8 +127,8 @@ TEST(StandardFlyby, ShippedFileIsThePlanForTheReferenceField)
   // for another compiler's last-bit differences in the trigonometry.
   const cloudlayer::StandardFlyby plan =
     cloudlayer::planStandardFlyby(cumulusField(150, 2026), ORIGIN);
-  const cloudlayer::FlightPathFile file = cloudlayer::loadFlightPathFile(
-    std::filesystem::path(CLOUDLAYER_CONFIG_DIR) / "paths" / "standard_flyby.toml");
+  const cloudlayer::FlightPathFile file =
+    cloudlayer::loadFlightPathFile(CONFIG_DIR / "paths" / "standard_flyby.toml");
   ASSERT_EQ(file.waypoints.size(), plan.waypoints.size());
   for (std::size_t i = 0; i < plan.waypoints.size(); ++i)
   {
