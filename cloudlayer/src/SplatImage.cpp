@@ -2,13 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numeric>
 #include <string>
 
 #include <glm/geometric.hpp>
 
 #include "cloudlayer/Errors.h"
 #include "cloudlayer/Splat.h"
+#include "cloudlayer/SplatOrder.h"
 
 namespace cloudlayer
 {
@@ -56,18 +56,8 @@ LinearImage compositeSplats(const Particles& particles, std::span<const glm::vec
   image.height = camera.height;
   image.rgb.assign(std::size_t(image.width) * std::size_t(image.height) * 3, 0.0f);
 
-  // Back to front by distance from the eye; ties by index.
-  const std::size_t n = particles.size();
-  std::vector<double> distance(n);
-  for (std::size_t k = 0; k < n; ++k)
-  {
-    distance[k] = glm::length(glm::dvec3(particles.centre[k]) - camera.eye);
-  }
-  std::vector<std::uint32_t> order(n);
-  std::iota(order.begin(), order.end(), 0u);
-  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
-    return distance[a] > distance[b] || (distance[a] == distance[b] && a < b);
-  });
+  // Back to front by distance from the eye; ties by index (the GL splats use the same order).
+  const std::vector<std::uint32_t> order = backToFrontOrder(particles.centre, camera.eye);
 
   const bool paper = mode == ScatteringMode::Paper;
   const double cx = 0.5 * camera.width;
