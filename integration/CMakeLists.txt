@@ -5,8 +5,26 @@ add_library(cloudlayer_vtk STATIC
   src/RenderContext.cxx
   src/XDisplayProbe.cxx
   src/vtkCloudlayerHeadlessRenderWindow.cxx
+  src/vtkCloudSplatPass.cxx
 )
 add_library(cloudlayer::vtk ALIAS cloudlayer_vtk)
+
+# Shaders live in glsl/ as files and are embedded at build time (a generated header each).
+set(CLOUDLAYER_EMBED ${PROJECT_SOURCE_DIR}/sim_demo/embed_text.cmake)
+set(CLOUDLAYER_VTK_GENERATED ${CMAKE_CURRENT_BINARY_DIR}/generated)
+set(CLOUD_SPLAT_SHADERS)
+foreach(shader IN ITEMS VS FS)
+  set(source ${CMAKE_CURRENT_SOURCE_DIR}/glsl/vtkCloudSplat${shader}.glsl)
+  set(header ${CLOUDLAYER_VTK_GENERATED}/CloudSplat${shader}.h)
+  add_custom_command(OUTPUT ${header}
+    COMMAND ${CMAKE_COMMAND} -DINPUT=${source} -DOUTPUT=${header} -DNAME=CLOUD_SPLAT_${shader}
+      -P ${CLOUDLAYER_EMBED}
+    DEPENDS ${source} ${CLOUDLAYER_EMBED}
+    COMMENT "Embedding vtkCloudSplat${shader}.glsl")
+  list(APPEND CLOUD_SPLAT_SHADERS ${header})
+endforeach()
+target_sources(cloudlayer_vtk PRIVATE ${CLOUD_SPLAT_SHADERS})
+target_include_directories(cloudlayer_vtk PRIVATE ${CLOUDLAYER_VTK_GENERATED})
 set_target_properties(cloudlayer_vtk PROPERTIES EXPORT_NAME vtk)
 target_include_directories(cloudlayer_vtk PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

@@ -25,3 +25,14 @@ add_test(NAME gl_backends_agree
   COMMAND gl_agree_test ${GL_OUT}/gl_scene_egl.png ${GL_OUT}/gl_scene_osmesa.png)
 set_tests_properties(gl_backends_agree PROPERTIES LABELS gl
   FIXTURES_REQUIRED "gl_scene_egl_image;gl_scene_osmesa_image")
+
+# The cloud splat pass (vtkCloudSplatPass) against the CPU reference, depth and GL state.
+add_executable(gl_cloud_splat_test GLCloudSplatTest.cxx)
+target_link_libraries(gl_cloud_splat_test PRIVATE cloudlayer::vtk gl_test_images GTest::gtest
+  VTK::FiltersSources VTK::RenderingCore VTK::RenderingOpenGL2 VTK::glew cloudlayer_warnings)
+vtk_module_autoinit(TARGETS gl_cloud_splat_test MODULES VTK::RenderingOpenGL2)
+foreach(backend egl osmesa)
+  add_test(NAME gl_cloud_splat_${backend}
+    COMMAND gl_cloud_splat_test --backend ${backend} --out ${GL_OUT}/cloud_splat_${backend})
+  set_tests_properties(gl_cloud_splat_${backend} PROPERTIES LABELS gl ENVIRONMENT "CLOUDLAYER_BACKEND=")
+endforeach()

@@ -1,0 +1,394 @@
+#include "cloudlayer/vtk/vtkCloudSplatPass.h"
+
+#include <chrono>
+#include <exception>
+#include <optional>
+#include <vector>
+
+#include <glm/geometric.hpp>
+
+#include <vtkCamera.h>
+#include <vtkMatrix3x3.h>
+#include <vtkMatrix4x4.h>
+#include <vtkObjectFactory.h>
+#include <vtkOpenGLBufferObject.h>
+#include <vtkOpenGLCamera.h>
+#include <vtkOpenGLError.h>
+#include <vtkOpenGLRenderWindow.h>
+#include <vtkOpenGLRenderer.h>
+#include <vtkOpenGLShaderCache.h>
+#include <vtkOpenGLState.h>
+#include <vtkOpenGLVertexArrayObject.h>
+#include <vtkRenderState.h>
+#include <vtkRenderStepsPass.h>
+#include <vtkShaderProgram.h>
+#include <vtkSmartPointer.h>
+#include <vtk_glew.h>
+
+#include "cloudlayer/Errors.h"
+#include "cloudlayer/EyeScattering.h"
+#include "cloudlayer/FrameExposure.h"
+#include "cloudlayer/SplatInstances.h"
+
+#include "CloudSplatFS.h" // generated from integration/glsl/
+#include "CloudSplatVS.h"
+
+namespace
+{
+struct Cloud
+{
+  cloudlayer::Particles particles; // cloud frame
+  std::vector<glm::vec3> incident;
+  cloudlayer::EyeScatteringSettings eye;
+  glm::dvec3 directionToSun{ 0.0, 0.0, 1.0 };
+  glm::dvec3 originM{ 0.0 };
+  std::size_t first = 0; // index of its first particle in the merged arrays
+};
+} // namespace
+
+struct vtkCloudSplatPass::Internals
+{
+  std::vector<Cloud> clouds;
+  cloudlayer::Particles world; // every cloud's particles, centres in the world frame
+  std::vector<glm::vec3> colours; // this frame's S_k, merged order
+  std::vector<std::uint32_t> order;
+  std::optional<cloudlayer::SortViewpoint> lastSort;
+  cloudlayer::ResortRule rule;
+  std::vector<cloudlayer::SplatInstance> instances;
+
+  vtkSmartPointer<vtkOpenGLBufferObject> corners;
+  vtkSmartPointer<vtkOpenGLBufferObject> instanceBuffer;
+  vtkSmartPointer<vtkOpenGLVertexArrayObject> vao;
+  int attributesForProgram = 0; // GL handle of the program the VAO's attributes were set for
+};
+
+vtkStandardNewMacro(vtkCloudSplatPass);
+
+vtkCloudSplatPass::vtkCloudSplatPass()
+  : Internal(std::make_unique<Internals>())
+{
+  this->Exposure = cloudlayer::DEFAULT_EXPOSURE;
+}
+
+vtkCloudSplatPass::~vtkCloudSplatPass()
+{
+  this->SetTranslucentPass(nullptr);
+}
+
+vtkCxxSetObjectMacro(vtkCloudSplatPass, TranslucentPass, vtkRenderPass);
+
+void vtkCloudSplatPass::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "TranslucentPass: ";
+  if (this->TranslucentPass)
+  {
+    this->TranslucentPass->PrintSelf(os, indent.GetNextIndent());
+  }
+  else
+  {
+    os << "(none)\n";
+  }
+  os << indent << "Exposure: " << this->Exposure << "\n";
+  os << indent << "Clouds: " << this->Internal->clouds.size() << "\n";
+  os << indent << "Particles: " << this->Internal->world.size() << "\n";
+  os << indent << "ResortRule: cos " << this->Internal->rule.minViewCosine << ", "
+     << this->Internal->rule.maxEyeMoveM << " m\n";
+  os << indent << "ParticlesSplatted: " << this->ParticlesSplatted << "\n";
+  os << indent << "Sorts: " << this->Sorts << "\n";
+}
+
+void vtkCloudSplatPass::InstallInto(vtkRenderer* renderer)
+{
+  if (!renderer)
+  {
+    vtkErrorMacro(<< "InstallInto: no renderer");
+    return;
+  }
+  vtkRenderStepsPass* steps = vtkRenderStepsPass::SafeDownCast(renderer->GetPass());
+  if (!steps)
+  {
+    vtkNew<vtkRenderStepsPass> created;
+    renderer->SetPass(created);
+    steps = created;
+  }
+  if (steps->GetTranslucentPass() != this)
+  {
+    this->SetTranslucentPass(steps->GetTranslucentPass());
+    steps->SetTranslucentPass(this);
+  }
+}
+
+int vtkCloudSplatPass::AddCloud(const cloudlayer::Particles& particles,
+  std::span<const glm::vec3> incident, const cloudlayer::PhaseFunction& phase,
+  const glm::dvec3& directionToSun, const glm::dvec3& originM)
+{
+  cloudlayer::validateParticles(particles);
+  if (incident.size() != particles.size())
+  {
+    throw cloudlayer::InputError("cloud splats: expected one incident light per particle (" +
+      std::to_string(particles.size()) + "), found " + std::to_string(incident.size()));
+  }
+  const double length = glm::length(directionToSun);
+  if (!(length > 0.0 && std::isfinite(length)) ||
+    !(std::isfinite(originM.x) && std::isfinite(originM.y) && std::isfinite(originM.z)))
+  {
+    throw cloudlayer::InputError(
+      "cloud splats: expected a finite non-zero sun direction and a finite origin");
+  }
+  Internals& in = *this->Internal;
+  Cloud cloud;
+  cloud.particles = particles;
+  cloud.incident.assign(incident.begin(), incident.end());
+  cloud.eye.phase = phase;
+  cloud.directionToSun = directionToSun;
+  cloud.originM = originM;
+  cloud.first = in.world.size();
+  for (std::size_t k = 0; k < particles.size(); ++k)
+  {
+    cloudlayer::Particle p = particles[k];
+    p.centre = glm::vec3(glm::dvec3(p.centre) + originM);
+    in.world.push_back(p);
+  }
+  in.clouds.push_back(std::move(cloud));
+  in.lastSort.reset(); // new particles: the kept order is incomplete
+  this->Modified();
+  return int(in.clouds.size()) - 1;
+}
+
+void vtkCloudSplatPass::RemoveAllClouds()
+{
+  Internals& in = *this->Internal;
+  in.clouds.clear();
+  in.world = {};
+  in.colours.clear();
+  in.order.clear();
+  in.instances.clear();
+  in.lastSort.reset();
+  this->Modified();
+}
+
+int vtkCloudSplatPass::GetNumberOfClouds() const
+{
+  return int(this->Internal->clouds.size());
+}
+
+std::size_t vtkCloudSplatPass::GetNumberOfParticles() const
+{
+  return this->Internal->world.size();
+}
+
+void vtkCloudSplatPass::SetResortRule(const cloudlayer::ResortRule& rule)
+{
+  this->Internal->rule = rule;
+  this->Internal->lastSort.reset();
+  this->Modified();
+}
+
+cloudlayer::ResortRule vtkCloudSplatPass::GetResortRule() const
+{
+  return this->Internal->rule;
+}
+
+void vtkCloudSplatPass::ReleaseGraphicsResources(vtkWindow* w)
+{
+  Internals& in = *this->Internal;
+  if (in.vao)
+  {
+    in.vao->ReleaseGraphicsResources();
+    in.vao = nullptr;
+  }
+  if (in.corners)
+  {
+    in.corners->ReleaseGraphicsResources();
+    in.corners = nullptr;
+  }
+  if (in.instanceBuffer)
+  {
+    in.instanceBuffer->ReleaseGraphicsResources();
+    in.instanceBuffer = nullptr;
+  }
+  in.attributesForProgram = 0;
+  if (this->TranslucentPass)
+  {
+    this->TranslucentPass->ReleaseGraphicsResources(w);
+  }
+}
+
+void vtkCloudSplatPass::Render(const vtkRenderState* s)
+{
+  vtkOpenGLClearErrorMacro();
+  this->NumberOfRenderedProps = 0;
+  this->ParticlesSplatted = 0;
+  this->CloudPassMs = 0.0;
+  if (this->TranslucentPass)
+  {
+    this->TranslucentPass->Render(s);
+    this->NumberOfRenderedProps += this->TranslucentPass->GetNumberOfRenderedProps();
+  }
+  Internals& in = *this->Internal;
+  if (in.world.empty())
+  {
+    return;
+  }
+  const auto start = std::chrono::steady_clock::now();
+  vtkOpenGLRenderer* ren = vtkOpenGLRenderer::SafeDownCast(s->GetRenderer());
+  vtkOpenGLRenderWindow* win =
+    ren ? vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow()) : nullptr;
+  vtkOpenGLCamera* camera = ren ? vtkOpenGLCamera::SafeDownCast(ren->GetActiveCamera()) : nullptr;
+  if (!win || !camera)
+  {
+    vtkErrorMacro(<< "needs a vtkOpenGLRenderer in a vtkOpenGLRenderWindow with a camera");
+    return;
+  }
+
+  // The decisions, on the CPU: order (kept until stale), colours for this eye, instances.
+  try
+  {
+    double position[3];
+    double direction[3];
+    camera->GetPosition(position);
+    camera->GetDirectionOfProjection(direction);
+    const cloudlayer::SortViewpoint now{ { position[0], position[1], position[2] },
+      { direction[0], direction[1], direction[2] } };
+    if (cloudlayer::needsResort(in.lastSort, now, in.rule))
+    {
+      in.order = cloudlayer::backToFrontOrder(in.world.centre, now.eye);
+      in.lastSort = now;
+      ++this->Sorts;
+    }
+    in.colours.resize(in.world.size());
+    for (const Cloud& cloud : in.clouds)
+    {
+      const std::vector<glm::vec3> colours = cloudlayer::computeEyeScattering(cloud.particles,
+        cloud.incident, cloud.directionToSun, now.eye - cloud.originM, cloud.eye);
+      std::copy(colours.begin(), colours.end(), in.colours.begin() + std::ptrdiff_t(cloud.first));
+    }
+    in.instances.clear();
+    cloudlayer::appendSplatInstances(in.world, in.colours, in.order, glm::dvec3(0.0), in.instances);
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro(<< e.what());
+    return;
+  }
+
+  vtkOpenGLState* state = win->GetState();
+  vtkOpenGLShaderCache* cache = win->GetShaderCache();
+  vtkShaderProgram* cacheProgram = cache->GetLastShaderBound();
+  GLint savedProgram = 0;
+  GLint savedVao = 0;
+  GLint savedArrayBuffer = 0;
+  GLint savedEquationRgb = GL_FUNC_ADD;
+  GLint savedEquationAlpha = GL_FUNC_ADD;
+  state->vtkglGetIntegerv(GL_CURRENT_PROGRAM, &savedProgram);
+  state->vtkglGetIntegerv(GL_VERTEX_ARRAY_BINDING, &savedVao);
+  state->vtkglGetIntegerv(GL_ARRAY_BUFFER_BINDING, &savedArrayBuffer);
+  state->vtkglGetIntegerv(GL_BLEND_EQUATION_RGB, &savedEquationRgb);
+  state->vtkglGetIntegerv(GL_BLEND_EQUATION_ALPHA, &savedEquationAlpha);
+  {
+    vtkOpenGLState::ScopedglEnableDisable blendSaver(state, GL_BLEND);
+    vtkOpenGLState::ScopedglEnableDisable depthTestSaver(state, GL_DEPTH_TEST);
+    vtkOpenGLState::ScopedglEnableDisable cullSaver(state, GL_CULL_FACE);
+    vtkOpenGLState::ScopedglBlendFuncSeparate blendFuncSaver(state);
+    vtkOpenGLState::ScopedglDepthMask depthMaskSaver(state);
+    vtkOpenGLState::ScopedglDepthFunc depthFuncSaver(state);
+
+    vtkShaderProgram* program =
+      cache->ReadyShaderProgram(CLOUD_SPLAT_VS, CLOUD_SPLAT_FS, "");
+    if (!program)
+    {
+      vtkErrorMacro(<< "the cloud splat shaders failed to compile or link");
+    }
+    else
+    {
+      if (!in.vao)
+      {
+        in.vao = vtkSmartPointer<vtkOpenGLVertexArrayObject>::New();
+        in.corners = vtkSmartPointer<vtkOpenGLBufferObject>::New();
+        in.instanceBuffer = vtkSmartPointer<vtkOpenGLBufferObject>::New();
+        in.corners->SetType(vtkOpenGLBufferObject::ArrayBuffer);
+        in.instanceBuffer->SetType(vtkOpenGLBufferObject::ArrayBuffer);
+        const float corners[8] = { -1.0f, -1.0f, 1.0f, -1.0f, -1.0f, 1.0f, 1.0f, 1.0f };
+        in.corners->Upload(corners, 8, vtkOpenGLBufferObject::ArrayBuffer);
+        in.attributesForProgram = 0;
+      }
+      const bool newProgram = in.attributesForProgram != program->GetHandle();
+      if (newProgram)
+      {
+        in.vao->ShaderProgramChanged(); // unbinds the VAO: before Bind()
+      }
+      in.vao->Bind();
+      in.instanceBuffer->Upload(reinterpret_cast<const float*>(in.instances.data()),
+        in.instances.size() * sizeof(cloudlayer::SplatInstance) / sizeof(float),
+        vtkOpenGLBufferObject::ArrayBuffer);
+      bool attributesOk = true;
+      if (newProgram)
+      {
+        constexpr std::size_t STRIDE = sizeof(cloudlayer::SplatInstance);
+        attributesOk =
+          in.vao->AddAttributeArrayWithDivisor(program, in.corners, "cornerIn", 0,
+            2 * sizeof(float), VTK_FLOAT, 2, false, 0, false) &&
+          in.vao->AddAttributeArrayWithDivisor(program, in.instanceBuffer, "centreWC",
+            int(offsetof(cloudlayer::SplatInstance, centre)), STRIDE, VTK_FLOAT, 3, false, 1,
+            false) &&
+          in.vao->AddAttributeArrayWithDivisor(program, in.instanceBuffer, "shapeIn",
+            int(offsetof(cloudlayer::SplatInstance, halfSizeM)), STRIDE, VTK_FLOAT, 3, false, 1,
+            false) &&
+          in.vao->AddAttributeArrayWithDivisor(program, in.instanceBuffer, "colourIn",
+            int(offsetof(cloudlayer::SplatInstance, colour)), STRIDE, VTK_FLOAT, 3, false, 1,
+            false);
+        in.attributesForProgram = attributesOk ? program->GetHandle() : 0;
+      }
+      if (!attributesOk)
+      {
+        vtkErrorMacro(<< "could not set the cloud splat vertex attributes");
+      }
+      else
+      {
+        vtkMatrix4x4* wcvc = nullptr;
+        vtkMatrix3x3* normals = nullptr;
+        vtkMatrix4x4* vcdc = nullptr;
+        vtkMatrix4x4* wcdc = nullptr;
+        camera->GetKeyMatrices(ren, wcvc, normals, vcdc, wcdc);
+        program->SetUniformMatrix("WCVCMatrix", wcvc);
+        program->SetUniformMatrix("VCDCMatrix", vcdc);
+        program->SetUniformf("exposure", float(this->Exposure));
+
+        state->vtkglEnable(GL_BLEND);
+        state->vtkglBlendEquation(GL_FUNC_ADD);
+        state->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+        state->vtkglEnable(GL_DEPTH_TEST);
+        state->vtkglDepthFunc(GL_LEQUAL);
+        state->vtkglDepthMask(GL_FALSE);
+        state->vtkglDisable(GL_CULL_FACE);
+        glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, GLsizei(in.instances.size()));
+        this->ParticlesSplatted = in.instances.size();
+      }
+      in.vao->Release();
+    }
+    state->vtkglBlendEquationSeparate(GLenum(savedEquationRgb), GLenum(savedEquationAlpha));
+  } // the scoped savers restore blend, depth and culling here
+
+  // Program: the shader cache's idea of the bound program, and the GL's, as they were.
+  if (cacheProgram)
+  {
+    cache->ReadyShaderProgram(cacheProgram);
+  }
+  else
+  {
+    cache->ReleaseCurrentShader();
+  }
+  GLint currentProgram = 0;
+  state->vtkglGetIntegerv(GL_CURRENT_PROGRAM, &currentProgram);
+  if (currentProgram != savedProgram)
+  {
+    glUseProgram(GLuint(savedProgram));
+  }
+  glBindVertexArray(GLuint(savedVao));
+  glBindBuffer(GL_ARRAY_BUFFER, GLuint(savedArrayBuffer));
+
+  this->CloudPassMs =
+    std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  vtkOpenGLCheckErrorMacro("failed after Render");
+}
