@@ -18,8 +18,11 @@
 #include <vtkProperty.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
-#include <vtkSphereSource.h>
 #include <vtkUnsignedCharArray.h>
+
+#include "cloudlayer/CloudBuilder.h"
+#include "cloudlayer/ForwardScattering.h"
+#include "cloudlayer/vtk/vtkCloudSplatPass.h"
 
 namespace sim_demo
 {
@@ -86,6 +89,28 @@ vtkSmartPointer<vtkActor> makePart(vtkPolyDataMapper* mapper, double grey)
   actor->GetProperty()->SetAmbient(0.35);
   return actor;
 }
+
+// The same direction as the scene's light: from the scene toward the sun.
+const glm::dvec3 DIRECTION_TO_SUN{ 0.4, -0.5, 1.0 };
+
+// A cumulus humilis scaled so that its bounding sphere has the blob's radius, centred on it,
+// shaded for the sun (pass 1 on the CPU) and added to the splat pass.
+void addCloud(vtkCloudSplatPass* clouds, const cloudlayer::SphereBounds& blob, std::uint64_t seed,
+  int particleCount)
+{
+  cloudlayer::CloudBuildOptions options;
+  options.type = cloudlayer::CloudType::CumulusHumilis;
+  options.seed = seed;
+  options.particleCount = std::size_t(std::max(1, particleCount));
+  const double unitRadius = cloudlayer::fitBounds(cloudlayer::buildCloud(options)).boundingRadiusM();
+  options.sizeScale = std::clamp(blob.radiusM / unitRadius, 0.01, 100.0);
+  const cloudlayer::Particles particles = cloudlayer::buildCloud(options);
+  const cloudlayer::OrientedBox bounds = cloudlayer::fitBounds(particles);
+  const cloudlayer::ForwardScatteringSettings settings;
+  const auto shading = cloudlayer::computeForwardScattering(particles, DIRECTION_TO_SUN, settings);
+  clouds->AddCloud(particles, shading.incident, settings.phase, DIRECTION_TO_SUN,
+    blob.centre - bounds.centre);
+}
 } // namespace
 
 PlaceholderScene::PlaceholderScene(vtkRenderWindow* window, const PlaceholderSettings& settings)
@@ -98,7 +123,7 @@ PlaceholderScene::PlaceholderScene(vtkRenderWindow* window, const PlaceholderSet
   vtkNew<vtkLight> sun;
   sun->SetLightTypeToSceneLight();
   sun->SetPositional(false);
-  sun->SetPosition(0.4, -0.5, 1.0);
+  sun->SetPosition(DIRECTION_TO_SUN.x, DIRECTION_TO_SUN.y, DIRECTION_TO_SUN.z);
   sun->SetFocalPoint(0.0, 0.0, 0.0);
   sun->SetIntensity(1.0);
   mRenderer->AddLight(sun);
@@ -134,7 +159,7 @@ PlaceholderScene::PlaceholderScene(vtkRenderWindow* window, const PlaceholderSet
     mRenderer->AddActor(part);
   }
 
-  // Blobs where clouds will be: the first one is on the camera path.
+  // Where the clouds are: the first one is on the camera path.
   mBlobs = {
     { { 0.0, 0.0, 1200.0 }, 180.0 },
     { { 450.0, 380.0, 1260.0 }, 220.0 },
@@ -145,24 +170,13 @@ PlaceholderScene::PlaceholderScene(vtkRenderWindow* window, const PlaceholderSet
     { { -900.0, 650.0, 1220.0 }, 260.0 },
     { { 1250.0, -750.0, 1190.0 }, 210.0 },
   };
-  for (const auto& blob : mBlobs)
+  mClouds = vtkSmartPointer<vtkCloudSplatPass>::New();
+  mClouds->SetExposure(settings.cloudExposure);
+  for (std::size_t i = 0; i < mBlobs.size(); ++i)
   {
-    vtkNew<vtkSphereSource> sphere;
-    sphere->SetCenter(blob.centre.x, blob.centre.y, blob.centre.z);
-    sphere->SetRadius(blob.radiusM);
-    sphere->SetThetaResolution(std::max(4, settings.sphereResolution));
-    sphere->SetPhiResolution(std::max(4, settings.sphereResolution));
-    vtkNew<vtkPolyDataMapper> mapper;
-    mapper->SetInputConnection(sphere->GetOutputPort());
-    vtkNew<vtkActor> actor;
-    actor->SetMapper(mapper);
-    actor->GetProperty()->SetColor(0.97, 0.97, 1.0);
-    actor->GetProperty()->SetOpacity(0.35);
-    actor->GetProperty()->SetAmbient(0.7); // a cloud is lit from everywhere, not one side
-    actor->GetProperty()->SetDiffuse(0.4);
-    actor->GetProperty()->BackfaceCullingOff();
-    mRenderer->AddActor(actor);
+    addCloud(mClouds, mBlobs[i], 101 + i, settings.cloudParticles);
   }
+  mClouds->InstallInto(mRenderer);
   update(0.0);
 }
 
@@ -182,6 +196,11 @@ void PlaceholderScene::update(double simTimeS)
   camera->SetViewAngle(60.0);
   // The terrain spans 20 km: keep the near plane at 1 m, as a flight scene would.
   camera->SetClippingRange(1.0, 30000.0);
+}
+
+std::size_t PlaceholderScene::particleCount() const
+{
+  return mClouds->GetNumberOfParticles();
 }
 
 cloudlayer::FlightSegment PlaceholderScene::segmentAt(double simTimeS) const

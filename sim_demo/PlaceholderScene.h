@@ -1,7 +1,8 @@
 #pragma once
 // The placeholder scene of the foundation: a terrain stand-in, an aircraft stand-in and a few
-// translucent blobs where clouds will be, with a straight camera path through one blob. Later
-// issues replace it with the real scene (#6) and clouds (#3, #7); sim_demo's commands stay.
+// clouds (cumulus humilis, shaded on the CPU, drawn as splats by vtkCloudSplatPass), with a
+// straight camera path through one of them. Later issues replace it with the real scene (#6)
+// and the cloud layer (#7); sim_demo's commands stay.
 #include <vector>
 
 #include <glm/vec3.hpp>
@@ -10,6 +11,7 @@
 #include <vtkSmartPointer.h>
 
 #include "cloudlayer/FlightSegments.h"
+#include "cloudlayer/vtk/vtkCloudSplatPass.h"
 
 class vtkRenderWindow;
 
@@ -18,8 +20,16 @@ namespace sim_demo
 
 struct PlaceholderSettings
 {
-  int sphereResolution = 32;  ///< theta and phi resolution of the blobs, >= 4
+  int sphereResolution = 32;  ///< tessellation of the aircraft's fuselage (half of it), >= 4
   int terrainResolution = 96; ///< grid cells along each side of the terrain, >= 2
+  /// Exposure of the cloud splats (vtkCloudSplatPass::SetExposure). The clouds have no ambient
+  /// (sky) light yet and the sun is to the side of the path, where single scattering gives about
+  /// 1 % of the sunlight: 40 makes them a light grey; toward the sun their rims clip.
+  double cloudExposure = 40.0;
+  /// Particles per cloud, >= 1. Splats cost fill: inside a cloud on llvmpipe the frame time
+  /// grows with the particles' summed screen area (about the cube root of the count for a cloud
+  /// of a given size), so the placeholder keeps them few.
+  int cloudParticles = 800;
 };
 
 /// The camera path: straight and level at 80 m/s (the standard flyby's speed), starting
@@ -41,7 +51,11 @@ public:
   /// Places the camera and the aircraft for simulation time `simTimeS` (seconds).
   void update(double simTimeS);
 
+  /// The clouds' bounding spheres (each cloud is scaled to its sphere's radius).
   const std::vector<cloudlayer::SphereBounds>& blobs() const { return mBlobs; }
+  vtkCloudSplatPass* clouds() const { return mClouds; }
+  /// Particles over all clouds.
+  std::size_t particleCount() const;
   const PlaceholderPath& path() const { return mPath; }
   /// The flight segment at `simTimeS`, from the camera's distance to the blobs.
   cloudlayer::FlightSegment segmentAt(double simTimeS) const;
@@ -52,6 +66,7 @@ private:
   std::vector<cloudlayer::SphereBounds> mBlobs;
   vtkSmartPointer<vtkRenderer> mRenderer;
   std::vector<vtkSmartPointer<vtkActor>> mAircraft;
+  vtkSmartPointer<vtkCloudSplatPass> mClouds;
 };
 
 } // namespace sim_demo
