@@ -90,7 +90,8 @@ int runCommand(const Args& args)
 
   PlaceholderScene scene(context->renderWindow(), PlaceholderSettings{});
   std::ostringstream csv;
-  csv << "frame,sim_time_s,frame_ms,segment,camera_x_m,camera_y_m,camera_z_m,png\n";
+  csv << "frame,sim_time_s,frame_ms,segment,camera_x_m,camera_y_m,camera_z_m,png,"
+         "particles_splatted,sorts,cloud_pass_ms\n";
   std::vector<double> allMs;
   std::map<std::string, std::vector<double>> segmentMs;
   std::vector<std::string> written;
@@ -98,6 +99,7 @@ int runCommand(const Args& args)
   {
     const double t = i * stepS;
     scene.update(t);
+    const std::size_t sortsBefore = scene.clouds()->GetSorts();
     const double ms = renderTimedMs(*context);
     const std::string segment(cloudlayer::flightSegmentName(scene.segmentAt(t)));
     std::string png;
@@ -113,7 +115,9 @@ int runCommand(const Args& args)
     segmentMs[segment].push_back(ms);
     const auto eye = scene.path().cameraPosition(t);
     csv << i << ',' << t << ',' << ms << ',' << segment << ',' << eye.x << ',' << eye.y << ','
-        << eye.z << ',' << png << '\n';
+        << eye.z << ',' << png << ',' << scene.clouds()->GetParticlesSplatted() << ','
+        << (scene.clouds()->GetSorts() - sortsBefore) << ',' << scene.clouds()->GetCloudPassMs()
+        << '\n';
   }
   writeText((out / "frames.csv").string(), csv.str());
 

@@ -85,8 +85,9 @@ public:
 
   ///@{
   /// Counters (CONTRACTS.md §7): particles drawn by the last Render, sorts since construction,
-  /// CPU time of the last Render's cloud part (ms: order, colours, upload, draw call; the GL work
-  /// itself finishes later, at glFinish).
+  /// wall time of the last Render's cloud part (ms: order, colours, upload, the draw call and
+  /// what the driver does inside it — on llvmpipe vertex shading and binning, about 90 % of it
+  /// for 6,400 particles; the rasterisation finishes later, at glFinish).
   vtkGetMacro(ParticlesSplatted, std::size_t);
   vtkGetMacro(Sorts, std::size_t);
   vtkGetMacro(CloudPassMs, double);
