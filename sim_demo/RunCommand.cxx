@@ -32,7 +32,7 @@ CommandSpec runSpec()
   return { "run", "sim_demo run [SCENE] [--out DIR] [--window] [options]",
     "Fly the scene's path headless (or in a window), writing PNG frames, frames.csv, summary.json\n"
     "and report.md. Without SCENE it flies the built-in placeholder scene (terrain, aircraft,\n"
-    "translucent blobs) into out/default.",
+    "eight small cumulus clouds drawn as splats) into out/default.",
     { { "--out", "DIR", "output folder (default out/<scene stem>)" },
       { "--window", "", "render in an X window (backend x)" }, backendOption(),
       { "--frames", "N", "frames to render, 1..100000 (default 300: 10 s at 1/30 s)" },
@@ -174,8 +174,8 @@ int runCommand(const Args& args)
   {
     md << " " << name << " " << ms.size() << ";";
   }
-  md << "\n\nThe scene is the foundation's placeholder (terrain, aircraft and translucent blobs "
-        "where clouds will be).\n\n";
+  md << "\n\nThe scene is the foundation's placeholder: terrain, aircraft and eight cumulus "
+        "humilis clouds (shaded on the CPU, drawn as particle splats by vtkCloudSplatPass).\n\n";
   for (const std::string& p : plots.files)
   {
     md << "![" << p << "](" << p << ")\n\n";

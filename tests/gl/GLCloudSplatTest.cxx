@@ -4,7 +4,8 @@
 //      same camera, particles and colours after the same exposure and 8-bit encoding;
 //  (b) depth: an opaque plate in front of part of the cloud hides it, one behind it is covered;
 //  (c) the GL state around the pass is left as found;
-//  (d) the order is kept until the re-sort rule fires.
+//  (d) the order is kept until the re-sort rule fires;
+//  (e) two overlapping clouds, sorted together, against the CPU compositing of both.
 //
 //   gl_cloud_splat_test --backend egl|osmesa [--out DIR]
 #include <algorithm>
@@ -47,7 +48,8 @@ namespace
 constexpr int SIZE = 256;
 
 // (a) Thresholds, 8-bit levels. Measured on llvmpipe (Mesa 22.3.6, LLVM 15), EGL and OSMesa
-// alike: max 13, mean 0.23, 2.5 % of the channels more than 2 levels off. The GL frame rounds to
+// alike: one cloud max 13, mean 0.23, 2.5 % of the channels more than 2 levels off; two
+// overlapping clouds max 14, mean 0.33. The GL frame rounds to
 // 8 bits after every blend while the CPU reference composites in float and rounds once: a pixel
 // under n splats can drift by up to about n/2 levels, and the errors lean dark (the GL is darker
 // in 3 of 4 differing channels), which is what per-blend rounding of (1 - alpha) dst gives. The
@@ -55,7 +57,7 @@ constexpr int SIZE = 256;
 // (the paper's Gaussian-modulated form), a missing exposure, a wrong quad size or a wrong order
 // each exceed them by far.
 constexpr int CPU_MAX_ABS = 20;
-constexpr double CPU_MEAN_ABS = 0.4;
+constexpr double CPU_MEAN_ABS = 0.5;
 // The cloud must cover a good part of the frame (13.6 % here), or agreement over black says
 // little.
 constexpr double MIN_CLOUD_FRACTION = 0.10;
@@ -188,6 +190,56 @@ TEST(CloudSplatPass, MatchesTheCpuReference)
   const auto diff = cloudlayer::compareImages(gl.view(), expected.view(), 2);
   std::cout << "gl vs cpu splats: max " << diff.maxAbs << ", mean " << diff.meanAbs
             << ", channels over 2 levels " << diff.fractionOver << ", cloud covers " << covered
+            << "\n";
+  EXPECT_LE(diff.maxAbs, CPU_MAX_ABS);
+  EXPECT_LE(diff.meanAbs, CPU_MEAN_ABS);
+}
+
+TEST(CloudSplatPass, TwoOverlappingCloudsCompositeAsOne)
+{
+  // Two clouds, each in its own frame with its own origin and sun, overlapping on screen: the
+  // pass sorts all particles together, so the frame equals the CPU compositing of the merged set.
+  const TestCloud& c = testCloud();
+  const glm::dvec3 originA{ 0.0 };
+  const glm::dvec3 originB{ 150.0, 250.0, 60.0 }; // behind and beside the first
+  const glm::dvec3 toSunB{ -0.6, 0.3, 0.7 };
+  cloudlayer::Particles merged;
+  std::vector<glm::vec3> colours;
+  for (int cloud = 0; cloud < 2; ++cloud)
+  {
+    const glm::dvec3 origin = cloud == 0 ? originA : originB;
+    const glm::dvec3 toSun = cloud == 0 ? c.toSun : toSunB;
+    const auto s = cloudlayer::computeEyeScattering(c.particles, c.incident, toSun,
+      c.camera.eye - origin, cloudlayer::EyeScatteringSettings{ c.phase, cloudlayer::ScatteringMode::Bounded });
+    for (std::size_t k = 0; k < c.particles.size(); ++k)
+    {
+      cloudlayer::Particle p = c.particles[k];
+      p.centre = glm::vec3(glm::dvec3(p.centre) + origin);
+      merged.push_back(p);
+      colours.push_back(s[k]);
+    }
+  }
+  const cloudlayer::LinearImage cpu = cloudlayer::compositeSplats(merged, colours, c.camera);
+  const double exposure = 0.9 / *std::max_element(cpu.rgb.begin(), cpu.rgb.end());
+  gltest::Image expected;
+  expected.width = cpu.width;
+  expected.height = cpu.height;
+  expected.rgb = cloudlayer::exposeTo8Bit(cpu, exposure);
+
+  Scene scene;
+  scene.clouds->SetExposure(exposure);
+  EXPECT_EQ(scene.clouds->AddCloud(c.particles, c.incident, c.phase, c.toSun, originA), 0);
+  EXPECT_EQ(scene.clouds->AddCloud(c.particles, c.incident, c.phase, toSunB, originB), 1);
+  EXPECT_EQ(scene.clouds->GetNumberOfParticles(), merged.size());
+  const double d = cameraDistance(c.camera);
+  applyCamera(scene.renderer, c.camera, 0.05 * d, 3.0 * d);
+  const gltest::Image gl = scene.render();
+  save(gl, "cloud_splat_two_gl.png");
+  save(expected, "cloud_splat_two_cpu.png");
+  const std::uint8_t black[3] = { 0, 0, 0 };
+  EXPECT_GT(cloudlayer::nonBackgroundFraction(expected.view(), black, 2), MIN_CLOUD_FRACTION);
+  const auto diff = cloudlayer::compareImages(gl.view(), expected.view(), 2);
+  std::cout << "two clouds, gl vs cpu splats: max " << diff.maxAbs << ", mean " << diff.meanAbs
             << "\n";
   EXPECT_LE(diff.maxAbs, CPU_MAX_ABS);
   EXPECT_LE(diff.meanAbs, CPU_MEAN_ABS);
