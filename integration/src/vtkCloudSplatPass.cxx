@@ -106,6 +106,13 @@ void vtkCloudSplatPass::InstallInto(vtkRenderer* renderer)
     return;
   }
   vtkRenderStepsPass* steps = vtkRenderStepsPass::SafeDownCast(renderer->GetPass());
+  if (!steps && renderer->GetPass())
+  {
+    vtkErrorMacro(<< "InstallInto: the renderer's pass is a " << renderer->GetPass()->GetClassName()
+                  << ", not a vtkRenderStepsPass: install the cloud pass as its translucent step "
+                     "by hand");
+    return;
+  }
   if (!steps)
   {
     vtkNew<vtkRenderStepsPass> created;

@@ -495,6 +495,23 @@ TEST(CloudSplatPass, KeepsTheOrderUntilTheResortRuleFires)
   EXPECT_EQ(scene.clouds->GetSorts(), 3u);
 }
 
+TEST(CloudSplatPass, InstallIntoChainsVtksTranslucentPassOnce)
+{
+  vtkNew<vtkRenderer> renderer;
+  vtkNew<vtkCloudSplatPass> clouds;
+  clouds->InstallInto(renderer);
+  auto* steps = vtkRenderStepsPass::SafeDownCast(renderer->GetPass());
+  ASSERT_NE(steps, nullptr);
+  EXPECT_EQ(steps->GetTranslucentPass(), clouds.Get());
+  ASSERT_NE(clouds->GetTranslucentPass(), nullptr);
+  EXPECT_STREQ(clouds->GetTranslucentPass()->GetClassName(), "vtkTranslucentPass");
+  vtkRenderPass* delegate = clouds->GetTranslucentPass();
+  clouds->InstallInto(renderer); // again: nothing changes, no pass delegates to itself
+  EXPECT_EQ(renderer->GetPass(), steps);
+  EXPECT_EQ(steps->GetTranslucentPass(), clouds.Get());
+  EXPECT_EQ(clouds->GetTranslucentPass(), delegate);
+}
+
 int main(int argc, char** argv)
 {
   testing::InitGoogleTest(&argc, argv);

@@ -55,7 +55,10 @@ public:
 
   /// Makes this pass the translucent step of `renderer`'s vtkRenderStepsPass (creating one and
   /// setting it as the renderer's pass when it has none), with the step's previous translucent
-  /// pass as delegate. Calling it twice changes nothing.
+  /// pass as delegate. Calling it twice changes nothing. A renderer whose pass is of another
+  /// kind is left alone (vtkErrorMacro). Note that a renderer with a vtkRenderStepsPass draws VTK's
+  /// translucent props with vtkTranslucentPass (no depth peeling): to keep peeling, make a
+  /// vtkDualDepthPeelingPass the delegate by hand.
   void InstallInto(vtkRenderer* renderer);
 
   ///@{
