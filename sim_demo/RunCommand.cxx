@@ -32,7 +32,7 @@ CommandSpec runSpec()
   return { "run", "sim_demo run [SCENE] [--out DIR] [--window] [options]",
     "Fly the scene's path headless (or in a window), writing PNG frames, frames.csv, summary.json\n"
     "and report.md. Without SCENE it flies the built-in placeholder scene (terrain, aircraft,\n"
-    "translucent blobs) into out/default.",
+    "eight small cumulus clouds drawn as splats) into out/default.",
     { { "--out", "DIR", "output folder (default out/<scene stem>)" },
       { "--window", "", "render in an X window (backend x)" }, backendOption(),
       { "--frames", "N", "frames to render, 1..100000 (default 300: 10 s at 1/30 s)" },
@@ -90,7 +90,8 @@ int runCommand(const Args& args)
 
   PlaceholderScene scene(context->renderWindow(), PlaceholderSettings{});
   std::ostringstream csv;
-  csv << "frame,sim_time_s,frame_ms,segment,camera_x_m,camera_y_m,camera_z_m,png\n";
+  csv << "frame,sim_time_s,frame_ms,segment,camera_x_m,camera_y_m,camera_z_m,png,"
+         "particles_splatted,sorts,cloud_pass_ms\n";
   std::vector<double> allMs;
   std::map<std::string, std::vector<double>> segmentMs;
   std::vector<std::string> written;
@@ -98,6 +99,7 @@ int runCommand(const Args& args)
   {
     const double t = i * stepS;
     scene.update(t);
+    const std::size_t sortsBefore = scene.clouds()->GetSorts();
     const double ms = renderTimedMs(*context);
     const std::string segment(cloudlayer::flightSegmentName(scene.segmentAt(t)));
     std::string png;
@@ -113,7 +115,9 @@ int runCommand(const Args& args)
     segmentMs[segment].push_back(ms);
     const auto eye = scene.path().cameraPosition(t);
     csv << i << ',' << t << ',' << ms << ',' << segment << ',' << eye.x << ',' << eye.y << ','
-        << eye.z << ',' << png << '\n';
+        << eye.z << ',' << png << ',' << scene.clouds()->GetParticlesSplatted() << ','
+        << (scene.clouds()->GetSorts() - sortsBefore) << ',' << scene.clouds()->GetCloudPassMs()
+        << '\n';
   }
   writeText((out / "frames.csv").string(), csv.str());
 
@@ -170,8 +174,8 @@ int runCommand(const Args& args)
   {
     md << " " << name << " " << ms.size() << ";";
   }
-  md << "\n\nThe scene is the foundation's placeholder (terrain, aircraft and translucent blobs "
-        "where clouds will be).\n\n";
+  md << "\n\nThe scene is the foundation's placeholder: terrain, aircraft and eight cumulus "
+        "humilis clouds (shaded on the CPU, drawn as particle splats by vtkCloudSplatPass).\n\n";
   for (const std::string& p : plots.files)
   {
     md << "![" << p << "](" << p << ")\n\n";

@@ -37,3 +37,14 @@ foreach(backend egl osmesa)
   set_tests_properties(gl_gpu_forward_scattering_${backend} PROPERTIES LABELS gl
     ENVIRONMENT "CLOUDLAYER_BACKEND=")
 endforeach()
+
+# The cloud splat pass (vtkCloudSplatPass) against the CPU reference, depth and GL state.
+add_executable(gl_cloud_splat_test GLCloudSplatTest.cxx)
+target_link_libraries(gl_cloud_splat_test PRIVATE cloudlayer::vtk gl_test_images GTest::gtest
+  VTK::FiltersSources VTK::RenderingCore VTK::RenderingOpenGL2 VTK::glew cloudlayer_warnings)
+vtk_module_autoinit(TARGETS gl_cloud_splat_test MODULES VTK::RenderingOpenGL2)
+foreach(backend egl osmesa)
+  add_test(NAME gl_cloud_splat_${backend}
+    COMMAND gl_cloud_splat_test --backend ${backend} --out ${GL_OUT}/cloud_splat_${backend})
+  set_tests_properties(gl_cloud_splat_${backend} PROPERTIES LABELS gl ENVIRONMENT "CLOUDLAYER_BACKEND=")
+endforeach()
