@@ -40,7 +40,7 @@ public:
     return mScene.segmentAt(simTimeS);
   }
   int clouds() const override { return static_cast<int>(mScene.blobs().size()); }
-  long long particles() const override { return 0; }
+  long long particles() const override { return static_cast<long long>(mScene.particleCount()); }
 
 private:
   PlaceholderScene mScene;
