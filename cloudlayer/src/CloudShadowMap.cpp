@@ -161,7 +161,8 @@ CloudShadowMap::CloudShadowMap(std::span<const Particles> clouds,
   std::vector<double> sumTau;
   std::vector<double> sumTauD;
   std::vector<double> sumTauD2;
-  std::vector<double> weights;
+  std::vector<double> weightsX;
+  std::vector<double> weightsY;
   for (std::size_t i = 0; i < clouds.size(); ++i)
   {
     cloudEntryStart[i] = entries.size();
@@ -218,40 +219,50 @@ CloudShadowMap::CloudShadowMap(std::span<const Particles> clouds,
       {
         cy0 = cy1 = std::clamp(int(std::floor(v / cellM)), y0, y1);
       }
-      const int sw = cx1 - cx0 + 1;
-      weights.resize(std::size_t(sw) * std::size_t(cy1 - cy0 + 1));
-      double weightSum = 0.0;
+      // The Gaussian is separable: exp(-(dx^2 + dy^2) / (2 s^2)) = gx(dx) gy(dy).
       const double inv2s2 = 1.0 / (2.0 * s * s);
+      weightsX.resize(std::size_t(cx1 - cx0 + 1));
+      weightsY.resize(std::size_t(cy1 - cy0 + 1));
+      double sumX = 0.0;
+      double sumY = 0.0;
+      for (int x = cx0; x <= cx1; ++x)
+      {
+        const double dx = (x + 0.5) * cellM - u;
+        sumX += weightsX[std::size_t(x - cx0)] = std::exp(-dx * dx * inv2s2);
+      }
       for (int y = cy0; y <= cy1; ++y)
       {
         const double dy = (y + 0.5) * cellM - v;
-        for (int x = cx0; x <= cx1; ++x)
-        {
-          const double dx = (x + 0.5) * cellM - u;
-          const double g = std::exp(-(dx * dx + dy * dy) * inv2s2);
-          weights[std::size_t(y - cy0) * std::size_t(sw) + std::size_t(x - cx0)] = g;
-          weightSum += g;
-        }
+        sumY += weightsY[std::size_t(y - cy0)] = std::exp(-dy * dy * inv2s2);
       }
-      if (!(weightSum > 0.0))
+      if (!(sumX > 0.0))
       {
         // A particle far smaller than a cell, off every stencil centre: all in its cell.
-        std::fill(weights.begin(), weights.end(), 0.0);
         const int x = std::clamp(int(std::floor(u / cellM)), cx0, cx1);
+        std::fill(weightsX.begin(), weightsX.end(), 0.0);
+        weightsX[std::size_t(x - cx0)] = sumX = 1.0;
+      }
+      if (!(sumY > 0.0))
+      {
         const int y = std::clamp(int(std::floor(v / cellM)), cy0, cy1);
-        weights[std::size_t(y - cy0) * std::size_t(sw) + std::size_t(x - cx0)] = 1.0;
-        weightSum = 1.0;
+        std::fill(weightsY.begin(), weightsY.end(), 0.0);
+        weightsY[std::size_t(y - cy0)] = sumY = 1.0;
       }
       // The exact area integral of the particle's column: 2 pi s^2 tau_k.
-      const double scale = 2.0 * std::numbers::pi * s * s * tau / (cellArea * weightSum);
+      const double scale = 2.0 * std::numbers::pi * s * s * tau / (cellArea * sumX * sumY);
       const double d2 = d * d + s * s;
       for (int y = cy0; y <= cy1; ++y)
       {
+        const double rowScale = scale * weightsY[std::size_t(y - cy0)];
+        if (rowScale == 0.0)
+        {
+          continue;
+        }
+        const std::size_t row = std::size_t(y - y0) * std::size_t(w);
         for (int x = cx0; x <= cx1; ++x)
         {
-          const double t =
-            scale * weights[std::size_t(y - cy0) * std::size_t(sw) + std::size_t(x - cx0)];
-          const std::size_t j = std::size_t(y - y0) * std::size_t(w) + std::size_t(x - x0);
+          const double t = rowScale * weightsX[std::size_t(x - cx0)];
+          const std::size_t j = row + std::size_t(x - x0);
           sumTau[j] += t;
           sumTauD[j] += t * d;
           sumTauD2[j] += t * d2;
