@@ -195,11 +195,13 @@ TEST(CloudShadowMap, HalvingTheCellSizeChangesASmoothCaseByUnderOnePercent)
 {
   // Smooth case: a sheet of wide particles (s = 150 m on a 200 m lattice) ending at x = 0, over
   // a cumulus straddling the edge, so the answer depends on where the shadow edge falls.
+  // Measured: T = 0.352, 0.381, 0.379, 0.379 at 200, 100, 50, 25 m; 100 -> 50 m changes it by
+  // 0.002. The bound 0.01 leaves a factor 5 for platform differences in exp/erfc, none
+  // expected; 200 m cells are too coarse for 150 m particles (0.03 off).
   const std::vector<Particles> clouds{
     blob({ -2000, 0, 3000 }, { 2000, 2000, 100 }, 200.0, 300.0, 0.4), cumulus({ 0, 0, 1000 })
   };
   double previous = -1.0;
-  double change = 0.0;
   for (const double cell : { 200.0, 100.0, 50.0 })
   {
     CloudShadowMapSettings settings;
@@ -209,11 +211,10 @@ TEST(CloudShadowMap, HalvingTheCellSizeChangesASmoothCaseByUnderOnePercent)
     EXPECT_LT(t, 0.95);
     if (previous >= 0.0)
     {
-      change = std::abs(t - previous);
       // 100 -> 50 m must change T by under 1 % of the unshadowed sunlight.
       if (cell == 50.0)
       {
-        EXPECT_LT(change, 0.01) << "T " << previous << " -> " << t;
+        EXPECT_LT(std::abs(t - previous), 0.01) << "T " << previous << " -> " << t;
       }
     }
     previous = t;

@@ -43,9 +43,12 @@
 //     (Jensen: mean exp(-tau) >= exp(-mean tau)); finer cells reduce it;
 //   - the light arriving from the sky, and light reflected by other clouds, are not counted.
 //
-// Cost: building visits each particle's 3 s stencil once (one or a few cells for cumulus at
-// 100 m cells); a lookup reads the entries of four cells. Rebuild it when the sun has moved past
-// the re-shade threshold, not per frame.
+// Cost: building visits each particle's 3 s stencil once (a few cells for cumulus at 100 m
+// cells); a lookup reads the entries of four cells. Measured (one thread, shared 2-core machine
+// at load average 8-9, medians of 5): 226 cumulus mediocris, 1.36 M particles, 350-375 ms to
+// build at 100 m (520-540 ms at 50 m); a point lookup 0.23 us with the sun 60 degrees up, 1 us
+// at 5 degrees (longer columns cross more clouds); transmittance() is precomputed. Rebuild it
+// when the sun has moved past the re-shade threshold (off the render thread), not per frame.
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -63,8 +66,10 @@ struct CloudShadowMapSettings
 {
   /// Edge of a square cell (metres), in [1, 10000]. 100 m: a cumulus mediocris (about 1 km
   /// across) spans about 10 x 10 cells, enough to put half a cloud in another's shadow, and a
-  /// field of 100 km across needs 10^6 cells (a few MB); the convergence test shows that halving
-  /// it changes a smooth case by well under 1 %.
+  /// field 25 km across needs 6e4 cells (0.6 MB with its entries). Measured on a CloudField of
+  /// 226 cumulus mediocris: going to 50 m changes a cloud's transmittance by 0.003-0.006 on
+  /// average and 0.03 at most (sun 60, 20, 5 degrees up) for 1.4-1.5x the build time; a smooth
+  /// case (tests) changes by 0.002.
   double cellSizeM = 100.0;
   /// Most cells the map may have (1 to 10^8; 4 bytes of offsets each); a field too wide for
   /// the cell size throws InputError rather than exhausting memory.
