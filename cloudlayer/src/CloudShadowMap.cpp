@@ -58,17 +58,17 @@ void validateCloudShadowMapSettings(const CloudShadowMapSettings& settings)
   if (!(settings.cellSizeM >= 1.0 && settings.cellSizeM <= 10000.0))
   {
     throw InputError("cloud shadow map: cellSizeM: expected a number in [1, 10000], found " +
-      number(settings.cellSizeM));
+                     number(settings.cellSizeM));
   }
   if (settings.maxCells < 1 || settings.maxCells > 100'000'000)
   {
     throw InputError("cloud shadow map: maxCells: expected an integer in [1, 100000000], found " +
-      std::to_string(settings.maxCells));
+                     std::to_string(settings.maxCells));
   }
   if (!(settings.extinctionScale > 0.0 && settings.extinctionScale <= 1.0))
   {
     throw InputError("cloud shadow map: extinctionScale: expected a number in (0, 1], found " +
-      number(settings.extinctionScale));
+                     number(settings.extinctionScale));
   }
 }
 
@@ -81,16 +81,17 @@ CloudShadowMap::CloudShadowMap(std::span<const Particles> clouds,
   validateCloudShadowMapSettings(settings);
   const double length = glm::length(directionToSun);
   if (!std::isfinite(directionToSun.x) || !std::isfinite(directionToSun.y) ||
-    !std::isfinite(directionToSun.z) || !(length > 0.0) || !std::isfinite(length))
+      !std::isfinite(directionToSun.z) || !(length > 0.0) || !std::isfinite(length))
   {
-    throw InputError("cloud shadow map: directionToSun: expected a finite non-zero vector, found (" +
-      number(directionToSun.x) + ", " + number(directionToSun.y) + ", " +
-      number(directionToSun.z) + ")");
+    throw InputError(
+      "cloud shadow map: directionToSun: expected a finite non-zero vector, found (" +
+      number(directionToSun.x) + ", " + number(directionToSun.y) + ", " + number(directionToSun.z) +
+      ")");
   }
   if (clouds.size() >= std::numeric_limits<std::uint32_t>::max())
   {
     throw InputError("cloud shadow map: clouds: expected fewer than 4294967295, found " +
-      std::to_string(clouds.size()));
+                     std::to_string(clouds.size()));
   }
   for (std::size_t i = 0; i < clouds.size(); ++i)
   {
@@ -144,9 +145,10 @@ CloudShadowMap::CloudShadowMap(std::span<const Particles> clouds,
   const double heightD = std::max(1.0, std::ceil((vMax - vMin) / cellM));
   if (widthD * heightD > double(settings.maxCells))
   {
-    throw InputError("cloud shadow map: cells: expected at most maxCells = " +
-      std::to_string(settings.maxCells) + " (raise cellSizeM), found " + number(widthD) + " x " +
-      number(heightD) + " for cells of " + number(cellM) + " m");
+    throw InputError(
+      "cloud shadow map: cells: expected at most maxCells = " + std::to_string(settings.maxCells) +
+      " (raise cellSizeM), found " + number(widthD) + " x " + number(heightD) + " for cells of " +
+      number(cellM) + " m");
   }
   mWidth = int(widthD);
   mHeight = int(heightD);
@@ -281,7 +283,8 @@ CloudShadowMap::CloudShadowMap(std::span<const Particles> clouds,
         const double mean = sumTauD[j] / sumTau[j];
         const double variance = sumTauD2[j] / sumTau[j] - mean * mean;
         CellEntry e;
-        e.cellIndex = std::uint32_t(std::size_t(y + y0) * std::size_t(mWidth) + std::size_t(x + x0));
+        e.cellIndex =
+          std::uint32_t(std::size_t(y + y0) * std::size_t(mWidth) + std::size_t(x + x0));
         e.entry.cloud = std::uint32_t(i);
         e.entry.tau = float(sumTau[j]);
         e.entry.meanDepthM = float(mean);
@@ -295,7 +298,7 @@ CloudShadowMap::CloudShadowMap(std::span<const Particles> clouds,
   {
     throw InputError("cloud shadow map: entries: expected fewer than 4294967295 (raise "
                      "cellSizeM), found " +
-      std::to_string(entries.size()));
+                     std::to_string(entries.size()));
   }
 
   // Counting sort of the entries by cell (stable: by cloud within a cell).
@@ -327,7 +330,8 @@ CloudShadowMap::CloudShadowMap(std::span<const Particles> clouds,
     {
       const CellEntry& e = entries[j];
       const double weight = -std::expm1(-double(e.entry.tau));
-      const double entryDepth = double(e.entry.meanDepthM) - ENTRY_SIGMAS * double(e.entry.depthSdM);
+      const double entryDepth =
+        double(e.entry.meanDepthM) - ENTRY_SIGMAS * double(e.entry.depthSdM);
       const int x = int(e.cellIndex % std::uint32_t(mWidth));
       const int y = int(e.cellIndex / std::uint32_t(mWidth));
       const double other = settings.extinctionScale * upstreamTauInCell(x, y, entryDepth, i);
@@ -339,7 +343,10 @@ CloudShadowMap::CloudShadowMap(std::span<const Particles> clouds,
   mDepth0 = depth0;
 }
 
-double CloudShadowMap::upstreamTauInCell(int x, int y, double depthM, std::size_t excludeCloud) const
+double CloudShadowMap::upstreamTauInCell(int x,
+  int y,
+  double depthM,
+  std::size_t excludeCloud) const
 {
   const std::size_t c = std::size_t(y) * std::size_t(mWidth) + std::size_t(x);
   double tau = 0.0;
@@ -360,12 +367,12 @@ double CloudShadowMap::opticalDepthToSun(const glm::dvec3& point, std::size_t ex
   if (!std::isfinite(point.x) || !std::isfinite(point.y) || !std::isfinite(point.z))
   {
     throw InputError("cloud shadow map: point: expected finite coordinates, found (" +
-      number(point.x) + ", " + number(point.y) + ", " + number(point.z) + ")");
+                     number(point.x) + ", " + number(point.y) + ", " + number(point.z) + ")");
   }
   if (excludeCloud != NO_CLOUD && excludeCloud >= mCloudCount)
   {
     throw InputError("cloud shadow map: cloud: expected an index below " +
-      std::to_string(mCloudCount) + ", found " + std::to_string(excludeCloud));
+                     std::to_string(mCloudCount) + ", found " + std::to_string(excludeCloud));
   }
   if (mWidth == 0)
   {
@@ -406,7 +413,7 @@ double CloudShadowMap::transmittance(std::size_t cloud) const
   if (cloud >= mCloudCount)
   {
     throw InputError("cloud shadow map: cloud: expected an index below " +
-      std::to_string(mCloudCount) + ", found " + std::to_string(cloud));
+                     std::to_string(mCloudCount) + ", found " + std::to_string(cloud));
   }
   return mTransmittance[cloud];
 }
@@ -418,8 +425,8 @@ glm::dvec3 CloudShadowMap::sunlight(std::size_t cloud, const glm::dvec3& sunligh
     if (!(sunlightAboveClouds[c] >= 0.0) || !std::isfinite(sunlightAboveClouds[c]))
     {
       throw InputError("cloud shadow map: sunlight: expected finite numbers >= 0, found (" +
-        number(sunlightAboveClouds.x) + ", " + number(sunlightAboveClouds.y) + ", " +
-        number(sunlightAboveClouds.z) + ")");
+                       number(sunlightAboveClouds.x) + ", " + number(sunlightAboveClouds.y) + ", " +
+                       number(sunlightAboveClouds.z) + ")");
     }
   }
   return sunlightAboveClouds * transmittance(cloud);
@@ -428,7 +435,7 @@ glm::dvec3 CloudShadowMap::sunlight(std::size_t cloud, const glm::dvec3& sunligh
 std::size_t CloudShadowMap::bytes() const
 {
   return mCellStart.capacity() * sizeof(std::uint32_t) + mEntries.capacity() * sizeof(Entry) +
-    mTransmittance.capacity() * sizeof(double);
+         mTransmittance.capacity() * sizeof(double);
 }
 
 std::span<const CloudShadowMap::Entry> CloudShadowMap::cell(int x, int y) const
@@ -436,8 +443,8 @@ std::span<const CloudShadowMap::Entry> CloudShadowMap::cell(int x, int y) const
   if (x < 0 || y < 0 || x >= mWidth || y >= mHeight)
   {
     throw InputError("cloud shadow map: cell: expected x in [0, " + std::to_string(mWidth) +
-      ") and y in [0, " + std::to_string(mHeight) + "), found (" + std::to_string(x) + ", " +
-      std::to_string(y) + ")");
+                     ") and y in [0, " + std::to_string(mHeight) + "), found (" +
+                     std::to_string(x) + ", " + std::to_string(y) + ")");
   }
   const std::size_t c = std::size_t(y) * std::size_t(mWidth) + std::size_t(x);
   return std::span<const Entry>(mEntries.data() + mCellStart[c], mCellStart[c + 1] - mCellStart[c]);

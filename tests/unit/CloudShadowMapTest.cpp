@@ -31,7 +31,10 @@ Particles blob(const glm::dvec3& centre,
     {
       for (double x = -halfExtent.x; x <= halfExtent.x + 1e-9; x += spacing)
       {
-        p.push_back({ glm::vec3(centre + glm::dvec3(x, y, z)), float(radius), float(tau), 0.9f,
+        p.push_back({ glm::vec3(centre + glm::dvec3(x, y, z)),
+          float(radius),
+          float(tau),
+          0.9f,
           glm::vec3(1.0f) });
       }
     }
@@ -61,8 +64,9 @@ const glm::dvec3 ZENITH{ 0.0, 0.0, 1.0 };
 TEST(CloudShadowMap, CloudBelowAnotherIsDarkerThanItsNeighbourAndTheUpperOneIsUnaffected)
 {
   // Upper cloud at 3 km, one directly below it at 1 km, a neighbour 3 km away at 1 km.
-  const std::vector<Particles> clouds{ cumulus({ 0, 0, 3000 }), cumulus({ 0, 0, 1000 }),
-    cumulus({ 3000, 0, 1000 }) };
+  const std::vector<Particles> clouds{
+    cumulus({ 0, 0, 3000 }), cumulus({ 0, 0, 1000 }), cumulus({ 3000, 0, 1000 })
+  };
   const CloudShadowMap map(clouds, ZENITH);
   const double upper = map.transmittance(0);
   const double below = map.transmittance(1);
@@ -104,8 +108,9 @@ TEST(CloudShadowMap, PointOpticalDepthBelowOneWideParticleIsItsColumn)
 TEST(CloudShadowMap, ShadowMovesWithTheSun)
 {
   // Sun 45 degrees up towards +x: the shadow of a cloud at 3 km falls 2 km towards -x at 1 km.
-  const std::vector<Particles> clouds{ cumulus({ 0, 0, 3000 }), cumulus({ 0, 0, 1000 }),
-    cumulus({ -2000, 0, 1000 }) };
+  const std::vector<Particles> clouds{
+    cumulus({ 0, 0, 3000 }), cumulus({ 0, 0, 1000 }), cumulus({ -2000, 0, 1000 })
+  };
   const CloudShadowMap zenith(clouds, ZENITH);
   const CloudShadowMap low(clouds, glm::dvec3(1.0, 0.0, 1.0));
   EXPECT_LT(zenith.transmittance(1), 0.05);
@@ -172,8 +177,12 @@ TEST(CloudShadowMap, OvercastSheetAboveCumulusDarkensThemAll)
   sheetOptions.type = CloudType::Stratus;
   sheetOptions.seed = 7;
   std::vector<Particles> clouds{ shifted(buildCloud(sheetOptions), { 0, 0, 2500 }) };
-  const std::vector<glm::dvec3> places{ { 0, 0, 800 }, { 2000, 0, 800 }, { -2000, 0, 800 },
-    { 0, 2000, 800 }, { 0, -2000, 800 }, { 15000, 0, 800 } };
+  const std::vector<glm::dvec3> places{ { 0, 0, 800 },
+    { 2000, 0, 800 },
+    { -2000, 0, 800 },
+    { 0, 2000, 800 },
+    { 0, -2000, 800 },
+    { 15000, 0, 800 } };
   for (std::size_t i = 0; i < places.size(); ++i)
   {
     CloudBuildOptions options;
