@@ -75,9 +75,39 @@ void validateCloudShadowMapSettings(const CloudShadowMapSettings& settings)
 CloudShadowMap::CloudShadowMap(std::span<const Particles> clouds,
   const glm::dvec3& directionToSun,
   const CloudShadowMapSettings& settings)
-  : mSettings(settings)
-  , mCloudCount(clouds.size())
 {
+  std::vector<const Particles*> pointers;
+  pointers.reserve(clouds.size());
+  for (const Particles& particles : clouds)
+  {
+    pointers.push_back(&particles);
+  }
+  build(pointers, {}, directionToSun, settings);
+}
+
+CloudShadowMap::CloudShadowMap(std::span<const CloudInstance> instances,
+  const glm::dvec3& directionToSun,
+  const CloudShadowMapSettings& settings)
+{
+  std::vector<const Particles*> pointers;
+  std::vector<CloudRenderTransform> transforms;
+  pointers.reserve(instances.size());
+  transforms.reserve(instances.size());
+  for (const CloudInstance& instance : instances)
+  {
+    pointers.push_back(&instance.particles);
+    transforms.push_back(instance.transform);
+  }
+  build(pointers, transforms, directionToSun, settings);
+}
+
+void CloudShadowMap::build(std::span<const Particles* const> clouds,
+  std::span<const CloudRenderTransform> transforms,
+  const glm::dvec3& directionToSun,
+  const CloudShadowMapSettings& settings)
+{
+  mSettings = settings;
+  mCloudCount = clouds.size();
   validateCloudShadowMapSettings(settings);
   const double length = glm::length(directionToSun);
   if (!std::isfinite(directionToSun.x) || !std::isfinite(directionToSun.y) ||
@@ -97,7 +127,7 @@ CloudShadowMap::CloudShadowMap(std::span<const Particles> clouds,
   {
     try
     {
-      validateParticles(clouds[i]);
+      validateParticles(*clouds[i]);
     }
     catch (const InputError& error)
     {
@@ -113,26 +143,53 @@ CloudShadowMap::CloudShadowMap(std::span<const Particles> clouds,
   mFrame = makeLightFrame(-directionToSun / length);
   mTransmittance.assign(clouds.size(), 1.0);
 
-  // Light-space extent of every particle's 3 s disc, and the depth origin.
-  double uMin = std::numeric_limits<double>::infinity();
-  double uMax = -uMin;
-  double vMin = uMin;
-  double vMax = -uMin;
-  double depth0 = uMin;
-  for (const Particles& particles : clouds)
+  // Particle centres in the common frame: as they are, or through each cloud's transform.
+  std::vector<glm::dmat3> rotations;
+  std::vector<glm::dvec3> translations;
+  for (const CloudRenderTransform& t : transforms)
   {
+    rotations.emplace_back(t.rotation);
+    translations.emplace_back(t.translationM);
+  }
+  const auto centreOf = [&](std::size_t i, std::size_t k) -> glm::dvec3
+  {
+    const glm::dvec3 c(clouds[i]->centre[k]);
+    return rotations.empty() ? c : rotations[i] * c + translations[i];
+  };
+
+  // Light-space extent of every particle's 3 s disc (per cloud and in all), and the depth
+  // origin.
+  const double infinity = std::numeric_limits<double>::infinity();
+  struct Extent
+  {
+    double uMin, uMax, vMin, vMax;
+  };
+  std::vector<Extent> extents(clouds.size(), Extent{ infinity, -infinity, infinity, -infinity });
+  double uMin = infinity;
+  double uMax = -infinity;
+  double vMin = infinity;
+  double vMax = -infinity;
+  double depth0 = infinity;
+  for (std::size_t i = 0; i < clouds.size(); ++i)
+  {
+    const Particles& particles = *clouds[i];
+    Extent& e = extents[i];
     for (std::size_t k = 0; k < particles.size(); ++k)
     {
-      const glm::dvec3 c(particles.centre[k]);
+      const glm::dvec3 c = centreOf(i, k);
       const double reach = STENCIL_SIGMAS * SIGMA_PER_RADIUS * double(particles.radiusM[k]);
       const double u = glm::dot(c, mFrame.u);
       const double v = glm::dot(c, mFrame.v);
-      uMin = std::min(uMin, u - reach);
-      uMax = std::max(uMax, u + reach);
-      vMin = std::min(vMin, v - reach);
-      vMax = std::max(vMax, v + reach);
+      e.uMin = std::min(e.uMin, u - reach);
+      e.uMax = std::max(e.uMax, u + reach);
+      e.vMin = std::min(e.vMin, v - reach);
+      e.vMax = std::max(e.vMax, v + reach);
       depth0 = std::min(depth0, glm::dot(c, mFrame.travel));
     }
+    uMin = std::min(uMin, e.uMin);
+    uMax = std::max(uMax, e.uMax);
+    vMin = std::min(vMin, e.vMin);
+    vMax = std::max(vMax, e.vMax);
   }
   if (!(uMin <= uMax))
   {
@@ -168,26 +225,16 @@ CloudShadowMap::CloudShadowMap(std::span<const Particles> clouds,
   for (std::size_t i = 0; i < clouds.size(); ++i)
   {
     cloudEntryStart[i] = entries.size();
-    const Particles& particles = clouds[i];
+    const Particles& particles = *clouds[i];
     if (particles.empty())
     {
       continue;
     }
-    int x0 = mWidth;
-    int x1 = -1;
-    int y0 = mHeight;
-    int y1 = -1;
-    for (std::size_t k = 0; k < particles.size(); ++k)
-    {
-      const glm::dvec3 c(particles.centre[k]);
-      const double reach = STENCIL_SIGMAS * SIGMA_PER_RADIUS * double(particles.radiusM[k]);
-      const double u = glm::dot(c, mFrame.u) - mU0;
-      const double v = glm::dot(c, mFrame.v) - mV0;
-      x0 = std::min(x0, std::clamp(int(std::floor((u - reach) / cellM)), 0, mWidth - 1));
-      x1 = std::max(x1, std::clamp(int(std::floor((u + reach) / cellM)), 0, mWidth - 1));
-      y0 = std::min(y0, std::clamp(int(std::floor((v - reach) / cellM)), 0, mHeight - 1));
-      y1 = std::max(y1, std::clamp(int(std::floor((v + reach) / cellM)), 0, mHeight - 1));
-    }
+    const Extent& extent = extents[i];
+    const int x0 = std::clamp(int(std::floor((extent.uMin - mU0) / cellM)), 0, mWidth - 1);
+    const int x1 = std::clamp(int(std::floor((extent.uMax - mU0) / cellM)), 0, mWidth - 1);
+    const int y0 = std::clamp(int(std::floor((extent.vMin - mV0) / cellM)), 0, mHeight - 1);
+    const int y1 = std::clamp(int(std::floor((extent.vMax - mV0) / cellM)), 0, mHeight - 1);
     const int w = x1 - x0 + 1;
     const int h = y1 - y0 + 1;
     const std::size_t n = std::size_t(w) * std::size_t(h);
@@ -201,7 +248,7 @@ CloudShadowMap::CloudShadowMap(std::span<const Particles> clouds,
       {
         continue;
       }
-      const glm::dvec3 c(particles.centre[k]);
+      const glm::dvec3 c = centreOf(i, k);
       const double s = SIGMA_PER_RADIUS * double(particles.radiusM[k]);
       const double reach = STENCIL_SIGMAS * s;
       const double u = glm::dot(c, mFrame.u) - mU0;

@@ -1,6 +1,8 @@
 // Clouds shading each other: the optical-depth map along the sun and each cloud's own I_0.
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -8,8 +10,11 @@
 
 #include "cloudlayer/Cloud.h"
 #include "cloudlayer/CloudBuilder.h"
+#include "cloudlayer/CloudField.h"
+#include "cloudlayer/CloudInstance.h"
 #include "cloudlayer/CloudShadowMap.h"
 #include "cloudlayer/Errors.h"
+#include "cloudlayer/FloatingOrigin.h"
 
 using namespace cloudlayer;
 
@@ -319,4 +324,51 @@ TEST(CloudShadowMap, BadInputThrowsInputError)
   EXPECT_THROW((void)map.opticalDepthToSun({ nan, 0, 0 }), InputError);
   EXPECT_THROW((void)map.sunlight(0, glm::dvec3(1.0, -0.1, 1.0)), InputError);
   EXPECT_THROW((void)map.cell(map.width(), 0), InputError);
+}
+
+TEST(CloudShadowMap, FromInstancesMatchesTheirRenderParticles)
+{
+  // Cumulus under a stratocumulus layer over the same 4 km circle, as a field's instances. The
+  // instance constructor transforms in double on the fly, renderParticles rounds centres to
+  // float (under 1 mm here, against 100 m cells): transmittances agree within 1e-5.
+  CloudFieldLayer cumulusLayer;
+  cumulusLayer.type = CloudType::CumulusMediocris;
+  cumulusLayer.coverage = 0.6;
+  cumulusLayer.baseMslM = 1000.0;
+  cumulusLayer.topMslM = 1800.0;
+  cumulusLayer.region = GeoCircle{ 52.0, 4.0, 4000.0 };
+  cumulusLayer.seed = 9;
+  CloudFieldLayer sheetLayer = cumulusLayer;
+  sheetLayer.type = CloudType::Stratocumulus;
+  sheetLayer.coverage = 1.0;
+  sheetLayer.baseMslM = 2500.0;
+  sheetLayer.topMslM = 2900.0;
+  sheetLayer.region = GeoCircle{ 52.0, 4.0, 3000.0 };
+  const FloatingOrigin origin({ 52.0, 4.0, 1500.0 });
+  std::vector<CloudInstance> instances =
+    makeCloudInstances(CloudField(sheetLayer).cloudsInRegion(0.0), origin, 3000);
+  const std::size_t sheets = instances.size();
+  for (CloudInstance& instance :
+    makeCloudInstances(CloudField(cumulusLayer).cloudsInRegion(0.0), origin, 500))
+  {
+    instances.push_back(std::move(instance));
+  }
+  ASSERT_GE(sheets, 1u);
+  ASSERT_GE(instances.size(), sheets + 3);
+  std::vector<Particles> render;
+  for (const CloudInstance& instance : instances)
+  {
+    render.push_back(instance.renderParticles());
+  }
+  const glm::dvec3 sun(0.3, 0.2, 1.0);
+  const CloudShadowMap fromInstances(instances, sun);
+  const CloudShadowMap fromParticles(render, sun);
+  ASSERT_EQ(fromInstances.cloudCount(), instances.size());
+  double darkest = 1.0;
+  for (std::size_t i = 0; i < instances.size(); ++i)
+  {
+    EXPECT_NEAR(fromInstances.transmittance(i), fromParticles.transmittance(i), 1e-5) << i;
+    darkest = std::min(darkest, fromInstances.transmittance(i));
+  }
+  EXPECT_LT(darkest, 0.9); // some cumulus is under the sheet: the comparison is not trivial
 }

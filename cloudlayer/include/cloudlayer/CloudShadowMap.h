@@ -45,9 +45,10 @@
 //
 // Cost: building visits each particle's 3 s stencil once (a few cells for cumulus at 100 m
 // cells); a lookup reads the entries of four cells. Measured (one thread, shared 2-core machine
-// at load average 8-9, medians of 5): 226 cumulus mediocris, 1.36 M particles, 350-375 ms to
-// build at 100 m (520-540 ms at 50 m); a point lookup 0.23 us with the sun 60 degrees up, 1 us
-// at 5 degrees (longer columns cross more clouds); transmittance() is precomputed. Rebuild it
+// at load average 6-9, medians of 5): 226 cumulus mediocris, 1.36 M particles, 150-440 ms to
+// build at 100 m depending on the load and the sun (about 1.4x that at 50 m); a point lookup
+// 0.12-0.29 us with the sun 60 degrees up, 0.5-1.2 us at 5 degrees (longer columns cross more
+// clouds); transmittance() is precomputed. Rebuild it off the render thread
 // when the sun has moved past the re-shade threshold (off the render thread), not per frame.
 #include <cstddef>
 #include <cstdint>
@@ -57,6 +58,7 @@
 #include <glm/vec3.hpp>
 
 #include "cloudlayer/Cloud.h"
+#include "cloudlayer/CloudInstance.h"
 #include "cloudlayer/LightFrame.h"
 
 namespace cloudlayer
@@ -106,6 +108,13 @@ public:
     const glm::dvec3& directionToSun,
     const CloudShadowMapSettings& settings = {});
 
+  /// The same for a field's instances (CloudInstance.h), in the render frame: each instance's
+  /// particles are put through its transform on the fly (no copy of renderParticles), so
+  /// `directionToSun` is in the render frame's east-north-up axes. Cloud i is instances[i].
+  CloudShadowMap(std::span<const CloudInstance> instances,
+    const glm::dvec3& directionToSun,
+    const CloudShadowMapSettings& settings = {});
+
   /// Optical depth of the clouds other than `excludeCloud` (NO_CLOUD: of every cloud) between
   /// `point` (the local frame) and the sun, bilinear between cell centres, extinctionScale
   /// applied. 0 outside the map. Throws InputError for a non-finite point or an index that is
@@ -132,6 +141,10 @@ public:
   std::span<const Entry> cell(int x, int y) const;
 
 private:
+  void build(std::span<const Particles* const> clouds,
+    std::span<const CloudRenderTransform> transforms,
+    const glm::dvec3& directionToSun,
+    const CloudShadowMapSettings& settings);
   double upstreamTauInCell(int x, int y, double depthM, std::size_t excludeCloud) const;
 
   CloudShadowMapSettings mSettings;
