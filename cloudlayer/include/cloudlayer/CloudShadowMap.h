@@ -48,8 +48,8 @@
 // at load average 6-9, medians of 5): 226 cumulus mediocris, 1.36 M particles, 150-440 ms to
 // build at 100 m depending on the load and the sun (about 1.4x that at 50 m); a point lookup
 // 0.12-0.29 us with the sun 60 degrees up, 0.5-1.2 us at 5 degrees (longer columns cross more
-// clouds); transmittance() is precomputed. Rebuild it off the render thread
-// when the sun has moved past the re-shade threshold (off the render thread), not per frame.
+// clouds); transmittance() is precomputed. Rebuild it when the sun has moved past the re-shade
+// threshold (off the render thread), not per frame.
 #include <cstddef>
 #include <cstdint>
 #include <span>
