@@ -44,10 +44,11 @@
 //   - the light arriving from the sky, and light reflected by other clouds, are not counted.
 //
 // Cost: building visits each particle's 3 s stencil once (a few cells for cumulus at 100 m
-// cells); a lookup reads the entries of four cells. Measured (one thread, shared 2-core machine
-// at load average 6-9, medians of 5): 226 cumulus mediocris, 1.36 M particles, 150-440 ms to
-// build at 100 m depending on the load and the sun (about 1.4x that at 50 m); a point lookup
-// 0.12-0.29 us with the sun 60 degrees up, 0.5-1.2 us at 5 degrees (longer columns cross more
+// cells); a lookup reads the entries of four cells. Measured (one thread, shared 2-core
+// machine, medians of 5): 226 cumulus mediocris of a CloudField, 1.36 M particles, 145 ms to
+// build at 100 m at load average 2 (150-440 ms at load 6-9), 220 ms at 50 m, whatever the sun's
+// elevation; from CloudInstances 8 % slower than from ready render particles (whose copy costs
+// 26 ms more); a point lookup 0.11 us with the sun 60 degrees up, 0.48 us at 5 degrees (longer
 // clouds); transmittance() is precomputed. Rebuild it when the sun has moved past the re-shade
 // threshold (off the render thread), not per frame.
 #include <cstddef>
