@@ -49,8 +49,8 @@
 // build at 100 m at load average 2 (150-440 ms at load 6-9), 220 ms at 50 m, whatever the sun's
 // elevation; from CloudInstances 8 % slower than from ready render particles (whose copy costs
 // 26 ms more); a point lookup 0.11 us with the sun 60 degrees up, 0.48 us at 5 degrees (longer
-// clouds); transmittance() is precomputed. Rebuild it when the sun has moved past the re-shade
-// threshold (off the render thread), not per frame.
+// columns cross more clouds); transmittance() is precomputed. Rebuild it when the sun has
+// moved past the re-shade threshold (off the render thread), not per frame.
 #include <cstddef>
 #include <cstdint>
 #include <span>
