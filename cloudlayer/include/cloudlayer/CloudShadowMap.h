@@ -16,8 +16,8 @@
 //     Gaussian (Cloud.h): tau_k exp(-rho^2 / (2 s_k^2)). It is splatted by sampling that at the
 //     centres of the cells within 3 s_k and renormalising the samples so that their sum times the
 //     cell area is the exact integral 2 pi s_k^2 tau_k: the particle's total "shadow" is kept
-//     however small it is next to a cell (a cumulus particle has s of 20-50 m, under a cell), and
-//     a particle wider than a cell is sampled at cell centres as it is;
+//     however small it is next to a cell (a cumulus mediocris of CloudBuilder has s of 17-43 m,
+//     5th to 95th percentile, under a cell), and one wider than a cell is sampled as it is;
 //   - the tau-weighted mean and standard deviation of the depth of that material along the
 //     light (each particle's own spread s_k along the beam included).
 // So a cloud is excluded from its own shadow by its id: a query for cloud i skips cell entries
