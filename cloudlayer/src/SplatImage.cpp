@@ -86,10 +86,16 @@ LinearImage compositeSplats(const Particles& particles, std::span<const glm::vec
     const double x = cx + glm::dot(d, basis.right) * scale;
     const double y = cy + glm::dot(d, basis.up) * scale;
     const double reach = splatHalfSize(sigma, tau) * scale;
-    const int x0 = std::max(0, int(std::floor(x - reach)));
-    const int x1 = std::min(camera.width - 1, int(std::floor(x + reach)));
-    const int y0 = std::max(0, int(std::floor(y - reach)));
-    const int y1 = std::min(camera.height - 1, int(std::floor(y + reach)));
+    // Clamped in double before the conversion: a particle close to the eye of a narrow camera
+    // reaches billions of pixels, beyond int (the conversion would be undefined, and on x86
+    // gave INT_MIN for both ends, dropping a splat that covers the whole view).
+    const auto pixel = [](double v, int size) {
+      return int(std::clamp(std::floor(v), -1.0, double(size)));
+    };
+    const int x0 = std::max(0, pixel(x - reach, camera.width));
+    const int x1 = std::min(camera.width - 1, pixel(x + reach, camera.width));
+    const int y0 = std::max(0, pixel(y - reach, camera.height));
+    const int y1 = std::min(camera.height - 1, pixel(y + reach, camera.height));
     if (x0 > x1 || y0 > y1)
     {
       continue;

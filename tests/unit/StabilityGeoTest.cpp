@@ -1,0 +1,329 @@
+// Issue #8 part 2, "hard cases stay numerically stable": the sun and moon, the geographic frame
+// and the floating origin at the poles and the antimeridian and over long flights; the light
+// reaching a cloud across sunset, in twilight and at night; cloud-field queries at time steps of
+// zero and of hours. Each test is named by the property it keeps.
+#include <algorithm>
+#include <cmath>
+#include <set>
+#include <vector>
+
+#include <GeographicLib/Geodesic.hpp>
+#include <glm/geometric.hpp>
+#include <glm/matrix.hpp>
+#include <gtest/gtest.h>
+
+#include "cloudlayer/CloudField.h"
+#include "cloudlayer/CloudLight.h"
+#include "cloudlayer/Ephemeris.h"
+#include "cloudlayer/FloatingOrigin.h"
+#include "cloudlayer/GeoFrame.h"
+#include "cloudlayer/UtcTime.h"
+
+namespace
+{
+using namespace cloudlayer;
+constexpr double DEG = M_PI / 180.0;
+
+bool finite(const glm::dvec3& v)
+{
+  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
+
+glm::dvec3 direction(double elevationDeg, double azimuthDeg)
+{
+  const double e = elevationDeg * DEG;
+  const double a = azimuthDeg * DEG;
+  return { std::cos(e) * std::sin(a), std::cos(e) * std::cos(a), std::sin(e) };
+}
+
+void expectSkyDirectionSane(const SkyDirection& d)
+{
+  ASSERT_TRUE(finite(d.enu));
+  EXPECT_NEAR(glm::length(d.enu), 1.0, 1e-12);
+  EXPECT_GE(d.azimuthDeg, 0.0);
+  EXPECT_LT(d.azimuthDeg, 360.0);
+  EXPECT_GE(d.elevationDeg, -90.0);
+  EXPECT_LE(d.elevationDeg, 90.0);
+  // The elevation is the up component of the direction (1e-9 degrees: double rounding of asin).
+  EXPECT_NEAR(d.elevationDeg, std::asin(std::clamp(d.enu.z, -1.0, 1.0)) / DEG, 1e-9);
+  EXPECT_TRUE(std::isfinite(d.apparentElevationDeg));
+  EXPECT_TRUE(std::isfinite(d.distanceM));
+  EXPECT_GT(d.distanceM, 0.0);
+}
+
+GeodeticPosition travel(const GeodeticPosition& from, double azimuthDeg, double distanceM)
+{
+  GeodeticPosition to = from;
+  GeographicLib::Geodesic::WGS84().Direct(
+    from.latitudeDeg, from.longitudeDeg, azimuthDeg, distanceM, to.latitudeDeg, to.longitudeDeg);
+  return to;
+}
+} // namespace
+
+// Observers at both poles and on the antimeridian (lon 180, -180, and a hair either side):
+// sun and moon directions are finite unit vectors consistent with their elevations. At a pole
+// the elevation does not depend on the longitude that picks the ENU frame (1e-9 degrees), and
+// lon 180 and -180 are the same place (identical directions to 1e-12).
+TEST(StabilityGeo, EphemerisFiniteAtPolesAndAntimeridian)
+{
+  const UtcTime utc = parseUtcTime("2024-03-20T03:06:00Z"); // near the equinox: sun on the horizon at the poles
+  for (double lat : { 90.0, -90.0 })
+  {
+    const SunMoonPosition ref = sunAndMoonPosition(utc, { lat, 0.0, 0.0 });
+    for (double lon : { -180.0, -90.0, 0.0, 45.0, 180.0 })
+    {
+      SCOPED_TRACE(testing::Message() << "lat " << lat << " lon " << lon);
+      const SunMoonPosition p = sunAndMoonPosition(utc, { lat, lon, 0.0 });
+      expectSkyDirectionSane(p.sun);
+      expectSkyDirectionSane(p.moon);
+      EXPECT_NEAR(p.sun.elevationDeg, ref.sun.elevationDeg, 1e-9);
+      EXPECT_NEAR(p.moon.elevationDeg, ref.moon.elevationDeg, 1e-9);
+      EXPECT_GE(p.moonIlluminatedFraction, 0.0);
+      EXPECT_LE(p.moonIlluminatedFraction, 1.0);
+    }
+  }
+  for (double lat : { 0.0, 65.0, -89.9999 })
+  {
+    const SunMoonPosition east = sunAndMoonPosition(utc, { lat, 180.0, 0.0 });
+    const SunMoonPosition west = sunAndMoonPosition(utc, { lat, -180.0, 0.0 });
+    EXPECT_LT(glm::length(east.sun.enu - west.sun.enu), 1e-12);
+    EXPECT_LT(glm::length(east.moon.enu - west.moon.enu), 1e-12);
+    // 1e-6 degrees of longitude either side (0.1 m at the equator): the sun moves by about that
+    // much (the Earth turns 1e-6 degrees in 0.24 ms); asserted 1e-7 rad.
+    const SunMoonPosition a = sunAndMoonPosition(utc, { lat, 180.0 - 1e-6, 0.0 });
+    const SunMoonPosition b = sunAndMoonPosition(utc, { lat, -180.0 + 1e-6, 0.0 });
+    expectSkyDirectionSane(a.sun);
+    expectSkyDirectionSane(b.sun);
+    EXPECT_LT(glm::length(a.sun.enu - b.sun.enu), 1e-7) << lat;
+  }
+}
+
+// The sun over a whole day at a pole, in steps of a minute: direction finite and unit, the
+// elevation continuous (under 0.01 degrees per minute: at a pole it changes only with the
+// declination, about 0.0003 degrees per minute at the equinox).
+TEST(StabilityGeo, EphemerisContinuousAtPoleOverADay)
+{
+  double previous = std::nan("");
+  for (int minute = 0; minute < 24 * 60; minute += 1)
+  {
+    UtcTime utc = parseUtcTime("2024-03-20T00:00:00Z");
+    utc.hour = minute / 60;
+    utc.minute = minute % 60;
+    const SunMoonPosition p = sunAndMoonPosition(utc, { 90.0, 0.0, 0.0 });
+    ASSERT_NO_FATAL_FAILURE(expectSkyDirectionSane(p.sun));
+    if (!std::isnan(previous))
+    {
+      ASSERT_LT(std::abs(p.sun.elevationDeg - previous), 0.01) << minute;
+    }
+    previous = p.sun.elevationDeg;
+  }
+}
+
+// The ENU frame at both poles and on the antimeridian is an orthonormal rotation (1e-15), and an
+// ENU point 10 km away survives the round trip through ECEF to 1e-8 m (double rounding at ECEF
+// magnitudes: 6.4e6 m * 1e-16 per operation, a few dozen operations).
+TEST(StabilityGeo, GeoFrameOrthonormalAtPolesAndAntimeridian)
+{
+  for (const GeodeticPosition& at : { GeodeticPosition{ 90.0, 0.0, 0.0 },
+         GeodeticPosition{ -90.0, 123.0, 1000.0 }, GeodeticPosition{ 0.0, 180.0, 0.0 },
+         GeodeticPosition{ 52.0, -180.0, 11000.0 }, GeodeticPosition{ 89.999999, 179.999999, 0.0 } })
+  {
+    const GeoFrame frame(at);
+    const glm::dmat3 r = frame.enuToEcefRotation();
+    const glm::dmat3 rtr = glm::transpose(r) * r;
+    for (int i = 0; i < 3; ++i)
+    {
+      for (int j = 0; j < 3; ++j)
+      {
+        EXPECT_NEAR(rtr[i][j], i == j ? 1.0 : 0.0, 1e-15);
+      }
+    }
+    EXPECT_NEAR(glm::determinant(r), 1.0, 1e-15);
+    const glm::dvec3 p(7000.0, -7000.0, 500.0);
+    EXPECT_LT(glm::length(frame.ecefToEnu(frame.enuToEcef(p)) - p), 1e-8);
+    EXPECT_GE(frame.origin().longitudeDeg, -180.0);
+    EXPECT_LT(frame.origin().longitudeDeg, 180.0);
+  }
+}
+
+// A 500 km flight, frame by frame (250 m/s at 10 Hz, 2 km re-centre distance), once across the
+// antimeridian at 60N and once over the north pole: after each update the camera's render
+// position stays within the re-centre distance (plus one frame's travel), content 1 km from the
+// camera has render coordinates under 3.1 km and round-trips through float within
+// |c| * 2^-24 per axis (0.2 mm); the frame re-centres about every 2 km (250 +- 10 times).
+TEST(StabilityGeo, FloatingOriginStaysSmallOver500KmFlights)
+{
+  struct Flight
+  {
+    GeodeticPosition start;
+    double azimuthDeg;
+  };
+  for (const Flight& flight : { Flight{ { 60.0, 178.5, 10000.0 }, 90.0 },
+         Flight{ { 88.0, 10.0, 10000.0 }, 0.0 } })
+  {
+    SCOPED_TRACE(testing::Message() << "start " << flight.start.latitudeDeg << " "
+                                    << flight.start.longitudeDeg);
+    FloatingOrigin origin(flight.start);
+    const double stepM = 25.0;
+    double maxCamera = 0.0;
+    double maxNear = 0.0;
+    double maxRoundTrip = 0.0;
+    for (int i = 1; i * stepM <= 500000.0; ++i)
+    {
+      const GeodeticPosition camera = travel(flight.start, flight.azimuthDeg, i * stepM);
+      const glm::dvec3 cameraEcef = geodeticToEcef(camera);
+      origin.update(cameraEcef);
+      const glm::vec3 c = origin.toRender(cameraEcef);
+      ASSERT_TRUE(std::isfinite(c.x) && std::isfinite(c.y) && std::isfinite(c.z)) << i;
+      maxCamera = std::max(maxCamera, double(glm::length(c)));
+      if (i % 97 == 0)
+      {
+        const GeoFrame local(camera);
+        const glm::dvec3 nearEcef = local.enuToEcef({ 600.0, -800.0, 0.0 }); // 1 km away
+        const glm::vec3 r = origin.toRender(nearEcef);
+        maxNear = std::max(maxNear, double(glm::length(r)));
+        const glm::dvec3 back = origin.fromRender(r);
+        maxRoundTrip = std::max(maxRoundTrip, glm::length(back - nearEcef));
+      }
+    }
+    EXPECT_LE(maxCamera, DEFAULT_RECENTRE_DISTANCE_M + stepM);
+    EXPECT_LT(maxNear, DEFAULT_RECENTRE_DISTANCE_M + stepM + 1000.0 + 100.0);
+    EXPECT_LT(maxRoundTrip, std::sqrt(3.0) * 3100.0 * std::ldexp(1.0, -24));
+    EXPECT_NEAR(double(origin.rebaseCount()), 250.0, 10.0);
+    EXPECT_GE(origin.frame().origin().longitudeDeg, -180.0);
+    EXPECT_LT(origin.frame().origin().longitudeDeg, 180.0);
+  }
+}
+
+// The light at a cloud as the sun sinks from 10 degrees to 20 below the horizon, in steps of
+// 0.01 degrees, at altitudes from sea level to 30 km: finite, within [0, 1] (relative to the
+// sun above the atmosphere: no light created), never increasing as the sun sinks (luminance,
+// 1e-9 slack for table interpolation rounding), and continuous: no step larger than 2% of the
+// noon luminance at that altitude (measured: the largest step is at the Earth's shadow edge).
+// Exactly at the horizon (elevation 0, zenith angle 90 degrees) it is finite too.
+TEST(StabilityGeo, CloudLightAcrossSunsetFiniteMonotoneContinuous)
+{
+  const glm::dvec3 moonDown = direction(-60.0, 0.0);
+  for (double altitude : { 0.0, 1000.0, 5000.0, 10000.0, 20000.0, 30000.0 })
+  {
+    SCOPED_TRACE(testing::Message() << "altitude " << altitude);
+    const double noon = relativeLuminance(lightForCloud({ 0, 0, 1 }, moonDown, 0.0, altitude).direct);
+    ASSERT_GT(noon, 0.5);
+    double previous = 2.0;
+    double maxStep = 0.0;
+    for (int i = 1000; i >= -2000; --i)
+    {
+      const double elevation = i * 0.01;
+      const CloudLight l = lightForCloud(direction(elevation, 250.0), moonDown, 0.0, altitude);
+      ASSERT_TRUE(finite(l.direct)) << elevation;
+      ASSERT_TRUE(finite(l.sky.fromAbove) && finite(l.sky.fromBelow) && finite(l.sky.meanRadiance));
+      for (int c = 0; c < 3; ++c)
+      {
+        ASSERT_GE(l.direct[c], 0.0) << elevation;
+        ASSERT_LE(l.direct[c], 1.0) << elevation;
+        ASSERT_GE(l.sky.fromAbove[c], 0.0) << elevation;
+        ASSERT_GE(l.sky.fromBelow[c], 0.0) << elevation;
+      }
+      const double y = relativeLuminance(l.direct);
+      ASSERT_LE(y, previous + 1e-9) << "elevation " << elevation;
+      if (previous <= 1.0)
+      {
+        maxStep = std::max(maxStep, previous - y);
+      }
+      previous = y;
+    }
+    EXPECT_LT(maxStep, 0.02 * noon);
+    EXPECT_EQ(previous, 0.0); // 20 degrees below: in the Earth's shadow even at 30 km
+  }
+}
+
+// Twilight and night: the sun exactly on the horizon and far below it, with the moon full, half
+// or new; and the sun exactly at the zenith and nadir. The source is the brighter body, every
+// quantity finite and >= 0, and a moonless night keeps the night-sky floor (sky light > 0).
+TEST(StabilityGeo, CloudLightTwilightAndNightFinite)
+{
+  for (double altitude : { 0.0, 2000.0, 12000.0 })
+  {
+    for (const glm::dvec3& sun : { glm::dvec3(1.0, 0.0, 0.0), glm::dvec3(0.0, 0.0, 1.0),
+           glm::dvec3(0.0, 0.0, -1.0), direction(-6.0, 90.0), direction(-18.0, 90.0) })
+    {
+      for (double fraction : { 0.0, 0.5, 1.0 })
+      {
+        const CloudLight l = lightForCloud(sun, direction(40.0, 180.0), fraction, altitude);
+        ASSERT_TRUE(finite(l.direct));
+        ASSERT_TRUE(finite(l.directionToLight));
+        EXPECT_NEAR(glm::length(l.directionToLight), 1.0, 1e-12);
+        for (int c = 0; c < 3; ++c)
+        {
+          EXPECT_GE(l.direct[c], 0.0);
+          EXPECT_LE(l.direct[c], 1.0);
+          EXPECT_GT(l.sky.fromAbove[c], 0.0); // at least the night-sky floor
+        }
+        if (sun.z <= -0.3)
+        {
+          // Deep night: the full moon lights the cloud, a new moon leaves sky light only.
+          EXPECT_EQ(l.source, fraction > 0.0 ? LightSource::Moon : LightSource::None);
+        }
+      }
+    }
+  }
+}
+
+// Cloud-field queries with a time step of zero give the identical result (same ids, bitwise the
+// same positions); after steps of one hour, a day and a year every cloud is finite, on its layer
+// (height kept exactly) and keeps its id and builder seed, and a cell's cloud moves by
+// speed * dt within 0.1% along the great circle (WindDrift.h; near the anchor).
+TEST(StabilityGeo, CloudFieldTimeStepsOfZeroAndHours)
+{
+  CloudFieldLayer layer;
+  layer.type = CloudType::CumulusMediocris;
+  layer.coverage = 0.4;
+  layer.baseMslM = 1200.0;
+  layer.topMslM = 2400.0;
+  layer.region = GeoCircle{ 60.0, 179.9, 15000.0 }; // on the antimeridian
+  layer.wind = { 270.0, 15.0 };                     // from the west: blows across it
+  layer.seed = 9;
+  const CloudField field(layer);
+  for (double t : { 0.0, 1234.5 })
+  {
+    const auto a = field.cloudsInRegion(t);
+    const auto b = field.cloudsInRegion(t + 0.0);
+    ASSERT_EQ(a.size(), b.size());
+    ASSERT_GT(a.size(), 10u);
+    for (std::size_t i = 0; i < a.size(); ++i)
+    {
+      ASSERT_EQ(a[i].cellId, b[i].cellId);
+      ASSERT_EQ(a[i].ecefM, b[i].ecefM);
+      ASSERT_EQ(a[i].yawDeg, b[i].yawDeg);
+    }
+  }
+  const auto start = field.cloudsInRegion(0.0);
+  for (double dt : { 3600.0, 86400.0, 3.15e7 })
+  {
+    SCOPED_TRACE(testing::Message() << "dt " << dt);
+    const auto later = field.cloudsInRegion(dt);
+    for (const FieldCloud& c : later)
+    {
+      ASSERT_TRUE(finite(c.ecefM));
+      ASSERT_TRUE(std::isfinite(c.position.latitudeDeg) && std::isfinite(c.position.longitudeDeg));
+      ASSERT_GE(c.position.heightM, layer.baseMslM);
+      ASSERT_LE(c.position.heightM, layer.topMslM);
+    }
+    for (const FieldCloud& c : start)
+    {
+      const auto moved = field.cloudInCell(c.cellId, dt);
+      ASSERT_TRUE(moved.has_value());
+      EXPECT_EQ(moved->cellId, c.cellId);
+      EXPECT_EQ(moved->build.seed, c.build.seed);
+      EXPECT_EQ(moved->position.heightM, c.position.heightM);
+      ASSERT_TRUE(finite(moved->ecefM));
+      if (dt == 3600.0)
+      {
+        double s = 0.0;
+        GeographicLib::Geodesic::WGS84().Inverse(c.position.latitudeDeg, c.position.longitudeDeg,
+          moved->position.latitudeDeg, moved->position.longitudeDeg, s);
+        EXPECT_NEAR(s, 15.0 * dt, 1e-3 * 15.0 * dt);
+      }
+    }
+  }
+}
