@@ -151,6 +151,8 @@ TEST(StabilityGeo, GeoFrameOrthonormalAtPolesAndAntimeridian)
 // position stays within the re-centre distance (plus one frame's travel), content 1 km from the
 // camera has render coordinates under 3.1 km and round-trips through float within
 // |c| * 2^-24 per axis (0.2 mm); the frame re-centres about every 2 km (250 +- 10 times).
+// Measured on both flights: camera at most 1,978 m from the origin, near content 2,842 m,
+// round trip 0.12 mm, 250 re-centres.
 TEST(StabilityGeo, FloatingOriginStaysSmallOver500KmFlights)
 {
   struct Flight
@@ -198,8 +200,9 @@ TEST(StabilityGeo, FloatingOriginStaysSmallOver500KmFlights)
 // The light at a cloud as the sun sinks from 10 degrees to 20 below the horizon, in steps of
 // 0.01 degrees, at altitudes from sea level to 30 km: finite, within [0, 1] (relative to the
 // sun above the atmosphere: no light created), never increasing as the sun sinks (luminance,
-// 1e-9 slack for table interpolation rounding), and continuous: no step larger than 2% of the
-// noon luminance at that altitude (measured: the largest step is at the Earth's shadow edge).
+// 1e-9 slack for table interpolation rounding), and continuous: no 0.01-degree step larger than
+// 0.5% of the noon luminance at that altitude (measured largest: 0.05% at sea level to 0.19% at
+// 30 km).
 // Exactly at the horizon (elevation 0, zenith angle 90 degrees) it is finite too.
 TEST(StabilityGeo, CloudLightAcrossSunsetFiniteMonotoneContinuous)
 {
@@ -232,7 +235,7 @@ TEST(StabilityGeo, CloudLightAcrossSunsetFiniteMonotoneContinuous)
       }
       previous = y;
     }
-    EXPECT_LT(maxStep, 0.02 * noon);
+    EXPECT_LT(maxStep, 0.005 * noon);
     EXPECT_EQ(previous, 0.0); // 20 degrees below: in the Earth's shadow even at 30 km
   }
 }
@@ -271,8 +274,10 @@ TEST(StabilityGeo, CloudLightTwilightAndNightFinite)
 
 // Cloud-field queries with a time step of zero give the identical result (same ids, bitwise the
 // same positions); after steps of one hour, a day and a year every cloud is finite, on its layer
-// (height kept exactly) and keeps its id and builder seed, and a cell's cloud moves by
-// speed * dt within 0.1% along the great circle (WindDrift.h; near the anchor).
+// (height kept exactly) and keeps its id and builder seed, and after an hour a cell's cloud has
+// moved by speed * dt within 0.1% (WindDrift.h: the speed is exact at the anchor's height, the
+// layer's base, 1 - 3e-5 within 50 km; the geodesic measured on the ellipsoid's surface is
+// shorter by h / R, 1.9e-4 at 1.2 km: measured -1.84e-4 to -1.97e-4).
 TEST(StabilityGeo, CloudFieldTimeStepsOfZeroAndHours)
 {
   CloudFieldLayer layer;

@@ -170,8 +170,8 @@ TEST(StabilityShading, PaperModeFiniteForDegenerateSunDirections)
 // about the light. The fitted raster is the bounding square, which a quarter turn maps onto
 // itself pixel for pixel, so I_k must be continuous: the largest difference is set by float
 // summation order and by particles whose depths differ by less than the tilt moves them (their
-// order along the light can swap). Measured: max 0 over 600 particles for 1e-12, under 1e-6
-// for 1e-9; asserted 1e-4 of I_0 (a swap of two overlapping particles would show as ~1e-1).
+// order along the light can swap). Measured: max 0 over 600 particles for 1e-12, 1.0e-7 for
+// 1e-9; asserted 1e-4 of I_0 (a swap of two overlapping particles would show as ~1e-1).
 TEST(StabilityShading, PassOneContinuousAtTheZenith)
 {
   const Particles particles = smallCumulus();
@@ -362,7 +362,7 @@ TEST(StabilityShading, ExtremeOpticalDepthsFiniteBounded)
 // optical geometry, so pass 1 gives the same I_k: the raster, footprints and order scale with it.
 // From a 1 km cumulus to a 1 m one (k = 1e-3) and a 200 km one (k = 200). The difference comes
 // from rounding the scaled float centres and radii (relative 6e-8, a 1e-5 pixel shift), measured
-// under 1e-5 of I_0; asserted 1e-4.
+// 2.1e-7 of I_0 for both; asserted 1e-4.
 TEST(StabilityShading, PassOneScaleInvariantFromOneMetreTo200Km)
 {
   const Particles base = smallCumulus();
@@ -398,7 +398,7 @@ TEST(StabilityShading, PassOneScaleInvariantFromOneMetreTo200Km)
 
 // The reference renderer is scale invariant too (its spacing is a fraction of the median sigma):
 // a 64-particle cluster at 1 m and at 200 km, each seen by a camera scaled with it, gives the
-// same image within 1e-4 (relative RMSE; rounding of scaled float centres).
+// same image within 1e-4 (relative RMSE; rounding of scaled float centres; measured 2.3e-5).
 TEST(StabilityShading, ReferenceScaleInvariantFromOneMetreTo200Km)
 {
   const Particles base = smallCumulus(64);
