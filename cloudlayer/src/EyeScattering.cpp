@@ -3,6 +3,7 @@
 #include <cmath>
 #include <string>
 
+#include <glm/common.hpp>
 #include <glm/geometric.hpp>
 
 #include "cloudlayer/Errors.h"
@@ -48,12 +49,18 @@ std::vector<glm::vec3> shade(const Particles& particles, std::span<const glm::ve
     for (std::size_t k = begin; k < end; ++k)
     {
       const double cosTheta = glm::dot(travel, directionToEye(k));
-      double factor = settings.phase(cosTheta) * INV_4PI * particles.albedo[k];
-      if (paper)
+      const double factor = settings.phase(cosTheta) * INV_4PI * particles.albedo[k];
+      if (!paper)
       {
-        factor *= particles.tau[k];
+        colours[k] = float(factor) * particles.colour[k] * incident[k];
+        continue;
       }
-      colours[k] = float(factor) * particles.colour[k] * incident[k];
+      // The paper's linear form grows with tau (any finite float) and I_k (up to
+      // PAPER_MODE_LIMIT): formed in double and clamped at PAPER_MODE_LIMIT, as pass 1's raster
+      // is, so that it never overflows float to inf (and inf * 0 to NaN in the splats).
+      const glm::dvec3 c = factor * double(particles.tau[k]) * glm::dvec3(particles.colour[k]) *
+        glm::dvec3(incident[k]);
+      colours[k] = glm::vec3(glm::min(c, glm::dvec3(PAPER_MODE_LIMIT)));
     }
   });
   return colours;

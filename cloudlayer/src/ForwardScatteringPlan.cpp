@@ -167,6 +167,18 @@ glm::vec3 incidentLight(const glm::dvec3& weightedSum, double weightSum, const g
     subPixel ? centrePixel : glm::vec3(weightedSum / weightSum), glm::vec3(0.0f), ceiling);
 }
 
+namespace
+{
+// The paper mode's source tint * gain * I_k, formed in double and clamped at PAPER_MODE_LIMIT:
+// with tau above ~1e10 and I_k at the limit it would overflow float to inf, and inf times a
+// Gaussian weight that underflowed to 0 (a footprint's corners) is NaN in the raster.
+glm::vec3 paperSource(const glm::vec3& tint, double gain, const glm::vec3& incident)
+{
+  const glm::dvec3 s = glm::dvec3(tint) * gain * glm::dvec3(incident);
+  return glm::vec3(glm::min(s, glm::dvec3(PAPER_MODE_LIMIT)));
+}
+} // namespace
+
 ForwardSplatTerms forwardSplatTerms(const ForwardScatteringPlan& plan, const Particles& particles,
   std::uint32_t k, const glm::vec3& incident, bool subPixel)
 {
@@ -180,13 +192,14 @@ ForwardSplatTerms forwardSplatTerms(const ForwardScatteringPlan& plan, const Par
     const double areaFraction = std::min(1.0, 2.0 * M_PI * sigma * sigma / plan.pixelArea);
     t.alpha = plan.paper ? float(std::min(1.0, areaFraction * -std::expm1(-tau)))
                          : float(std::min(1.0, splatOpacityArea(tau, sigma) / plan.pixelArea));
-    t.source = plan.paper ? tint * float(tau * areaFraction) * plan.paperGain * incident
+    t.source = plan.paper ? paperSource(tint, tau * areaFraction * plan.paperGain, incident)
                           : tint * plan.fGamma * incident * t.alpha;
     return t;
   }
   t.tau = float(tau);
   t.paperOpacity = float(-std::expm1(-tau));
-  t.source = plan.paper ? tint * t.tau * plan.paperGain * incident : tint * plan.fGamma * incident;
+  t.source = plan.paper ? paperSource(tint, tau * plan.paperGain, incident)
+                        : tint * plan.fGamma * incident;
   return t;
 }
 

@@ -521,3 +521,48 @@ TEST(StabilityShading, SplatFillingTheViewIsDrawnAtNarrowFieldOfView)
     ASSERT_NEAR(image.rgb[i], colours[0][int(i % 3)] * alpha, 1e-6f) << "pixel " << i / 3;
   }
 }
+
+// Paper mode with optical depths up to the largest float (validateParticles accepts any finite
+// tau): the paper's source a tau p(0) gamma / (4 pi) I_k overflows float for tau above ~1e10
+// once I_k has reached PAPER_MODE_LIMIT, and inf * G(rho) = NaN where the Gaussian underflows
+// to 0 at a footprint's corners. Pass 1's I_k, pass 2's colours and the splats must stay
+// finite, >= 0 and at most PAPER_MODE_LIMIT (the paper mode's documented ceiling).
+TEST(StabilityShading, PaperModeFiniteForExtremeOpticalDepths)
+{
+  for (float tau : { 1e6f, 1e12f, 3e38f })
+  {
+    SCOPED_TRACE(testing::Message() << "tau " << tau);
+    Particles p = coincident(3, glm::vec3(0.0f), 30.0f, tau, 1.0f);
+    p.push_back({ glm::vec3(4.0f, 2.0f, -50.0f), 30.0f, tau, 1.0f, glm::vec3(1.0f) });
+    ForwardScatteringSettings settings;
+    settings.mode = ScatteringMode::Paper;
+    settings.phase = PhaseFunction::rayleigh();
+    const glm::dvec3 toSun(0.0, 0.0, 1.0);
+    const ForwardScatteringResult r = computeForwardScattering(p, toSun, settings);
+    for (const glm::vec3& i : r.incident)
+    {
+      ASSERT_TRUE(finite(i));
+      ASSERT_GE(std::min({ i.x, i.y, i.z }), 0.0f);
+      ASSERT_LE(std::max({ i.x, i.y, i.z }), PAPER_MODE_LIMIT);
+    }
+    EyeScatteringSettings eye;
+    eye.mode = ScatteringMode::Paper;
+    eye.phase = PhaseFunction::rayleigh();
+    const std::vector<glm::vec3> s = computeEyeScattering(p, r.incident, toSun, { 0.0, -500.0, 0.0 }, eye);
+    for (const glm::vec3& c : s)
+    {
+      ASSERT_TRUE(finite(c));
+      ASSERT_GE(std::min({ c.x, c.y, c.z }), 0.0f);
+      ASSERT_LE(std::max({ c.x, c.y, c.z }), PAPER_MODE_LIMIT);
+    }
+    PinholeCamera camera;
+    camera.eye = { 0.0, -500.0, 0.0 };
+    camera.width = camera.height = 32;
+    const LinearImage image = compositeSplats(p, s, camera, ScatteringMode::Paper);
+    for (float v : image.rgb)
+    {
+      ASSERT_TRUE(std::isfinite(v));
+      ASSERT_GE(v, 0.0f);
+    }
+  }
+}

@@ -7,7 +7,8 @@
 // with cos(theta_k) the dot product of the direction sunlight travels and the direction from
 // the particle to the eye (looking into the sun is theta near 0). There is no gamma here: pass 1
 // and pass 2 share I_k and each forms its own factor. `ScatteringMode::Paper` uses the paper's
-// linear form a_k tau_k p(theta_k) / (4 pi) I_k (per pixel times the Gaussian G(rho)).
+// linear form a_k tau_k p(theta_k) / (4 pi) I_k (per pixel times the Gaussian G(rho)), clamped
+// at PAPER_MODE_LIMIT per channel so that it stays finite for any finite tau.
 // The splats composite back to front: E_k = S_k alpha + (1 - alpha) E_{k-1}.
 #include <span>
 #include <vector>

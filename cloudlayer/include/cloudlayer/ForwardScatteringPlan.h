@@ -89,7 +89,8 @@ glm::vec3 incidentLight(const glm::dvec3& weightedSum, double weightSum, const g
 struct ForwardSplatTerms
 {
   /// Bounded: a_k colour_k f_gamma I_k (times alpha(rho) per pixel). Paper: a_k colour_k tau_k
-  /// p(0) gamma / (4 pi) I_k (times G(rho) per pixel). Sub-pixel: the pixel's source colour.
+  /// p(0) gamma / (4 pi) I_k (times G(rho) per pixel), clamped at PAPER_MODE_LIMIT (so that a
+  /// huge tau cannot make it inf, nor inf * G = NaN). Sub-pixel: the pixel's source colour.
   glm::vec3 source{ 0.0f };
   float tau = 0.0f;          ///< bounded: alpha(rho) = columnOpacity(tau G(rho))
   float paperOpacity = 0.0f; ///< paper: alpha(rho) = paperOpacity G(rho), 1 - exp(-tau)
