@@ -332,3 +332,54 @@ TEST(StabilityGeo, CloudFieldTimeStepsOfZeroAndHours)
     }
   }
 }
+
+// Clouds at altitude stay lit: for the sun from 5 degrees above to 8 below the sea-level
+// horizon, the direct light never decreases with the cloud's altitude (less air above, and the
+// Earth's shadow lower), sampled every 250 m from 0 to 30 km (1e-9 slack for interpolation).
+TEST(StabilityGeo, CloudLightNonDecreasingWithAltitudeAroundSunset)
+{
+  const glm::dvec3 moonDown = direction(-60.0, 0.0);
+  for (double elevation : { 5.0, 1.0, 0.0, -0.5, -1.0, -2.0, -4.0, -6.0, -8.0 })
+  {
+    double previous = 0.0;
+    for (int i = 0; i <= 120; ++i)
+    {
+      const double altitude = 250.0 * i;
+      const double y = relativeLuminance(
+        lightForCloud(direction(elevation, 90.0), moonDown, 0.0, altitude).direct);
+      ASSERT_TRUE(std::isfinite(y));
+      ASSERT_GE(y, previous - 1e-9) << "elevation " << elevation << " altitude " << altitude;
+      previous = y;
+    }
+    // At 30 km the horizon dips 5.6 degrees: with the sun 4 degrees down the ray grazes the
+    // Earth at 14 km and the cloud is lit; 8 degrees down it is in the Earth's shadow.
+    if (elevation == -4.0)
+    {
+      EXPECT_GT(previous, 0.0);
+    }
+    if (elevation == -8.0)
+    {
+      EXPECT_EQ(previous, 0.0);
+    }
+  }
+}
+
+// Time steps of zero and teleports for the floating origin: the same camera position twice
+// never re-centres twice (the new origin holds the camera, height included), and a jump of
+// 3,000 km in one frame (a reposition) re-centres once, after which the camera is at the
+// render origin to 1e-6 m.
+TEST(StabilityGeo, FloatingOriginZeroStepAndTeleport)
+{
+  FloatingOrigin origin({ 47.0, 8.0, 500.0 });
+  const glm::dvec3 here = geodeticToEcef({ 47.0, 8.0, 500.0 });
+  for (int i = 0; i < 10; ++i)
+  {
+    EXPECT_FALSE(origin.update(here).has_value());
+  }
+  EXPECT_EQ(origin.rebaseCount(), 0u);
+  const glm::dvec3 far = geodeticToEcef({ -33.9, 151.2, 11000.0 });
+  EXPECT_TRUE(origin.update(far).has_value());
+  EXPECT_FALSE(origin.update(far).has_value());
+  EXPECT_EQ(origin.rebaseCount(), 1u);
+  EXPECT_LT(glm::length(glm::dvec3(origin.toRender(far))), 1e-6);
+}
