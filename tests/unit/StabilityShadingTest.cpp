@@ -566,3 +566,46 @@ TEST(StabilityShading, PaperModeFiniteForExtremeOpticalDepths)
     }
   }
 }
+
+namespace
+{
+double maxIncidentDifference(const ForwardScatteringResult& a, const ForwardScatteringResult& b)
+{
+  double m = 0.0;
+  for (std::size_t i = 0; i < a.incident.size(); ++i)
+  {
+    m = std::max(m, double(glm::length(a.incident[i] - b.incident[i])));
+  }
+  return m;
+}
+} // namespace
+
+// A sun that moves a hair: pass 1 is continuous in the sun direction away from the light frame's
+// helper switches (a move of 1e-6 rad changes no I_k by more than 1e-4 of I_0; measured 2.1e-6,
+// linear in the move), and where the helper axis switches (|x| = |y| < |z|, |x| = |z| < |y|)
+// the raster turns about the light by a non-right angle, so I_k jumps by the raster's
+// discretisation error: measured 0.26% and 0.23% of I_0 at 64 pixels, asserted under 1%, and
+// well under the change a re-shade brings for a 0.5-degree move (measured 11%, asserted > 3x
+// the jump): the switch cannot make a visible pop of its own.
+TEST(StabilityShading, PassOneContinuousForAHairMoveAndSmallJumpAtFrameSwitch)
+{
+  const Particles particles = smallCumulus();
+  const ForwardScatteringSettings settings;
+  const glm::dvec3 s0 = glm::normalize(glm::dvec3(0.4, -0.3, 0.8));
+  const ForwardScatteringResult r0 = computeForwardScattering(particles, s0, settings);
+  const double hair = maxIncidentDifference(
+    r0, computeForwardScattering(particles, s0 + glm::dvec3(1e-6, 0.0, 0.0), settings));
+  EXPECT_LT(hair, 1e-4);
+  const double reshadeStep = maxIncidentDifference(r0,
+    computeForwardScattering(particles, s0 + glm::dvec3(0.5 * M_PI / 180.0, 0.0, 0.0), settings));
+  const double eps = 1e-9;
+  const double jumpXY =
+    maxIncidentDifference(computeForwardScattering(particles, { 0.5, 0.5 - eps, 1.0 }, settings),
+      computeForwardScattering(particles, { 0.5, 0.5 + eps, 1.0 }, settings));
+  const double jumpXZ =
+    maxIncidentDifference(computeForwardScattering(particles, { 0.3, 1.0, 0.3 - eps }, settings),
+      computeForwardScattering(particles, { 0.3, 1.0, 0.3 + eps }, settings));
+  EXPECT_LT(jumpXY, 0.01);
+  EXPECT_LT(jumpXZ, 0.01);
+  EXPECT_GT(reshadeStep, 3.0 * std::max(jumpXY, jumpXZ));
+}
