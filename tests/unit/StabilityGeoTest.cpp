@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include "cloudlayer/CloudField.h"
+#include "cloudlayer/CloudInstance.h"
 #include "cloudlayer/CloudLight.h"
 #include "cloudlayer/Ephemeris.h"
 #include "cloudlayer/FloatingOrigin.h"
@@ -382,4 +383,53 @@ TEST(StabilityGeo, FloatingOriginZeroStepAndTeleport)
   EXPECT_FALSE(origin.update(far).has_value());
   EXPECT_EQ(origin.rebaseCount(), 1u);
   EXPECT_LT(glm::length(glm::dvec3(origin.toRender(far))), 1e-6);
+}
+
+// After a 500 km flight across the antimeridian (floating origin re-centring every 2 km), the
+// clouds within 6 km of the camera get render transforms with small translations (under
+// 2 km + 6 km + 100 m of curvature and height), orthonormal float rotations (1e-6: float
+// rounding), and a point 1 km up a cloud's axis lands where the double-precision ECEF chain puts
+// it within 2 mm: the translation's rounding |c| 2^-24 per axis (0.84 mm for |c| 8.1 km, all
+// three axes), the rotation's 6e-8 over 1 km (0.06 mm) and the float sum's own rounding
+// (0.24 mm).
+TEST(StabilityGeo, CloudTransformsStaySmallAfterA500KmFlight)
+{
+  const GeodeticPosition start{ 52.0, 176.0, 3000.0 };
+  FloatingOrigin origin(start);
+  GeodeticPosition camera = start;
+  for (int i = 1; i * 100.0 <= 500000.0; ++i)
+  {
+    camera = travel(start, 80.0, i * 100.0);
+    camera.heightM = 3000.0;
+    origin.update(geodeticToEcef(camera));
+  }
+  ASSERT_LT(camera.longitudeDeg, 0.0); // crossed the antimeridian
+  CloudFieldLayer layer;
+  layer.type = CloudType::CumulusHumilis;
+  layer.coverage = 0.5;
+  layer.baseMslM = 1000.0;
+  layer.topMslM = 2000.0;
+  layer.region = AroundObserver{ 50000.0 };
+  layer.seed = 3;
+  const CloudField field(layer);
+  const auto clouds = field.cloudsNear(camera, 6000.0, 0.0);
+  ASSERT_GT(clouds.size(), 3u);
+  for (const FieldCloud& c : clouds)
+  {
+    const CloudRenderTransform t = renderTransform(c, origin);
+    ASSERT_EQ(t.rebaseCount, origin.rebaseCount());
+    EXPECT_LT(glm::length(t.translationM), 2000.0f + 6000.0f + 100.0f);
+    const glm::mat3 rtr = glm::transpose(t.rotation) * t.rotation;
+    for (int i = 0; i < 3; ++i)
+    {
+      for (int j = 0; j < 3; ++j)
+      {
+        EXPECT_NEAR(rtr[i][j], i == j ? 1.0f : 0.0f, 1e-6f);
+      }
+    }
+    const glm::dvec3 upEcef = c.ecefM + c.cloudToEcef * glm::dvec3(0.0, 0.0, 1000.0);
+    const glm::dvec3 exact = origin.frame().ecefToEnu(upEcef);
+    const glm::vec3 got = t.apply({ 0.0f, 0.0f, 1000.0f });
+    EXPECT_LT(glm::length(glm::dvec3(got) - exact), 2e-3);
+  }
 }
