@@ -609,3 +609,53 @@ TEST(StabilityShading, PassOneContinuousForAHairMoveAndSmallJumpAtFrameSwitch)
   EXPECT_LT(jumpXZ, 0.01);
   EXPECT_GT(reshadeStep, 3.0 * std::max(jumpXY, jumpXZ));
 }
+
+// Thousands of coincident splats on one pixel ray (pass 2's compositing) in float: 5,000 of tau 5
+// converge to their colour S (back-to-front "over" is a convex combination: never above S), and
+// 5,000 of tau 0.001 (total 5) reach S (1 - e^-5) within 1e-3 relative (float accumulation over
+// 5,000 blends). An 8-bit framebuffer blending the same thin splats (simulated: rounded to
+// 1/255 after each blend) stays at 0: each adds S alpha = 5e-4 < half a level, so a cloud of
+// many thin particles vanishes in 8 bits, while float shows it; thick splats agree within a
+// level.
+TEST(StabilityShading, CoincidentSplatsBoundedAndWhatEightBitsDo)
+{
+  const glm::vec3 colour(0.5f, 0.3f, 0.1f);
+  PinholeCamera camera;
+  camera.eye = { 0.0, -1000.0, 0.0 };
+  camera.width = camera.height = 9;
+  camera.fovYDeg = 2.0; // the splat (sigma 25 m at 1 km) covers the whole image
+  for (float tau : { 5.0f, 1e-3f })
+  {
+    const Particles p = coincident(5000, glm::vec3(0.0f), 50.0f, tau, 1.0f);
+    const std::vector<glm::vec3> colours(p.size(), colour);
+    const LinearImage image = compositeSplats(p, colours, camera);
+    const std::size_t centre = (std::size_t(4) * 9 + 4) * 3;
+    const double expected = -std::expm1(-5000.0 * tau);
+    for (int c = 0; c < 3; ++c)
+    {
+      // The centre pixel lies on the axis through the particles: G = 1 there.
+      EXPECT_NEAR(image.rgb[centre + std::size_t(c)], colour[c] * expected, 1e-3 * colour[c]) << tau;
+      for (std::size_t i = std::size_t(c); i < image.rgb.size(); i += 3)
+      {
+        ASSERT_LE(image.rgb[i], colour[c] * (1.0f + 1e-6f));
+        ASSERT_GE(image.rgb[i], 0.0f);
+      }
+    }
+    // The same blend in 8 bits at the centre, green channel.
+    float dst8 = 0.0f;
+    const float alpha = float(-std::expm1(-double(tau)));
+    for (int i = 0; i < 5000; ++i)
+    {
+      dst8 = std::round((colour.y * alpha + (1.0f - alpha) * dst8) * 255.0f) / 255.0f;
+    }
+    if (tau < 1.0f)
+    {
+      EXPECT_EQ(dst8, 0.0f);
+      EXPECT_GT(image.rgb[centre + 1], 0.29f);
+    }
+    else
+    {
+      EXPECT_NEAR(dst8, image.rgb[centre + 1], 1.0f / 255.0f);
+    }
+  }
+}
