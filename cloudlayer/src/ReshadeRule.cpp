@@ -34,19 +34,20 @@ double angleBetweenDeg(const glm::dvec3& a, const glm::dvec3& b)
   return std::atan2(glm::length(glm::cross(ua, ub)), glm::dot(ua, ub)) * (180.0 / M_PI);
 }
 
-bool needsReshade(const glm::dvec3& lastShadedSunDir, const glm::dvec3& currentSunDir,
+bool needsReshade(const glm::dvec3& lastShadedSunDir,
+  const glm::dvec3& currentSunDir,
   double thresholdDeg)
 {
   if (!(thresholdDeg > 0.0 && thresholdDeg <= 180.0))
   {
-    throw InputError("re-shade rule: threshold: expected (0, 180] degrees, found " +
-      std::to_string(thresholdDeg));
+    throw InputError(
+      "re-shade rule: threshold: expected (0, 180] degrees, found " + std::to_string(thresholdDeg));
   }
   const glm::dvec3 last = unitDirection(lastShadedSunDir, "last shaded sun direction");
   const glm::dvec3 current = unitDirection(currentSunDir, "current sun direction");
   return std::atan2(glm::length(glm::cross(last, current)), glm::dot(last, current)) *
-      (180.0 / M_PI) >=
-    thresholdDeg;
+           (180.0 / M_PI) >=
+         thresholdDeg;
 }
 
 } // namespace cloudlayer

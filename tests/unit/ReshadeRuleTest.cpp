@@ -19,7 +19,8 @@ constexpr double DEG = M_PI / 180.0;
 // accumulates nothing.
 glm::dvec3 sunEnu(double h, double d, double phi)
 {
-  return { -std::cos(d) * std::sin(h), std::sin(d) * std::cos(phi) - std::cos(d) * std::cos(h) * std::sin(phi),
+  return { -std::cos(d) * std::sin(h),
+    std::sin(d) * std::cos(phi) - std::cos(d) * std::cos(h) * std::sin(phi),
     std::sin(d) * std::sin(phi) + std::cos(d) * std::cos(h) * std::cos(phi) };
 }
 
@@ -96,7 +97,8 @@ TEST(ReshadeRule, RefusesBadInput)
   }
   catch (const InputError& e)
   {
-    EXPECT_STREQ(e.what(), "error: re-shade rule: threshold: expected (0, 180] degrees, found 0.000000");
+    EXPECT_STREQ(
+      e.what(), "error: re-shade rule: threshold: expected (0, 180] degrees, found 0.000000");
   }
 }
 
@@ -115,12 +117,15 @@ TEST(ReshadeRule, SunMovingAHairEachFrameReshadesAtAFixedIntervalWithoutDrift)
   const DayRun run = simulateDay(hz, threshold, declination, 47.0);
   const double dh = 2.0 * M_PI / (86400.0 * hz);
   long expected = 1;
-  while (2.0 * std::asin(std::cos(declination * DEG) * std::sin(double(expected) * dh / 2.0)) / DEG < threshold)
+  while (
+    2.0 * std::asin(std::cos(declination * DEG) * std::sin(double(expected) * dh / 2.0)) / DEG <
+    threshold)
   {
     ++expected;
   }
   ASSERT_FALSE(run.reshadeFrames.empty());
-  EXPECT_NEAR(double(run.reshadeFrames.size()), 360.0 * std::cos(declination * DEG) / threshold, 2.0);
+  EXPECT_NEAR(
+    double(run.reshadeFrames.size()), 360.0 * std::cos(declination * DEG) / threshold, 2.0);
   long previous = 0;
   for (long frame : run.reshadeFrames)
   {

@@ -43,11 +43,14 @@ TEST(StabilityDisplay, AerialPerspectiveFiniteBoundedMonotone)
   const std::vector<double> distances = { 0.0, 1.0, 100.0, 1e3, 1e4, 5e4, 1e5, 2e5, 4e5 };
   for (double altitude : { 0.0, 30000.0 })
   {
-    for (const glm::dvec3& view : { glm::dvec3(0, 0, 1), glm::dvec3(0, 0, -1),
-           direction(0.0, 90.0), direction(-1e-6, 90.0), direction(-3.0, 0.0) })
+    for (const glm::dvec3& view : { glm::dvec3(0, 0, 1),
+           glm::dvec3(0, 0, -1),
+           direction(0.0, 90.0),
+           direction(-1e-6, 90.0),
+           direction(-3.0, 0.0) })
     {
-      for (const glm::dvec3& sun : { glm::dvec3(0, 0, 1), direction(0.0, 90.0),
-             direction(-4.0, 270.0), glm::dvec3(0, 0, -1) })
+      for (const glm::dvec3& sun :
+        { glm::dvec3(0, 0, 1), direction(0.0, 90.0), direction(-4.0, 270.0), glm::dvec3(0, 0, -1) })
       {
         glm::dvec3 previous(1.0);
         for (double d : distances)

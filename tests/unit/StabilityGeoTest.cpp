@@ -67,7 +67,8 @@ GeodeticPosition travel(const GeodeticPosition& from, double azimuthDeg, double 
 // lon 180 and -180 are the same place (identical directions to 1e-12).
 TEST(StabilityGeo, EphemerisFiniteAtPolesAndAntimeridian)
 {
-  const UtcTime utc = parseUtcTime("2024-03-20T03:06:00Z"); // near the equinox: sun on the horizon at the poles
+  const UtcTime utc =
+    parseUtcTime("2024-03-20T03:06:00Z"); // near the equinox: sun on the horizon at the poles
   for (double lat : { 90.0, -90.0 })
   {
     const SunMoonPosition ref = sunAndMoonPosition(utc, { lat, 0.0, 0.0 });
@@ -126,8 +127,10 @@ TEST(StabilityGeo, EphemerisContinuousAtPoleOverADay)
 TEST(StabilityGeo, GeoFrameOrthonormalAtPolesAndAntimeridian)
 {
   for (const GeodeticPosition& at : { GeodeticPosition{ 90.0, 0.0, 0.0 },
-         GeodeticPosition{ -90.0, 123.0, 1000.0 }, GeodeticPosition{ 0.0, 180.0, 0.0 },
-         GeodeticPosition{ 52.0, -180.0, 11000.0 }, GeodeticPosition{ 89.999999, 179.999999, 0.0 } })
+         GeodeticPosition{ -90.0, 123.0, 1000.0 },
+         GeodeticPosition{ 0.0, 180.0, 0.0 },
+         GeodeticPosition{ 52.0, -180.0, 11000.0 },
+         GeodeticPosition{ 89.999999, 179.999999, 0.0 } })
   {
     const GeoFrame frame(at);
     const glm::dmat3 r = frame.enuToEcefRotation();
@@ -161,11 +164,11 @@ TEST(StabilityGeo, FloatingOriginStaysSmallOver500KmFlights)
     GeodeticPosition start;
     double azimuthDeg;
   };
-  for (const Flight& flight : { Flight{ { 60.0, 178.5, 10000.0 }, 90.0 },
-         Flight{ { 88.0, 10.0, 10000.0 }, 0.0 } })
+  for (const Flight& flight :
+    { Flight{ { 60.0, 178.5, 10000.0 }, 90.0 }, Flight{ { 88.0, 10.0, 10000.0 }, 0.0 } })
   {
-    SCOPED_TRACE(testing::Message() << "start " << flight.start.latitudeDeg << " "
-                                    << flight.start.longitudeDeg);
+    SCOPED_TRACE(testing::Message()
+                 << "start " << flight.start.latitudeDeg << " " << flight.start.longitudeDeg);
     FloatingOrigin origin(flight.start);
     const double stepM = 25.0;
     double maxCamera = 0.0;
@@ -211,7 +214,8 @@ TEST(StabilityGeo, CloudLightAcrossSunsetFiniteMonotoneContinuous)
   for (double altitude : { 0.0, 1000.0, 5000.0, 10000.0, 20000.0, 30000.0 })
   {
     SCOPED_TRACE(testing::Message() << "altitude " << altitude);
-    const double noon = relativeLuminance(lightForCloud({ 0, 0, 1 }, moonDown, 0.0, altitude).direct);
+    const double noon =
+      relativeLuminance(lightForCloud({ 0, 0, 1 }, moonDown, 0.0, altitude).direct);
     ASSERT_GT(noon, 0.5);
     double previous = 2.0;
     double maxStep = 0.0;
@@ -248,8 +252,11 @@ TEST(StabilityGeo, CloudLightTwilightAndNightFinite)
 {
   for (double altitude : { 0.0, 2000.0, 12000.0 })
   {
-    for (const glm::dvec3& sun : { glm::dvec3(1.0, 0.0, 0.0), glm::dvec3(0.0, 0.0, 1.0),
-           glm::dvec3(0.0, 0.0, -1.0), direction(-6.0, 90.0), direction(-18.0, 90.0) })
+    for (const glm::dvec3& sun : { glm::dvec3(1.0, 0.0, 0.0),
+           glm::dvec3(0.0, 0.0, 1.0),
+           glm::dvec3(0.0, 0.0, -1.0),
+           direction(-6.0, 90.0),
+           direction(-18.0, 90.0) })
     {
       for (double fraction : { 0.0, 0.5, 1.0 })
       {
@@ -326,8 +333,11 @@ TEST(StabilityGeo, CloudFieldTimeStepsOfZeroAndHours)
       if (dt == 3600.0)
       {
         double s = 0.0;
-        GeographicLib::Geodesic::WGS84().Inverse(c.position.latitudeDeg, c.position.longitudeDeg,
-          moved->position.latitudeDeg, moved->position.longitudeDeg, s);
+        GeographicLib::Geodesic::WGS84().Inverse(c.position.latitudeDeg,
+          c.position.longitudeDeg,
+          moved->position.latitudeDeg,
+          moved->position.longitudeDeg,
+          s);
         EXPECT_NEAR(s, 15.0 * dt, 1e-3 * 15.0 * dt);
       }
     }

@@ -32,9 +32,18 @@ const glm::vec3 SUNLIGHT{ 1.0f, 0.6f, 0.25f };
 // (where the frame's helper-axis choice switches).
 std::vector<glm::dvec3> hardSunDirections()
 {
-  return { { 0.0, 0.0, 1.0 }, { 0.0, 0.0, -1.0 }, { 1.0, 0.0, 0.0 }, { -1.0, 0.0, 0.0 },
-    { 0.0, 1.0, 0.0 }, { 0.0, -1.0, 0.0 }, { 1.0, 1.0, 1.0 }, { 1e-12, 0.0, 1.0 },
-    { 0.0, 1e-12, 1.0 }, { 1e-300, 1e-300, 1.0 }, { 1e-9, -1e-9, -1.0 }, { 1.0, 1e-15, 0.0 } };
+  return { { 0.0, 0.0, 1.0 },
+    { 0.0, 0.0, -1.0 },
+    { 1.0, 0.0, 0.0 },
+    { -1.0, 0.0, 0.0 },
+    { 0.0, 1.0, 0.0 },
+    { 0.0, -1.0, 0.0 },
+    { 1.0, 1.0, 1.0 },
+    { 1e-12, 0.0, 1.0 },
+    { 0.0, 1e-12, 1.0 },
+    { 1e-300, 1e-300, 1.0 },
+    { 1e-9, -1e-9, -1.0 },
+    { 1.0, 1e-15, 0.0 } };
 }
 
 Particles smallCumulus(std::size_t count = 600)
@@ -125,8 +134,10 @@ TEST(StabilityShading, PassesFiniteAndBoundedForDegenerateSunDirections)
     EXPECT_TRUE(std::isfinite(r.pixelSizeM));
 
     // Views: into the sun, away from it, across it, and from a point inside the cloud.
-    const std::vector<glm::dvec3> eyes = { toSun * 1e4, -toSun * 1e4,
-      glm::cross(toSun, glm::dvec3(0.3, 0.5, 0.7)) * 1e4, glm::dvec3(particles.centre[0]) };
+    const std::vector<glm::dvec3> eyes = { toSun * 1e4,
+      -toSun * 1e4,
+      glm::cross(toSun, glm::dvec3(0.3, 0.5, 0.7)) * 1e4,
+      glm::dvec3(particles.centre[0]) };
     for (const glm::dvec3& eye : eyes)
     {
       const std::vector<glm::vec3> s = computeEyeScattering(particles, r.incident, toSun, eye);
@@ -180,8 +191,8 @@ TEST(StabilityShading, PassOneContinuousAtTheZenith)
     computeForwardScattering(particles, { 0.0, 0.0, 1.0 }, settings);
   for (double tilt : { 1e-12, 1e-9 })
   {
-    for (const glm::dvec3& toSun : { glm::dvec3(tilt, 0.0, 1.0), glm::dvec3(0.0, tilt, 1.0),
-           glm::dvec3(-tilt, tilt, 1.0) })
+    for (const glm::dvec3& toSun :
+      { glm::dvec3(tilt, 0.0, 1.0), glm::dvec3(0.0, tilt, 1.0), glm::dvec3(-tilt, tilt, 1.0) })
     {
       const ForwardScatteringResult r = computeForwardScattering(particles, toSun, settings);
       double maxDiff = 0.0;
@@ -273,7 +284,8 @@ TEST(StabilityShading, EightBitBlendStallsOnThinParticles)
   const PhaseFunction phase = PhaseFunction::cloudDroplets();
   const float fGamma = float(phase.forwardConeFraction(0.09));
   const float albedo = 0.9f;
-  auto simulate = [&](float tau, int n, bool eightBit) {
+  auto simulate = [&](float tau, int n, bool eightBit)
+  {
     float dst = 1.0f;
     const float alpha = columnOpacity(tau); // G = 1 at the centre
     for (int i = 0; i < n; ++i)
@@ -331,7 +343,8 @@ TEST(StabilityShading, ExtremeOpticalDepthsFiniteBounded)
       {
         EXPECT_LT(std::max({ dark.incident[1].x, dark.incident[1].y, dark.incident[1].z }), 1e-6f);
       }
-      const std::vector<glm::vec3> s = computeEyeScattering(p, r.incident, toSun, { 0.0, -800.0, 50.0 });
+      const std::vector<glm::vec3> s =
+        computeEyeScattering(p, r.incident, toSun, { 0.0, -800.0, 50.0 });
       for (const glm::vec3& c : s)
       {
         ASSERT_TRUE(finite(c));
@@ -461,8 +474,9 @@ TEST(StabilityShading, CameraInsideCloudFiniteBounded)
 
   const glm::dvec3 onBounds =
     bounds.centre + bounds.axes[0] * bounds.halfExtentsM.x; // the middle of a face
-  const std::vector<glm::dvec3> eyes = { glm::dvec3(dense.centre[17]), onBounds, bounds.centre,
-    glm::dvec3(dense.centre[0]) };
+  const std::vector<glm::dvec3> eyes = {
+    glm::dvec3(dense.centre[17]), onBounds, bounds.centre, glm::dvec3(dense.centre[0])
+  };
   for (const glm::dvec3& eye : eyes)
   {
     SCOPED_TRACE(testing::Message() << "eye " << eye.x << " " << eye.y << " " << eye.z);
@@ -474,8 +488,8 @@ TEST(StabilityShading, CameraInsideCloudFiniteBounded)
       ASSERT_GE(std::min({ c.x, c.y, c.z }), 0.0f);
       sMax = glm::max(sMax, c);
     }
-    for (const glm::dvec3& look : { glm::dvec3(1.0, 0.0, 0.0), glm::dvec3(0.0, 0.0, 1.0),
-           glm::dvec3(0.0, 0.0, -1.0), -toSun })
+    for (const glm::dvec3& look :
+      { glm::dvec3(1.0, 0.0, 0.0), glm::dvec3(0.0, 0.0, 1.0), glm::dvec3(0.0, 0.0, -1.0), -toSun })
     {
       PinholeCamera camera;
       camera.eye = eye;
@@ -548,7 +562,8 @@ TEST(StabilityShading, PaperModeFiniteForExtremeOpticalDepths)
     EyeScatteringSettings eye;
     eye.mode = ScatteringMode::Paper;
     eye.phase = PhaseFunction::rayleigh();
-    const std::vector<glm::vec3> s = computeEyeScattering(p, r.incident, toSun, { 0.0, -500.0, 0.0 }, eye);
+    const std::vector<glm::vec3> s =
+      computeEyeScattering(p, r.incident, toSun, { 0.0, -500.0, 0.0 }, eye);
     for (const glm::vec3& c : s)
     {
       ASSERT_TRUE(finite(c));
@@ -634,7 +649,8 @@ TEST(StabilityShading, CoincidentSplatsBoundedAndWhatEightBitsDo)
     for (int c = 0; c < 3; ++c)
     {
       // The centre pixel lies on the axis through the particles: G = 1 there.
-      EXPECT_NEAR(image.rgb[centre + std::size_t(c)], colour[c] * expected, 1e-3 * colour[c]) << tau;
+      EXPECT_NEAR(image.rgb[centre + std::size_t(c)], colour[c] * expected, 1e-3 * colour[c])
+        << tau;
       for (std::size_t i = std::size_t(c); i < image.rgb.size(); i += 3)
       {
         ASSERT_LE(image.rgb[i], colour[c] * (1.0f + 1e-6f));

@@ -32,7 +32,8 @@ double angleBetweenDeg(const glm::dvec3& a, const glm::dvec3& b);
 /// finite). Directions are finite and non-zero, any length. Pure. Throws InputError for a bad
 /// direction or threshold. The caller keeps `lastShadedSunDir` and replaces it with the current
 /// direction only when it re-shades.
-bool needsReshade(const glm::dvec3& lastShadedSunDir, const glm::dvec3& currentSunDir,
+bool needsReshade(const glm::dvec3& lastShadedSunDir,
+  const glm::dvec3& currentSunDir,
   double thresholdDeg = DEFAULT_RESHADE_THRESHOLD_DEG);
 
 } // namespace cloudlayer
