@@ -675,3 +675,31 @@ TEST(StabilityShading, CoincidentSplatsBoundedAndWhatEightBitsDo)
     }
   }
 }
+
+// The reference renderer for every hard sun direction (its grid has one axis along the light,
+// so the zenith and the axes are its degenerate cases): finite, >= 0 and at most
+// max_theta p / (4 pi) * I_0 per channel (ReferenceRenderer.h), relative 1e-5.
+TEST(StabilityShading, ReferenceFiniteAndBoundedForDegenerateSunDirections)
+{
+  const Particles particles = smallCumulus(64);
+  ReferenceSettings settings;
+  settings.sunlight = SUNLIGHT;
+  settings.stepFraction = 0.5;
+  const double pMax4pi = maxPhase(settings.phase) / (4.0 * M_PI);
+  const PinholeCamera camera =
+    framingCamera(fitBounds(particles), { 0.3, -1.0, 0.2 }, 40.0, 16, 16);
+  for (const glm::dvec3& toSun : hardSunDirections())
+  {
+    SCOPED_TRACE(testing::Message() << "sun " << toSun.x << " " << toSun.y << " " << toSun.z);
+    const LinearImage image = renderReference(particles, toSun, camera, settings);
+    double total = 0.0;
+    for (std::size_t i = 0; i < image.rgb.size(); ++i)
+    {
+      ASSERT_TRUE(std::isfinite(image.rgb[i]));
+      ASSERT_GE(image.rgb[i], 0.0f);
+      ASSERT_LE(image.rgb[i], pMax4pi * SUNLIGHT[int(i % 3)] * (1.0 + 1e-5));
+      total += image.rgb[i];
+    }
+    EXPECT_GT(total, 0.0); // the cloud is seen, lit
+  }
+}
