@@ -223,6 +223,7 @@ TEST(StabilityShading, CoincidentParticlesFiniteBoundedMonotone)
       ForwardScatteringSettings settings;
       settings.sunlight = SUNLIGHT;
       settings.forwardScattering = forward;
+      settings.rasterSize = 32; // the footprint still covers 1,000 pixels; 4x faster than 64
       const ForwardScatteringResult r = computeForwardScattering(p, { 0.0, 0.0, 1.0 }, settings);
       expectIncidentBounded(r.incident, SUNLIGHT);
       for (std::size_t i = 1; i < r.order.size(); ++i)
