@@ -443,3 +443,52 @@ TEST(StabilityGeo, CloudTransformsStaySmallAfterA500KmFlight)
     EXPECT_LT(glm::length(glm::dvec3(got) - exact), 2e-3);
   }
 }
+
+// An observer exactly at either pole and exactly on the antimeridian: the clouds around it are
+// finite, within the query radius (geodesic, 1e-6 m), unique by id, and the same observer given
+// as lon 180 and lon -180 gets the identical set.
+TEST(StabilityGeo, CloudFieldAroundObserverAtPolesAndAntimeridian)
+{
+  CloudFieldLayer layer;
+  layer.type = CloudType::CumulusHumilis;
+  layer.coverage = 0.5;
+  layer.baseMslM = 800.0;
+  layer.topMslM = 1600.0;
+  layer.region = AroundObserver{ 20000.0 };
+  layer.seed = 5;
+  const CloudField field(layer);
+  for (const GeodeticPosition& observer : { GeodeticPosition{ 90.0, 0.0, 1000.0 },
+         GeodeticPosition{ -90.0, 37.0, 1000.0 },
+         GeodeticPosition{ 10.0, 180.0, 1000.0 } })
+  {
+    SCOPED_TRACE(
+      testing::Message() << "observer " << observer.latitudeDeg << " " << observer.longitudeDeg);
+    const auto clouds = field.cloudsNear(observer, 10000.0, 0.0);
+    ASSERT_GT(clouds.size(), 3u);
+    std::set<std::int64_t> ids;
+    for (const FieldCloud& c : clouds)
+    {
+      ASSERT_TRUE(finite(c.ecefM));
+      double s = 0.0;
+      GeographicLib::Geodesic::WGS84().Inverse(observer.latitudeDeg,
+        observer.longitudeDeg,
+        c.position.latitudeDeg,
+        c.position.longitudeDeg,
+        s);
+      EXPECT_LE(s, 10000.0 + 1e-6);
+      EXPECT_TRUE(ids.insert(c.cellId).second);
+    }
+    if (observer.longitudeDeg == 180.0)
+    {
+      GeodeticPosition west = observer;
+      west.longitudeDeg = -180.0;
+      const auto again = field.cloudsNear(west, 10000.0, 0.0);
+      ASSERT_EQ(again.size(), clouds.size());
+      for (std::size_t i = 0; i < clouds.size(); ++i)
+      {
+        EXPECT_EQ(again[i].cellId, clouds[i].cellId);
+        EXPECT_EQ(again[i].ecefM, clouds[i].ecefM);
+      }
+    }
+  }
+}
