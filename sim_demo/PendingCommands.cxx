@@ -21,8 +21,6 @@ struct Pending
 const std::map<std::string, Pending>& pendingCommands()
 {
   static const std::map<std::string, Pending> commands{
-    { "explain", { "sim_demo explain SCENE", "The effect plan of a scene, with the reason for each effect.",
-                   "#8" } },
     { "accuracy", { "sim_demo accuracy [--out DIR]", "The accuracy-vs-time study.", "#8" } },
   };
   return commands;

@@ -29,7 +29,7 @@ commands:
   shade (--type T --seed N | --particles F)   one cloud: splats vs references (references: #4)
   sun --lat --lon --alt --utc          sun and moon position as JSON
   weather FILE | --metar "REPORT"      validate weather, print cloud layers as JSON
-  explain SCENE                        the effect plan of a scene (issue #8)
+  explain SCENE [--json]               the effect plan of a scene, with the reason for each effect
   accuracy [--out DIR]                 the accuracy-vs-time study (issue #8)
   view [SCENE]                         interactive window (X)
 
@@ -82,6 +82,10 @@ int dispatch(const std::vector<std::string>& words)
   if (command == "weather")
   {
     return sim_demo::weatherCommand(rest);
+  }
+  if (command == "explain")
+  {
+    return sim_demo::explainCommand(rest);
   }
   if (sim_demo::isPendingCommand(command))
   {

@@ -582,7 +582,7 @@ EffectPlan planEffects(const EffectPlanInputs& in)
         if (highM >= layer.baseMslM && lowM <= layer.topMslM &&
           distanceToRegionM(layer.region, g.latitudeDeg, g.longitudeDeg) <= widen)
         {
-          hit = "object '" + o.name + "' (" + num(lowM, 0) + "-" + num(highM, 0) +
+          hit = "object '" + escapeForMessage(o.name) + "' (" + num(lowM, 0) + "-" + num(highM, 0) +
             " m MSL) lies in " + layerLabel(layer, i);
         }
       }

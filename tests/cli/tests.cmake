@@ -29,8 +29,8 @@ set(CLI_DEFS "-DSTDERR_REGEX=^error: sim_demo bench: --suite: expected smoke or 
 cli_test(bad_suite unit 2 bench --suite huge)
 set(CLI_DEFS "-DSTDERR_REGEX=^error: scene 'no_such_scene': no such file \\(looked for config/scenes/no_such_scene.toml\\)" -DSTDERR_LINES=1)
 cli_test(missing_scene unit 2 run no_such_scene)
-set(CLI_DEFS "-DSTDERR_REGEX=^error: sim_demo explain: not implemented yet \\(issue #8\\)" -DSTDERR_LINES=1)
-cli_test(pending_command unit 1 explain x)
+set(CLI_DEFS "-DSTDERR_REGEX=^error: sim_demo accuracy: not implemented yet \\(issue #8\\)" -DSTDERR_LINES=1)
+cli_test(pending_command unit 1 accuracy)
 
 # Backend selection (CONTRACTS.md §2): unknown names exit 2, a backend that cannot start exits 1.
 set(CLI_DEFS "-DSTDERR_REGEX=^error: unknown backend 'vulkan' from --backend: expected one of egl, osmesa, x, auto" -DSTDERR_LINES=1)
@@ -157,3 +157,4 @@ cli_test(shade_bad_phase unit 2 shade --type stratus --phase hg:2)
 
 # sim_demo weather (CONTRACTS.md §4): weather files, METAR reports, the bad-file corpus.
 include(${CMAKE_CURRENT_LIST_DIR}/weather.cmake)
+include(${CMAKE_CURRENT_LIST_DIR}/explain.cmake)
