@@ -147,7 +147,7 @@ double elevationDeg(const glm::dvec3& enu)
 std::string layerLabel(const PlanLayer& layer, std::size_t index)
 {
   return "layer " + std::to_string(index) + " (" + std::string(cloudTypeName(layer.type)) + ", " +
-    num(layer.baseMslM, 0) + "-" + num(layer.topMslM, 0) + " m MSL" +
+    num(layer.baseMslM, 0) + " to " + num(layer.topMslM, 0) + " m MSL" +
     (layer.bandEstimated ? " estimated" : "") + ")";
 }
 
@@ -393,7 +393,7 @@ EffectPlan planEffects(const EffectPlanInputs& in)
   auto add = [&plan](const std::string& name, bool on, const std::string& reason) {
     plan.effects.push_back({ name, on, reason });
   };
-  const std::string spanText = num(simSpanS, simSpanS < 10.0 ? 1 : 0) + " s simulated (" +
+  const std::string spanText = num(simSpanS, simSpanS < 10.0 ? 1 : 0) + " s simulated span (" +
     num(in.durationS, in.durationS < 10.0 ? 1 : 0) + " s flight at time rate " +
     num(in.timeRate, in.timeRate == std::floor(in.timeRate) ? 0 : 2) + ")";
 
@@ -508,7 +508,7 @@ EffectPlan planEffects(const EffectPlanInputs& in)
       }
     }
   }
-  const std::string unknown = in.cameraUnknownReason + ", so it stays on (conservative)";
+  const std::string unknown = in.cameraUnknownReason + "; the effect stays on (conservative)";
 
   // impostors
   [&] {
@@ -528,9 +528,11 @@ EffectPlan planEffects(const EffectPlanInputs& in)
       return;
     }
     const bool on = farthestCloudM > th.switchDistanceM;
+    const std::string where = std::isinf(farthestCloudM)
+      ? "a layer lies everywhere, so clouds lie at every distance from the camera"
+      : "the farthest cloud volume lies " + metres(farthestCloudM) + " from the camera";
     add("impostors", on,
-      "the farthest cloud volume lies " + metres(farthestCloudM) + " from the camera, " +
-        (on ? "beyond" : "within") + " the " + metres(th.switchDistanceM) +
+      where + ", " + (on ? "beyond" : "within") + " the " + metres(th.switchDistanceM) +
         " fly-through switch distance");
   }();
 
@@ -582,7 +584,7 @@ EffectPlan planEffects(const EffectPlanInputs& in)
         if (highM >= layer.baseMslM && lowM <= layer.topMslM &&
           distanceToRegionM(layer.region, g.latitudeDeg, g.longitudeDeg) <= widen)
         {
-          hit = "object '" + escapeForMessage(o.name) + "' (" + num(lowM, 0) + "-" + num(highM, 0) +
+          hit = "object '" + escapeForMessage(o.name) + "' (" + num(lowM, 0) + " to " + num(highM, 0) +
             " m MSL) lies in " + layerLabel(layer, i);
         }
       }
@@ -688,7 +690,11 @@ EffectPlan planEffects(const EffectPlanInputs& in)
     {
       const bool on = farthestCloudM > th.farFieldDistanceM;
       add("far_field_impostors", on,
-        visText + " and the farthest cloud volume lies " + metres(farthestCloudM) + ", " +
+        visText + " and " +
+          (std::isinf(farthestCloudM)
+              ? std::string("a layer lies everywhere, so clouds lie at every distance")
+              : "the farthest cloud volume lies " + metres(farthestCloudM)) +
+          ", " +
           (on ? "beyond" : "within") + " the " + metres(th.farFieldDistanceM) +
           " far-field distance");
     }

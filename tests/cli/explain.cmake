@@ -78,7 +78,7 @@ endforeach()
 explain_expect(clear_sky clear_sky.toml ${clear_args})
 explain_expect(unknown_track path_scene.toml
   impostors on "unread_path.toml and this build reads no flight paths yet.*conservative"
-  fly_through_splats on "camera track is unknown, so it stays on \\(conservative\\)"
+  fly_through_splats on "camera track is unknown; the effect stays on \\(conservative\\)"
   sheet_fog on "camera track is unknown")
 
 # Bad input: the scene reader's one line, exit 2.

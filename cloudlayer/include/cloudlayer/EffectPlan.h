@@ -23,7 +23,8 @@
 //   eye_phase_anisotropy: on unless the phase function is isotropic.
 //   reshading (re-shade over time): on only when the light source (the sun; the moon too when
 //      moonlight is on) moves by more than reshadeAngleDeg from its first sample over the span
-//      (largest angle between the first direction and any later sample).
+//      (largest angle between the first direction and any later sample); off when neither the
+//      sun nor the moon reaches any layer (nothing to re-shade).
 //   impostors: on when some layer's clouds lie farther than the fly-through switch distance
 //      from some camera sample (horizontal distance to the region's farthest point, or the
 //      vertical distance to the band); for a region "everywhere" always. Unknown track: on.
