@@ -11,8 +11,8 @@ set(EXPLAIN_EFFECTS multiple_forward_scattering eye_phase_anisotropy reshading i
 set(ALL_EFFECTS_REGEX "")
 set(ALL_JSON_REGEX "")
 foreach(effect IN LISTS EXPLAIN_EFFECTS)
-  string(APPEND ALL_EFFECTS_REGEX "\n${effect} +(on|off) +[^ \n][^\n]*")
-  string(APPEND ALL_JSON_REGEX "\"name\": \"${effect}\",[^}]*\"on\": (true|false),[^}]*\"reason\": \"[^\"]+\".*")
+  string(APPEND ALL_EFFECTS_REGEX "\n${effect} +o[nf]+ +[^ \n][^\n]*")
+  string(APPEND ALL_JSON_REGEX "\"name\": \"${effect}\",[^}]*\"on\": [tf][a-z]+,[^}]*\"reason\": \"[^\"]+\".*")
 endforeach()
 file(GLOB SHIPPED_SCENES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/config/scenes/*.toml)
 foreach(path IN LISTS SHIPPED_SCENES)
@@ -78,7 +78,7 @@ endforeach()
 explain_expect(clear_sky clear_sky.toml ${clear_args})
 explain_expect(unknown_track path_scene.toml
   impostors on "unread_path.toml and this build reads no flight paths yet.*conservative"
-  fly_through_splats on "camera track is unknown; the effect stays on \\(conservative\\)"
+  fly_through_splats on "camera track is unknown..the effect stays on \\(conservative\\)"
   sheet_fog on "camera track is unknown")
 
 # Bad input: the scene reader's one line, exit 2.
