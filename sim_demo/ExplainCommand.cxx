@@ -26,7 +26,8 @@ CommandSpec explainSpec()
   return { "explain", "sim_demo explain SCENE [--json]",
     "The effect plan of a scene: which effects are simulated, each with the reason (the numbers\n"
     "that decided it). SCENE is a scene file, or a bare NAME for config/scenes/NAME.toml.",
-    { { "--json", "", "print the plan as JSON: {\"scene\", \"effects\": [{\"name\", \"on\", \"reason\"}]}" } },
+    { { "--json", "", "print the plan as JSON: {\"scene\", \"effects\": [{\"name\", \"on\", \"reason\"}],\n"
+      "                      \"layers\": [{\"index\", \"sun_lit\", \"moon_lit\"}]}" } },
     1, "SCENE" };
 }
 
@@ -69,6 +70,12 @@ int explainCommand(const Args& args)
     for (const cloudlayer::EffectDecision& e : plan.effects)
     {
       j["effects"].push_back({ { "name", e.name }, { "on", e.on }, { "reason", e.reason } });
+    }
+    j["layers"] = nlohmann::ordered_json::array();
+    for (std::size_t i = 0; i < plan.layers.size(); ++i)
+    {
+      j["layers"].push_back({ { "index", i }, { "sun_lit", plan.layers[i].sunLit },
+        { "moon_lit", plan.layers[i].moonLit } });
     }
     std::cout << j.dump(2) << "\n";
     return 0;
