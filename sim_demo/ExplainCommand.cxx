@@ -27,7 +27,7 @@ CommandSpec explainSpec()
     "The effect plan of a scene: which effects are simulated, each with the reason (the numbers\n"
     "that decided it). SCENE is a scene file, or a bare NAME for config/scenes/NAME.toml.",
     { { "--json", "", "print the plan as JSON: {\"scene\", \"effects\": [{\"name\", \"on\", \"reason\"}],\n"
-      "                      \"layers\": [{\"index\", \"sun_lit\", \"moon_lit\"}]}" } },
+      "                          \"layers\": [{\"index\", \"sun_lit\", \"moon_lit\"}]}" } },
     1, "SCENE" };
 }
 

@@ -148,7 +148,7 @@ std::string layerLabel(const PlanLayer& layer, std::size_t index)
 {
   return "layer " + std::to_string(index) + " (" + std::string(cloudTypeName(layer.type)) + ", " +
     num(layer.baseMslM, 0) + " to " + num(layer.topMslM, 0) + " m MSL" +
-    (layer.bandEstimated ? " estimated" : "") + ")";
+    (layer.bandEstimated ? ", band estimated" : "") + ")";
 }
 
 bool isSheet(const PlanLayer& layer)
