@@ -20,3 +20,4 @@ target_link_libraries(sim_demo PRIVATE cloudlayer::vtk cloudlayer::cloudlayer cl
 vtk_module_autoinit(TARGETS sim_demo MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle
   VTK::RenderingUI)
 install(TARGETS sim_demo RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+target_compile_definitions(sim_demo PRIVATE CLOUDLAYER_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")

@@ -1,6 +1,7 @@
 #pragma once
 // sim_demo's subcommands (CONTRACTS.md §1). Each returns the exit code; bad input throws
 // cloudlayer::InputError (exit 2), other failures cloudlayer::RuntimeFailure (exit 1).
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -23,8 +24,10 @@ int pendingCommand(const std::string& name, const Args& args);
 
 /// The `--backend` option every rendering command takes.
 OptionSpec backendOption();
-/// Applies CONTRACTS.md §2 to the parsed `--backend` and CLOUDLAYER_BACKEND.
-cloudlayer::BackendChoice chooseBackend(const ParsedArgs& parsed, bool windowCommand);
+/// Applies CONTRACTS.md §2 to the parsed `--backend`, CLOUDLAYER_BACKEND and the scene's
+/// `render.backend` (when the command flies a scene).
+cloudlayer::BackendChoice chooseBackend(const ParsedArgs& parsed, bool windowCommand,
+  const std::optional<std::string>& sceneBackend = std::nullopt);
 
 /// Writes `text` to `path`; throws RuntimeFailure when it cannot.
 void writeText(const std::string& path, const std::string& text);

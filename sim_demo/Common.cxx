@@ -13,7 +13,8 @@ OptionSpec backendOption()
     "egl|osmesa|x|auto (else CLOUDLAYER_BACKEND, else auto: EGL then OSMesa headless, X for windows)" };
 }
 
-cloudlayer::BackendChoice chooseBackend(const ParsedArgs& parsed, bool windowCommand)
+cloudlayer::BackendChoice chooseBackend(const ParsedArgs& parsed, bool windowCommand,
+  const std::optional<std::string>& sceneBackend)
 {
   cloudlayer::BackendRequests requests;
   requests.flag = parsed.value("--backend");
@@ -21,6 +22,7 @@ cloudlayer::BackendChoice chooseBackend(const ParsedArgs& parsed, bool windowCom
   {
     requests.environment = env;
   }
+  requests.scene = sceneBackend;
   requests.windowCommand = windowCommand;
   return cloudlayer::resolveBackend(requests);
 }

@@ -1,6 +1,7 @@
 // `sim_demo run [SCENE] [--out DIR] [--window]`: fly the scene's path, write frames, a per-frame
-// CSV, summary.json and report.md. Until scene files land (issue #6) it flies the built-in
-// placeholder scene.
+// CSV, summary.json and report.md (FlownScene.h builds the scene from the scene file).
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
@@ -12,11 +13,13 @@
 
 #include "cloudlayer/Errors.h"
 #include "cloudlayer/FrameStatistics.h"
+#include "cloudlayer/SceneFile.h"
+#include "cloudlayer/UtcTime.h"
 #include "cloudlayer/vtk/RenderContext.h"
 
 #include "Commands.h"
 #include "FrameIO.h"
-#include "PlaceholderScene.h"
+#include "FlownScene.h"
 #include "Plots.h"
 
 namespace sim_demo
@@ -27,38 +30,57 @@ using nlohmann::ordered_json;
 
 namespace
 {
+// The scene `sim_demo run` flies without a SCENE argument.
+constexpr const char* DEFAULT_SCENE = "fair_weather_flyby";
+// Frames a run renders by default: the scene's duration at its step, at most this many.
+constexpr int DEFAULT_MAX_FRAMES = 90;
+
 CommandSpec runSpec()
 {
   return { "run", "sim_demo run [SCENE] [--out DIR] [--window] [options]",
-    "Fly the scene's path headless (or in a window), writing PNG frames, frames.csv, summary.json\n"
-    "and report.md. Without SCENE it flies the built-in placeholder scene (terrain, aircraft,\n"
-    "eight small cumulus clouds drawn as splats) into out/default.",
+    "Fly a scene file (config/scenes/NAME.toml by bare name, or a path) headless (or in a\n"
+    "window), writing PNG frames, frames.csv, summary.json and report.md. Without SCENE it flies\n"
+    "the shipped scene fair_weather_flyby.",
     { { "--out", "DIR", "output folder (default out/<scene stem>)" },
       { "--window", "", "render in an X window (backend x)" }, backendOption(),
-      { "--frames", "N", "frames to render, 1..100000 (default 300: 10 s at 1/30 s)" },
-      { "--size", "WxH", "image size (default 1280x720)" },
+      { "--frames", "N", "frames to render, 1..100000 (default: the scene's duration at its step, at most 90)" },
+      { "--size", "WxH", "image size (default: the scene's render size)" },
       { "--frame-every", "N", "write every Nth frame as PNG, 1..100000 (default 30)" },
-      { "--msaa", "N", "multisamples, 0..16 (default 0: off)" } },
+      { "--msaa", "N", "multisamples, 0..16 (default 0: off)" },
+      { "--utc", "TIME", "light the scene for this UTC time (YYYY-MM-DDTHH:MM:SSZ) instead of its start" },
+      { "--max-clouds", "N", "clouds drawn, nearest the camera first, 1..10000 (default 24)" },
+      { "--particles", "N", "particles per cloud, 1..100000 (default 600)" } },
     1, "SCENE" };
 }
 
-std::string resolveSceneStem(const ParsedArgs& parsed)
+fs::path resolveScenePath(const ParsedArgs& parsed)
 {
-  if (parsed.positionals.empty())
-  {
-    return "default";
-  }
-  const std::string& scene = parsed.positionals.front();
+  const std::string scene = parsed.positionals.empty() ? DEFAULT_SCENE : parsed.positionals.front();
   const bool bareName = scene.find('/') == std::string::npos &&
     fs::path(scene).extension() != ".toml";
-  const fs::path path = bareName ? fs::path("config/scenes") / (scene + ".toml") : fs::path(scene);
-  if (!fs::exists(path))
+  if (!bareName)
   {
-    throw cloudlayer::InputError("scene '" + scene + "': no such file (looked for " +
-      path.string() + ")");
+    if (!fs::exists(scene))
+    {
+      throw cloudlayer::InputError("scene '" + scene + "': no such file");
+    }
+    return scene;
   }
-  throw cloudlayer::RuntimeFailure("scene " + path.string() +
-    ": scene files are not read yet (issue #6); run without SCENE for the placeholder scene");
+  const fs::path local = fs::path("config/scenes") / (scene + ".toml");
+  if (fs::exists(local))
+  {
+    return local;
+  }
+#ifdef CLOUDLAYER_CONFIG_DIR
+  // The source tree's config/, for a sim_demo run from elsewhere (the build tree, the tests).
+  const fs::path shipped = fs::path(CLOUDLAYER_CONFIG_DIR) / "scenes" / (scene + ".toml");
+  if (fs::exists(shipped))
+  {
+    return shipped;
+  }
+#endif
+  throw cloudlayer::InputError("scene '" + scene + "': no such file (looked for " +
+    local.string() + ")");
 }
 } // namespace
 
@@ -71,24 +93,40 @@ int runCommand(const Args& args)
     std::cout << helpText(spec);
     return 0;
   }
-  const std::string stem = resolveSceneStem(parsed);
-  const int frames = parsed.intValue("--frames", 300, 1, 100000);
+  const fs::path scenePath = resolveScenePath(parsed);
+  const std::string stem = scenePath.stem().string();
+  const cloudlayer::Scene sceneFile = cloudlayer::loadSceneFile(scenePath);
+  const double stepS = sceneFile.stepS;
+  const int sceneFrames =
+    static_cast<int>(std::clamp(std::ceil(sceneFile.durationS / stepS - 1e-9), 1.0, 100000.0));
+  const int frames = parsed.intValue("--frames", std::min(sceneFrames, DEFAULT_MAX_FRAMES), 1, 100000);
   const int frameEvery = parsed.intValue("--frame-every", 30, 1, 100000);
-  const auto [width, height] = parsed.sizeValue("--size", { 1280, 720 });
+  const auto [width, height] =
+    parsed.sizeValue("--size", { sceneFile.render.width, sceneFile.render.height });
   const bool window = parsed.has("--window");
   const fs::path out = parsed.value("--out").value_or("out/" + stem);
-  const double stepS = 1.0 / 30.0;
+  FlownSceneOptions sceneOptions;
+  if (const auto utc = parsed.value("--utc"))
+  {
+    sceneOptions.utc = cloudlayer::parseUtcTime(*utc, "sim_demo run: --utc");
+  }
+  sceneOptions.budget.maxClouds = std::size_t(parsed.intValue("--max-clouds", 24, 1, 10000));
+  sceneOptions.budget.particlesPerCloud = std::size_t(parsed.intValue("--particles", 600, 1, 100000));
 
   cloudlayer::vtk::RenderContextOptions options;
   options.width = width;
   options.height = height;
   options.multiSamples = parsed.intValue("--msaa", 0, 0, 16);
   options.window = window;
-  const cloudlayer::BackendChoice backend = chooseBackend(parsed, window);
+  const cloudlayer::BackendChoice backend = chooseBackend(parsed, window, sceneFile.render.backend);
+  std::cerr << "sim_demo run: " << scenePath.string() << ": placing and shading the clouds\n";
   auto context = cloudlayer::vtk::RenderContext::open(backend, options);
   makeDirectories(out / "frames");
 
-  PlaceholderScene scene(context->renderWindow(), PlaceholderSettings{});
+  FlownScene scene(sceneFile, context->renderWindow(), sceneOptions);
+  std::cerr << "sim_demo run: " << scene.cloudCount() << " clouds, " << scene.particleCount()
+            << " particles; sun " << scene.sunElevationDeg() << " deg, light " << scene.lightSource()
+            << ", exposure " << scene.exposure() << "\n";
   std::ostringstream csv;
   csv << "frame,sim_time_s,frame_ms,segment,camera_x_m,camera_y_m,camera_z_m,png,"
          "particles_splatted,sorts,cloud_pass_ms\n";
@@ -112,8 +150,12 @@ int runCommand(const Args& args)
       written.push_back(png);
     }
     allMs.push_back(ms);
+    if ((i + 1) % 10 == 0 || i == frames - 1)
+    {
+      std::cerr << "sim_demo run: frame " << (i + 1) << "/" << frames << " (" << ms << " ms)\n";
+    }
     segmentMs[segment].push_back(ms);
-    const auto eye = scene.path().cameraPosition(t);
+    const auto eye = scene.cameraPosition(t);
     csv << i << ',' << t << ',' << ms << ',' << segment << ',' << eye.x << ',' << eye.y << ','
         << eye.z << ',' << png << ',' << scene.clouds()->GetParticlesSplatted() << ','
         << (scene.clouds()->GetSorts() - sortsBefore) << ',' << scene.clouds()->GetCloudPassMs()
@@ -137,6 +179,10 @@ int runCommand(const Args& args)
   json["height"] = height;
   json["frames"] = frames;
   json["sim_step_s"] = stepS;
+  json["clouds"] = scene.cloudCount();
+  json["particles"] = scene.particleCount();
+  json["sun_elevation_deg"] = scene.sunElevationDeg();
+  json["exposure"] = scene.exposure();
   json["warmup_frames"] = warmup;
   json["frame_ms"] = { { "mean", summary.mean }, { "p50", summary.p50 }, { "p95", summary.p95 },
     { "p99", summary.p99 }, { "max", summary.max } };
@@ -165,7 +211,7 @@ int runCommand(const Args& args)
   md << "- Renderer: **" << info.renderer << "** (" << info.vendor << ", " << info.version
      << "), backend " << json["backend"].get<std::string>() << " (" << info.platform << ")\n";
   md << "- " << frames << " frames at " << width << "x" << height
-     << ", fixed simulation step 1/30 s; MSAA " << options.multiSamples << "\n";
+     << ", fixed simulation step " << stepS << " s; MSAA " << options.multiSamples << "\n";
   md << "- Frame time (Render + glFinish, first " << warmup << " frames excluded): mean "
      << summary.mean << " ms, p50 " << summary.p50 << ", p95 " << summary.p95 << ", max "
      << summary.max << "\n";
@@ -174,8 +220,11 @@ int runCommand(const Args& args)
   {
     md << " " << name << " " << ms.size() << ";";
   }
-  md << "\n\nThe scene is the foundation's placeholder: terrain, aircraft and eight cumulus "
-        "humilis clouds (shaded on the CPU, drawn as particle splats by vtkCloudSplatPass).\n\n";
+  md << "\n\nScene " << scenePath.string() << ": " << scene.cloudCount() << " clouds of its weather ("
+     << scene.particleCount() << " particles, shaded on the CPU for the "
+     << scene.lightSource() << " at " << scene.sunElevationDeg()
+     << " deg sun elevation, drawn as splats by vtkCloudSplatPass), exposure " << scene.exposure()
+     << ".\n\n";
   for (const std::string& p : plots.files)
   {
     md << "![" << p << "](" << p << ")\n\n";

@@ -1,0 +1,250 @@
+#include "FlownScene.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/geometric.hpp>
+#include <vtkCamera.h>
+#include <vtkCubeSource.h>
+#include <vtkLight.h>
+#include <vtkNew.h>
+#include <vtkPlaneSource.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
+#include <vtkRenderWindow.h>
+#include <vtkSphereSource.h>
+
+#include "cloudlayer/CloudLight.h"
+#include "cloudlayer/Ephemeris.h"
+#include "cloudlayer/FlightPathFile.h"
+#include "cloudlayer/RenderCamera.h"
+#include "cloudlayer/SkyModel.h"
+#include "cloudlayer/ToneMapping.h"
+
+namespace sim_demo
+{
+
+namespace
+{
+// Ground stand-in: a grassy albedo (about 0.1-0.2 for grass and fields).
+const glm::dvec3 GROUND_ALBEDO{ 0.10, 0.14, 0.07 };
+const glm::dvec3 OBJECT_ALBEDO{ 0.45, 0.45, 0.45 };
+// Path scenes: where the camera track is sampled for the cloud query (seconds apart).
+constexpr double TRACK_SAMPLE_S = 5.0;
+
+glm::dvec3 clamp01(const glm::dvec3& c)
+{
+  return glm::clamp(c, glm::dvec3(0.0), glm::dvec3(1.0));
+}
+
+// A Lambertian surface lit by `light`: ambient from the sky above, diffuse from the direct beam
+// (VTK multiplies the diffuse colour by n.l with a light of intensity 1 along the beam).
+void lightSurface(vtkProperty* property, const glm::dvec3& albedo, const cloudlayer::CloudLight& light,
+  double exposure)
+{
+  const glm::dvec3 ambient = clamp01(albedo * light.sky.fromAbove / M_PI * exposure);
+  const glm::dvec3 diffuse = clamp01(albedo * light.direct / M_PI * exposure);
+  property->SetAmbient(1.0);
+  property->SetAmbientColor(ambient.x, ambient.y, ambient.z);
+  property->SetDiffuse(1.0);
+  property->SetDiffuseColor(diffuse.x, diffuse.y, diffuse.z);
+  property->SetSpecular(0.0);
+}
+} // namespace
+
+FlownScene::FlownScene(
+  const cloudlayer::Scene& scene, vtkRenderWindow* window, const FlownSceneOptions& options)
+  : mScene(scene)
+{
+  using namespace cloudlayer;
+  validateSceneCloudBudget(options.budget);
+  const double elevation = scene.origin.heightM;
+  const GeoFrame sceneFrame(scene.origin);
+
+  // The render frame: the scene's origin, or for a path the start of the path at ground level.
+  GeodeticPosition renderOrigin = scene.origin;
+  std::vector<GeodeticPosition> track;
+  if (scene.pathFile)
+  {
+    mPath = std::make_unique<FlightPath>(loadFlightPathFile(*scene.pathFile).waypoints);
+    const FlightPose start = mPath->sample(mPath->startTimeS());
+    renderOrigin = GeodeticPosition{ start.position.latitudeDeg, start.position.longitudeDeg, elevation };
+    const double span = std::min(scene.durationS, mPath->endTimeS() - mPath->startTimeS());
+    for (double t = 0.0;; t += TRACK_SAMPLE_S)
+    {
+      track.push_back(mPath->sample(mPath->startTimeS() + std::min(t, span)).position);
+      if (t >= span)
+      {
+        break;
+      }
+    }
+  }
+  else
+  {
+    const SceneCamera camera = scene.camera.value_or(SceneCamera{});
+    track.push_back(sceneFrame.enuToGeodetic(
+      { camera.positionEnuM[0], camera.positionEnuM[1], camera.positionEnuM[2] }));
+  }
+  mOrigin = std::make_unique<FloatingOrigin>(renderOrigin, MAX_RECENTRE_DISTANCE_M);
+
+  // Sun and moon at the scene's start, at the origin.
+  const UtcTime utc = options.utc.value_or(scene.utcStart);
+  const SunMoonPosition sky = sunAndMoonPosition(utc,
+    GeodeticObserver{ scene.origin.latitudeDeg, normalizeLongitudeDeg(scene.origin.longitudeDeg), elevation });
+  const SceneSun sun{ sky.sun.enu, sky.moon.enu, sky.moonIlluminatedFraction };
+  mSunElevationDeg = sky.sun.elevationDeg;
+
+  // The clouds.
+  std::vector<CloudField> fields;
+  for (const CloudFieldLayer& layer : cloudFieldLayers(scene.weather, elevation, scene.origin))
+  {
+    fields.emplace_back(layer);
+  }
+  const std::vector<SceneCloud> chosen = selectSceneClouds(fields, track, 0.0, options.budget);
+  const std::vector<ShadedCloud> shaded = shadeSceneClouds(chosen, *mOrigin, sun, options.budget);
+  mShaded = shaded.size();
+
+  // Exposure from the light at the camera's altitude.
+  const double cameraAltitude = track.front().heightM;
+  const CloudLight atCamera = lightForCloud(sun.sunDir, sun.moonDir, sun.moonIlluminatedFraction, cameraAltitude);
+  mLightSource = atCamera.source == LightSource::Sun ? "sun" : atCamera.source == LightSource::Moon ? "moon" : "none";
+  mExposure = autoExposure(atCamera.direct, atCamera.directionToLight.z, atCamera.sky.fromAbove) *
+    options.exposureScale;
+
+  mRenderer = vtkSmartPointer<vtkRenderer>::New();
+  mRenderer->AutomaticLightCreationOff();
+  vtkNew<vtkLight> light;
+  light->SetLightTypeToSceneLight();
+  light->SetPositional(false);
+  const glm::dvec3 toLight = atCamera.directionToLight;
+  light->SetPosition(toLight.x, toLight.y, toLight.z);
+  light->SetFocalPoint(0.0, 0.0, 0.0);
+  light->SetIntensity(toLight.z > -0.05 ? 1.0 : 0.0);
+  mRenderer->AddLight(light);
+  mRenderer->SetAmbient(1.0, 1.0, 1.0);
+  window->AddRenderer(mRenderer);
+
+  // Sky gradient: SkyModel's radiance at the zenith and just above the horizon in the view's
+  // azimuth, under the same exposure, plus the night-sky floor.
+  const Pose start = poseAt(0.0);
+  glm::dvec3 horizontal(start.forward.x, start.forward.y, 0.0);
+  horizontal = glm::length(horizontal) > 1e-6 ? glm::normalize(horizontal) : glm::dvec3(0.0, 1.0, 0.0);
+  const glm::dvec3 horizonDir = glm::normalize(horizontal + glm::dvec3(0.0, 0.0, 0.035));
+  const SkyModel& skyModel = SkyModel::earth();
+  const glm::dvec3 floor(NIGHT_SKY_RADIANCE);
+  const glm::dvec3 zenith = clamp01((skyModel.skyRadiance({ 0.0, 0.0, 1.0 }, sun.sunDir, cameraAltitude) + floor) * mExposure);
+  const glm::dvec3 horizon = clamp01((skyModel.skyRadiance(horizonDir, sun.sunDir, cameraAltitude) + floor) * mExposure);
+  mRenderer->GradientBackgroundOn();
+  mRenderer->SetBackground(horizon.x, horizon.y, horizon.z);
+  mRenderer->SetBackground2(zenith.x, zenith.y, zenith.z);
+
+  // Ground: flat at the scene's elevation (z = 0 of the render frame), out past the draw radius.
+  const double groundHalf = options.budget.drawRadiusM + 10000.0;
+  vtkNew<vtkPlaneSource> plane;
+  plane->SetOrigin(-groundHalf, -groundHalf, 0.0);
+  plane->SetPoint1(groundHalf, -groundHalf, 0.0);
+  plane->SetPoint2(-groundHalf, groundHalf, 0.0);
+  vtkNew<vtkPolyDataMapper> planeMapper;
+  planeMapper->SetInputConnection(plane->GetOutputPort());
+  vtkNew<vtkActor> ground;
+  ground->SetMapper(planeMapper);
+  lightSurface(ground->GetProperty(), GROUND_ALBEDO, atCamera, mExposure);
+  mRenderer->AddActor(ground);
+
+  // Objects, placed from the scene's ENU frame into the render frame.
+  for (const SceneObject& object : scene.objects)
+  {
+    const glm::dvec3 centre = glm::dvec3(mOrigin->toRender(sceneFrame.enuToEcef(
+      { object.centreEnuM[0], object.centreEnuM[1], object.centreEnuM[2] })));
+    vtkNew<vtkPolyDataMapper> mapper;
+    if (object.shape == SceneObject::Shape::Box)
+    {
+      vtkNew<vtkCubeSource> cube;
+      cube->SetXLength(object.sizeM[0]);
+      cube->SetYLength(object.sizeM[1]);
+      cube->SetZLength(object.sizeM[2]);
+      mapper->SetInputConnection(cube->GetOutputPort());
+    }
+    else
+    {
+      vtkNew<vtkSphereSource> sphere;
+      sphere->SetRadius(object.radiusM);
+      sphere->SetThetaResolution(32);
+      sphere->SetPhiResolution(16);
+      mapper->SetInputConnection(sphere->GetOutputPort());
+    }
+    vtkNew<vtkActor> actor;
+    actor->SetMapper(mapper);
+    actor->SetPosition(centre.x, centre.y, centre.z);
+    lightSurface(actor->GetProperty(), OBJECT_ALBEDO, atCamera, mExposure);
+    mRenderer->AddActor(actor);
+  }
+
+  // Clouds, in the render frame.
+  mClouds = vtkSmartPointer<vtkCloudSplatPass>::New();
+  mClouds->SetExposure(mExposure);
+  double farthest = groundHalf;
+  const glm::dvec3 eye0 = start.position;
+  for (const ShadedCloud& cloud : shaded)
+  {
+    mClouds->AddCloud(cloud.particles, cloud.incident, PhaseFunction::cloudDroplets(),
+      cloud.light.directionToLight, glm::dvec3(0.0));
+    const OrientedBox box = fitBounds(cloud.particles);
+    mBounds.push_back(box);
+    farthest = std::max(farthest, glm::length(box.centre - eye0) + box.boundingRadiusM() +
+        (mPath ? mPath->totalLengthM() : 0.0));
+  }
+  mClouds->InstallInto(mRenderer);
+  // The far plane: past the farthest cloud and the ground's corner.
+  mFarM = std::max(farthest, std::sqrt(2.0) * groundHalf + std::abs(eye0.z)) * 1.05;
+  update(0.0);
+}
+
+FlownScene::~FlownScene() = default;
+
+FlownScene::Pose FlownScene::poseAt(double simTimeS) const
+{
+  if (mPath)
+  {
+    const double t = std::min(mPath->startTimeS() + simTimeS, mPath->endTimeS());
+    const cloudlayer::FlownCamera flown = cloudlayer::flyCamera(*mPath, *mOrigin, t);
+    return { glm::dvec3(flown.render.positionM), glm::dvec3(flown.render.forward),
+      glm::dvec3(flown.render.up) };
+  }
+  const cloudlayer::SceneCamera camera = mScene.camera.value_or(cloudlayer::SceneCamera{});
+  const cloudlayer::GeoFrame sceneFrame(mScene.origin);
+  const glm::dvec3 p = glm::dvec3(mOrigin->toRender(sceneFrame.enuToEcef(
+    { camera.positionEnuM[0], camera.positionEnuM[1], camera.positionEnuM[2] })));
+  const glm::dvec3 target = glm::dvec3(mOrigin->toRender(
+    sceneFrame.enuToEcef({ camera.targetEnuM[0], camera.targetEnuM[1], camera.targetEnuM[2] })));
+  return { p, glm::normalize(target - p), { 0.0, 0.0, 1.0 } };
+}
+
+glm::dvec3 FlownScene::cameraPosition(double simTimeS) const
+{
+  return poseAt(simTimeS).position;
+}
+
+void FlownScene::update(double simTimeS)
+{
+  const Pose pose = poseAt(simTimeS);
+  vtkCamera* camera = mRenderer->GetActiveCamera();
+  camera->SetPosition(pose.position.x, pose.position.y, pose.position.z);
+  const glm::dvec3 focus = pose.position + pose.forward * 100.0;
+  camera->SetFocalPoint(focus.x, focus.y, focus.z);
+  camera->SetViewUp(pose.up.x, pose.up.y, pose.up.z);
+  camera->SetViewAngle(mPath ? 60.0 : mScene.camera.value_or(cloudlayer::SceneCamera{}).fovDeg);
+  camera->SetClippingRange(1.0, mFarM);
+}
+
+cloudlayer::FlightSegment FlownScene::segmentAt(double simTimeS) const
+{
+  return cloudlayer::flightSegmentAt(mBounds, cameraPosition(simTimeS));
+}
+
+std::size_t FlownScene::particleCount() const
+{
+  return mClouds->GetNumberOfParticles();
+}
+
+} // namespace sim_demo

@@ -1,0 +1,86 @@
+#pragma once
+// A scene file (cloudlayer/SceneFile.h) made into a VTK scene for `sim_demo run SCENE`: its
+// weather's clouds around the camera track (cloudlayer/SceneClouds.h) drawn by vtkCloudSplatPass,
+// a flat ground at the scene's elevation, its objects as boxes and spheres, a sky gradient from
+// SkyModel at the zenith and the horizon, the camera fixed or flying the scene's path, and one
+// exposure for everything (ToneMapping.h's autoExposure for the light at the camera).
+//
+// Lighting is computed once, at the scene's UTC start (the sun moves 0.25 degrees a minute of
+// simulated time; the default runs fly 10 s), and the clouds are placed at the field's time 0
+// (they do not drift during a run).
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/vec3.hpp>
+#include <vtkActor.h>
+#include <vtkRenderer.h>
+#include <vtkSmartPointer.h>
+
+#include "cloudlayer/Cloud.h"
+#include "cloudlayer/FlightPath.h"
+#include "cloudlayer/FlightSegments.h"
+#include "cloudlayer/FloatingOrigin.h"
+#include "cloudlayer/SceneClouds.h"
+#include "cloudlayer/SceneFile.h"
+#include "cloudlayer/vtk/vtkCloudSplatPass.h"
+
+class vtkRenderWindow;
+
+namespace sim_demo
+{
+
+struct FlownSceneOptions
+{
+  cloudlayer::SceneCloudBudget budget;
+  /// Overrides the scene's UTC start (the light), when set.
+  std::optional<cloudlayer::UtcTime> utc;
+  /// Multiplies the automatic exposure (1: as chosen).
+  double exposureScale = 1.0;
+};
+
+class FlownScene
+{
+public:
+  FlownScene(const cloudlayer::Scene& scene, vtkRenderWindow* window, const FlownSceneOptions& options);
+  ~FlownScene();
+
+  /// Places the camera for simulation time `simTimeS` (seconds from the scene's start).
+  void update(double simTimeS);
+  /// The camera position (render frame, metres) at `simTimeS`.
+  glm::dvec3 cameraPosition(double simTimeS) const;
+  cloudlayer::FlightSegment segmentAt(double simTimeS) const;
+
+  vtkCloudSplatPass* clouds() const { return mClouds; }
+  vtkRenderer* renderer() const { return mRenderer; }
+  std::size_t cloudCount() const { return mShaded; }
+  std::size_t particleCount() const;
+  double exposure() const { return mExposure; }
+  double sunElevationDeg() const { return mSunElevationDeg; }
+  const std::string& lightSource() const { return mLightSource; }
+  bool fliesPath() const { return mPath != nullptr; }
+
+private:
+  struct Pose
+  {
+    glm::dvec3 position;
+    glm::dvec3 forward;
+    glm::dvec3 up;
+  };
+  Pose poseAt(double simTimeS) const;
+
+  cloudlayer::Scene mScene;
+  std::unique_ptr<cloudlayer::FlightPath> mPath;
+  mutable std::unique_ptr<cloudlayer::FloatingOrigin> mOrigin;
+  vtkSmartPointer<vtkRenderer> mRenderer;
+  vtkSmartPointer<vtkCloudSplatPass> mClouds;
+  std::vector<cloudlayer::OrientedBox> mBounds;
+  std::size_t mShaded = 0;
+  double mExposure = 1.0;
+  double mSunElevationDeg = 0.0;
+  double mFarM = 30000.0;
+  std::string mLightSource;
+};
+
+} // namespace sim_demo
