@@ -1,6 +1,7 @@
 #include "FlownScene.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include <glm/geometric.hpp>
@@ -19,6 +20,7 @@
 #include "cloudlayer/FlightPathFile.h"
 #include "cloudlayer/RenderCamera.h"
 #include "cloudlayer/SkyModel.h"
+#include "cloudlayer/SrgbTransfer.h"
 #include "cloudlayer/ToneMapping.h"
 
 namespace sim_demo
@@ -51,6 +53,20 @@ void lightSurface(vtkProperty* property, const glm::dvec3& albedo, const cloudla
   property->SetSpecular(0.0);
 }
 } // namespace
+
+void encodeSrgbInPlace(std::vector<std::uint8_t>& linearCodes)
+{
+  std::array<std::uint8_t, 256> table{};
+  for (int i = 0; i < 256; ++i)
+  {
+    table[std::size_t(i)] = static_cast<std::uint8_t>(
+      std::lround(255.0 * cloudlayer::srgbEncode(i / 255.0)));
+  }
+  for (std::uint8_t& code : linearCodes)
+  {
+    code = table[code];
+  }
+}
 
 FlownScene::FlownScene(
   const cloudlayer::Scene& scene, vtkRenderWindow* window, const FlownSceneOptions& options)
@@ -182,7 +198,7 @@ FlownScene::FlownScene(
 
   // Clouds, in the render frame.
   mClouds = vtkSmartPointer<vtkCloudSplatPass>::New();
-  mClouds->SetExposure(mExposure);
+  mClouds->SetExposure(mExposure * options.cloudGain);
   double farthest = groundHalf;
   const glm::dvec3 eye0 = start.position;
   for (const ShadedCloud& cloud : shaded)

@@ -8,6 +8,7 @@
 // Lighting is computed once, at the scene's UTC start (the sun moves 0.25 degrees a minute of
 // simulated time; the default runs fly 10 s), and the clouds are placed at the field's time 0
 // (they do not drift during a run).
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
@@ -38,7 +39,16 @@ struct FlownSceneOptions
   std::optional<cloudlayer::UtcTime> utc;
   /// Multiplies the automatic exposure (1: as chosen).
   double exposureScale = 1.0;
+  /// Multiplies the clouds' exposure only: a stand-in, chosen by eye, for the light scattered
+  /// more than once inside a cloud, which the splat pass does not draw yet (the octaves of
+  /// MultipleScatteringAmbient.h and the sky's ambient are not wired into it). Without it a
+  /// cloud seen away from the sun is dark grey against the sky.
+  double cloudGain = 4.0;
 };
+
+/// The frame is linear (exposure x radiance, clamped, as vtkCloudSplatPass composites it); the
+/// PNGs get the sRGB transfer (SrgbTransfer.h) on read-back, code by code.
+void encodeSrgbInPlace(std::vector<std::uint8_t>& linearCodes);
 
 class FlownScene
 {

@@ -47,7 +47,8 @@ CommandSpec runSpec()
       { "--size", "WxH", "image size (default: the scene's render size)" },
       { "--frame-every", "N", "write every Nth frame as PNG, 1..100000 (default 30)" },
       { "--msaa", "N", "multisamples, 0..16 (default 0: off)" },
-      { "--utc", "TIME", "light the scene for this UTC time (YYYY-MM-DDTHH:MM:SSZ) instead of its start" },
+      { "--utc", "TIME[,TIME...]", "light the scene for this UTC time (YYYY-MM-DDTHH:MM:SSZ) instead of\n"
+        "its start; several times: one frame each, side by side in DIR/montage.png" },
       { "--max-clouds", "N", "clouds drawn, nearest the camera first, 1..10000 (default 24)" },
       { "--particles", "N", "particles per cloud, 1..100000 (default 600)" } },
     1, "SCENE" };
@@ -82,6 +83,47 @@ fs::path resolveScenePath(const ParsedArgs& parsed)
   throw cloudlayer::InputError("scene '" + scene + "': no such file (looked for " +
     local.string() + ")");
 }
+// One frame of the scene per time, each written as frames/utc_N.png, and all of them side by
+// side (left to right, in the order given) in montage.png.
+int runMontage(const cloudlayer::Scene& sceneFile, cloudlayer::vtk::RenderContext& context,
+  FlownSceneOptions sceneOptions, const std::vector<cloudlayer::UtcTime>& times,
+  const fs::path& out)
+{
+  std::vector<cloudlayer::vtk::RgbImage> images;
+  for (std::size_t k = 0; k < times.size(); ++k)
+  {
+    sceneOptions.utc = times[k];
+    FlownScene scene(sceneFile, context.renderWindow(), sceneOptions);
+    renderTimedMs(context);
+    images.push_back(cloudlayer::vtk::readFrame(context.renderWindow()));
+    encodeSrgbInPlace(images.back().rgb);
+    const fs::path png = out / "frames" / ("utc_" + std::to_string(k) + ".png");
+    cloudlayer::vtk::writePng(images.back(), png);
+    std::cerr << "sim_demo run: " << cloudlayer::formatUtcTime(times[k]) << ": sun "
+              << scene.sunElevationDeg() << " deg, light " << scene.lightSource() << ", exposure "
+              << scene.exposure() << " -> " << png.string() << "\n";
+    context.renderWindow()->RemoveRenderer(scene.renderer());
+  }
+  cloudlayer::vtk::RgbImage montage;
+  montage.width = images.front().width * int(images.size());
+  montage.height = images.front().height;
+  montage.rgb.assign(std::size_t(montage.width) * std::size_t(montage.height) * 3, 0);
+  for (std::size_t k = 0; k < images.size(); ++k)
+  {
+    const auto& image = images[k];
+    for (int y = 0; y < image.height; ++y)
+    {
+      const std::size_t row = std::size_t(image.width) * 3;
+      std::copy_n(image.rgb.begin() + std::ptrdiff_t(std::size_t(y) * row), row,
+        montage.rgb.begin() +
+          std::ptrdiff_t((std::size_t(y) * std::size_t(montage.width) + k * std::size_t(image.width)) * 3));
+    }
+  }
+  cloudlayer::vtk::writePng(montage, out / "montage.png");
+  std::cout << "sim_demo run: " << times.size() << " times side by side -> "
+            << (out / "montage.png").string() << "\n";
+  return 0;
+}
 } // namespace
 
 int runCommand(const Args& args)
@@ -106,9 +148,19 @@ int runCommand(const Args& args)
   const bool window = parsed.has("--window");
   const fs::path out = parsed.value("--out").value_or("out/" + stem);
   FlownSceneOptions sceneOptions;
+  std::vector<cloudlayer::UtcTime> montageTimes;
   if (const auto utc = parsed.value("--utc"))
   {
-    sceneOptions.utc = cloudlayer::parseUtcTime(*utc, "sim_demo run: --utc");
+    std::stringstream list(*utc);
+    for (std::string item; std::getline(list, item, ',');)
+    {
+      montageTimes.push_back(cloudlayer::parseUtcTime(item, "sim_demo run: --utc"));
+    }
+    if (montageTimes.empty())
+    {
+      throw cloudlayer::InputError("sim_demo run: --utc: expected a UTC time, found ''");
+    }
+    sceneOptions.utc = montageTimes.front();
   }
   sceneOptions.budget.maxClouds = std::size_t(parsed.intValue("--max-clouds", 24, 1, 10000));
   sceneOptions.budget.particlesPerCloud = std::size_t(parsed.intValue("--particles", 600, 1, 100000));
@@ -119,9 +171,13 @@ int runCommand(const Args& args)
   options.multiSamples = parsed.intValue("--msaa", 0, 0, 16);
   options.window = window;
   const cloudlayer::BackendChoice backend = chooseBackend(parsed, window, sceneFile.render.backend);
-  std::cerr << "sim_demo run: " << scenePath.string() << ": placing and shading the clouds\n";
   auto context = cloudlayer::vtk::RenderContext::open(backend, options);
+  std::cerr << "sim_demo run: " << scenePath.string() << ": placing and shading the clouds\n";
   makeDirectories(out / "frames");
+  if (montageTimes.size() > 1)
+  {
+    return runMontage(sceneFile, *context, sceneOptions, montageTimes, out);
+  }
 
   FlownScene scene(sceneFile, context->renderWindow(), sceneOptions);
   std::cerr << "sim_demo run: " << scene.cloudCount() << " clouds, " << scene.particleCount()
@@ -146,7 +202,9 @@ int runCommand(const Args& args)
       std::ostringstream name;
       name << "frames/frame_" << std::setw(5) << std::setfill('0') << i << ".png";
       png = name.str();
-      cloudlayer::vtk::writePng(cloudlayer::vtk::readFrame(context->renderWindow()), out / png);
+      cloudlayer::vtk::RgbImage image = cloudlayer::vtk::readFrame(context->renderWindow());
+      encodeSrgbInPlace(image.rgb);
+      cloudlayer::vtk::writePng(image, out / png);
       written.push_back(png);
     }
     allMs.push_back(ms);

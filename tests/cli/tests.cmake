@@ -157,3 +157,4 @@ cli_test(shade_bad_phase unit 2 shade --type stratus --phase hg:2)
 
 # sim_demo weather (CONTRACTS.md §4): weather files, METAR reports, the bad-file corpus.
 include(${CMAKE_CURRENT_LIST_DIR}/weather.cmake)
+include(${CMAKE_CURRENT_LIST_DIR}/scenes.cmake)
