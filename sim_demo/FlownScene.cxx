@@ -148,8 +148,15 @@ FlownScene::FlownScene(
   const glm::dvec3 horizonDir = glm::normalize(horizontal + glm::dvec3(0.0, 0.0, 0.035));
   const SkyModel& skyModel = SkyModel::earth();
   const glm::dvec3 floor(NIGHT_SKY_RADIANCE);
-  const glm::dvec3 zenith = clamp01((skyModel.skyRadiance({ 0.0, 0.0, 1.0 }, sun.sunDir, cameraAltitude) + floor) * mExposure);
-  const glm::dvec3 horizon = clamp01((skyModel.skyRadiance(horizonDir, sun.sunDir, cameraAltitude) + floor) * mExposure);
+  // The moon's sky: the same scattering with the moon as the source, scaled by its light.
+  const double moonRatio = moonIrradianceRatio(sun.moonIlluminatedFraction);
+  const auto skyAt = [&](const glm::dvec3& dir)
+  {
+    return skyModel.skyRadiance(dir, sun.sunDir, cameraAltitude) +
+      skyModel.skyRadiance(dir, sun.moonDir, cameraAltitude) * moonRatio + floor;
+  };
+  const glm::dvec3 zenith = clamp01(skyAt({ 0.0, 0.0, 1.0 }) * mExposure);
+  const glm::dvec3 horizon = clamp01(skyAt(horizonDir) * mExposure);
   mRenderer->GradientBackgroundOn();
   mRenderer->SetBackground(horizon.x, horizon.y, horizon.z);
   mRenderer->SetBackground2(zenith.x, zenith.y, zenith.z);

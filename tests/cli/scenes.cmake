@@ -24,3 +24,8 @@ endforeach()
 set(BAD_SCENE ${CMAKE_CURRENT_LIST_DIR}/../data/bad_scene/bad_fov.toml)
 set(CLI_DEFS "-DSTDERR_REGEX=^[^\n]*bad_fov\\.toml:17:11: error: camera\\.fov_deg: expected " -DSTDERR_LINES=1)
 cli_test(run_bad_scene unit 2 run ${BAD_SCENE} --frames 1)
+
+# A scene with a flight path: the camera moves along it (frames.csv's camera columns change).
+set(CLI_DEFS "-DSTDOUT_REGEX=sim_demo run: 3 frames on " -DFILE_EXISTS=${CLI_OUT}/scene_path/frames.csv)
+cli_test(run_scene_path gl 0 run ${CMAKE_CURRENT_LIST_DIR}/../data/scenes/path_flyby.toml --frames 3
+  --size 160x90 --out ${CLI_OUT}/scene_path)
