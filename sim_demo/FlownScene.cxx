@@ -41,7 +41,9 @@ glm::dvec3 clamp01(const glm::dvec3& c)
 
 // A Lambertian surface lit by `light`: ambient from the sky above, diffuse from the direct beam
 // (VTK multiplies the diffuse colour by n.l with a light of intensity 1 along the beam).
-void lightSurface(vtkProperty* property, const glm::dvec3& albedo, const cloudlayer::CloudLight& light,
+void lightSurface(vtkProperty* property,
+  const glm::dvec3& albedo,
+  const cloudlayer::CloudLight& light,
   double exposure)
 {
   const glm::dvec3 ambient = clamp01(albedo * light.sky.fromAbove / M_PI * exposure);
@@ -59,8 +61,8 @@ void encodeSrgbInPlace(std::vector<std::uint8_t>& linearCodes)
   std::array<std::uint8_t, 256> table{};
   for (int i = 0; i < 256; ++i)
   {
-    table[std::size_t(i)] = static_cast<std::uint8_t>(
-      std::lround(255.0 * cloudlayer::srgbEncode(i / 255.0)));
+    table[std::size_t(i)] =
+      static_cast<std::uint8_t>(std::lround(255.0 * cloudlayer::srgbEncode(i / 255.0)));
   }
   for (std::uint8_t& code : linearCodes)
   {
@@ -68,8 +70,9 @@ void encodeSrgbInPlace(std::vector<std::uint8_t>& linearCodes)
   }
 }
 
-FlownScene::FlownScene(
-  const cloudlayer::Scene& scene, vtkRenderWindow* window, const FlownSceneOptions& options)
+FlownScene::FlownScene(const cloudlayer::Scene& scene,
+  vtkRenderWindow* window,
+  const FlownSceneOptions& options)
   : mScene(scene)
 {
   using namespace cloudlayer;
@@ -84,7 +87,8 @@ FlownScene::FlownScene(
   {
     mPath = std::make_unique<FlightPath>(loadFlightPathFile(*scene.pathFile).waypoints);
     const FlightPose start = mPath->sample(mPath->startTimeS());
-    renderOrigin = GeodeticPosition{ start.position.latitudeDeg, start.position.longitudeDeg, elevation };
+    renderOrigin =
+      GeodeticPosition{ start.position.latitudeDeg, start.position.longitudeDeg, elevation };
     const double span = std::min(scene.durationS, mPath->endTimeS() - mPath->startTimeS());
     for (double t = 0.0;; t += TRACK_SAMPLE_S)
     {
@@ -106,7 +110,8 @@ FlownScene::FlownScene(
   // Sun and moon at the scene's start, at the origin.
   const UtcTime utc = options.utc.value_or(scene.utcStart);
   const SunMoonPosition sky = sunAndMoonPosition(utc,
-    GeodeticObserver{ scene.origin.latitudeDeg, normalizeLongitudeDeg(scene.origin.longitudeDeg), elevation });
+    GeodeticObserver{
+      scene.origin.latitudeDeg, normalizeLongitudeDeg(scene.origin.longitudeDeg), elevation });
   const SceneSun sun{ sky.sun.enu, sky.moon.enu, sky.moonIlluminatedFraction };
   mSunElevationDeg = sky.sun.elevationDeg;
 
@@ -122,10 +127,13 @@ FlownScene::FlownScene(
 
   // Exposure from the light at the camera's altitude.
   const double cameraAltitude = track.front().heightM;
-  const CloudLight atCamera = lightForCloud(sun.sunDir, sun.moonDir, sun.moonIlluminatedFraction, cameraAltitude);
-  mLightSource = atCamera.source == LightSource::Sun ? "sun" : atCamera.source == LightSource::Moon ? "moon" : "none";
+  const CloudLight atCamera =
+    lightForCloud(sun.sunDir, sun.moonDir, sun.moonIlluminatedFraction, cameraAltitude);
+  mLightSource = atCamera.source == LightSource::Sun    ? "sun"
+                 : atCamera.source == LightSource::Moon ? "moon"
+                                                        : "none";
   mExposure = autoExposure(atCamera.direct, atCamera.directionToLight.z, atCamera.sky.fromAbove) *
-    options.exposureScale;
+              options.exposureScale;
 
   mRenderer = vtkSmartPointer<vtkRenderer>::New();
   mRenderer->AutomaticLightCreationOff();
@@ -144,7 +152,8 @@ FlownScene::FlownScene(
   // azimuth, under the same exposure, plus the night-sky floor.
   const Pose start = poseAt(0.0);
   glm::dvec3 horizontal(start.forward.x, start.forward.y, 0.0);
-  horizontal = glm::length(horizontal) > 1e-6 ? glm::normalize(horizontal) : glm::dvec3(0.0, 1.0, 0.0);
+  horizontal =
+    glm::length(horizontal) > 1e-6 ? glm::normalize(horizontal) : glm::dvec3(0.0, 1.0, 0.0);
   const glm::dvec3 horizonDir = glm::normalize(horizontal + glm::dvec3(0.0, 0.0, 0.035));
   const SkyModel& skyModel = SkyModel::earth();
   const glm::dvec3 floor(NIGHT_SKY_RADIANCE);
@@ -153,7 +162,7 @@ FlownScene::FlownScene(
   const auto skyAt = [&](const glm::dvec3& dir)
   {
     return skyModel.skyRadiance(dir, sun.sunDir, cameraAltitude) +
-      skyModel.skyRadiance(dir, sun.moonDir, cameraAltitude) * moonRatio + floor;
+           skyModel.skyRadiance(dir, sun.moonDir, cameraAltitude) * moonRatio + floor;
   };
   const glm::dvec3 zenith = clamp01(skyAt({ 0.0, 0.0, 1.0 }) * mExposure);
   const glm::dvec3 horizon = clamp01(skyAt(horizonDir) * mExposure);
@@ -177,8 +186,8 @@ FlownScene::FlownScene(
   // Objects, placed from the scene's ENU frame into the render frame.
   for (const SceneObject& object : scene.objects)
   {
-    const glm::dvec3 centre = glm::dvec3(mOrigin->toRender(sceneFrame.enuToEcef(
-      { object.centreEnuM[0], object.centreEnuM[1], object.centreEnuM[2] })));
+    const glm::dvec3 centre = glm::dvec3(mOrigin->toRender(
+      sceneFrame.enuToEcef({ object.centreEnuM[0], object.centreEnuM[1], object.centreEnuM[2] })));
     vtkNew<vtkPolyDataMapper> mapper;
     if (object.shape == SceneObject::Shape::Box)
     {
@@ -210,11 +219,15 @@ FlownScene::FlownScene(
   const glm::dvec3 eye0 = start.position;
   for (const ShadedCloud& cloud : shaded)
   {
-    mClouds->AddCloud(cloud.particles, cloud.incident, PhaseFunction::cloudDroplets(),
-      cloud.light.directionToLight, glm::dvec3(0.0));
+    mClouds->AddCloud(cloud.particles,
+      cloud.incident,
+      PhaseFunction::cloudDroplets(),
+      cloud.light.directionToLight,
+      glm::dvec3(0.0));
     const OrientedBox box = fitBounds(cloud.particles);
     mBounds.push_back(box);
-    farthest = std::max(farthest, glm::length(box.centre - eye0) + box.boundingRadiusM() +
+    farthest = std::max(farthest,
+      glm::length(box.centre - eye0) + box.boundingRadiusM() +
         (mPath ? mPath->totalLengthM() : 0.0));
   }
   mClouds->InstallInto(mRenderer);
@@ -231,7 +244,8 @@ FlownScene::Pose FlownScene::poseAt(double simTimeS) const
   {
     const double t = std::min(mPath->startTimeS() + simTimeS, mPath->endTimeS());
     const cloudlayer::FlownCamera flown = cloudlayer::flyCamera(*mPath, *mOrigin, t);
-    return { glm::dvec3(flown.render.positionM), glm::dvec3(flown.render.forward),
+    return { glm::dvec3(flown.render.positionM),
+      glm::dvec3(flown.render.forward),
       glm::dvec3(flown.render.up) };
   }
   const cloudlayer::SceneCamera camera = mScene.camera.value_or(cloudlayer::SceneCamera{});

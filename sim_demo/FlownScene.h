@@ -53,7 +53,9 @@ void encodeSrgbInPlace(std::vector<std::uint8_t>& linearCodes);
 class FlownScene
 {
 public:
-  FlownScene(const cloudlayer::Scene& scene, vtkRenderWindow* window, const FlownSceneOptions& options);
+  FlownScene(const cloudlayer::Scene& scene,
+    vtkRenderWindow* window,
+    const FlownSceneOptions& options);
   ~FlownScene();
 
   /// Places the camera for simulation time `simTimeS` (seconds from the scene's start).

@@ -75,16 +75,17 @@ CloudFieldLayer cloudFieldLayer(const CloudLayer& layer,
   }
   else
   {
-    throw InputError("" + layerName(layerIndex) +
+    throw InputError(
+      "" + layerName(layerIndex) +
       ": no base: the weather gives neither a base nor an estimated convective base");
   }
-  out.topMslM = layer.top ? toMsl(*layer.top, elevationM)
-                          : out.baseMslM + typicalLayerThicknessM(layer.type);
+  out.topMslM =
+    layer.top ? toMsl(*layer.top, elevationM) : out.baseMslM + typicalLayerThicknessM(layer.type);
   if (!(out.topMslM > out.baseMslM))
   {
     std::ostringstream message;
-    message << layerName(layerIndex) << ": top " << out.topMslM
-            << " m MSL is not above the base " << out.baseMslM << " m MSL";
+    message << layerName(layerIndex) << ": top " << out.topMslM << " m MSL is not above the base "
+            << out.baseMslM << " m MSL";
     throw InputError(message.str());
   }
   switch (layer.region.shape)
@@ -93,12 +94,14 @@ CloudFieldLayer cloudFieldLayer(const CloudLayer& layer,
       out.region = AroundObserver{ EVERYWHERE_REGION_RADIUS_M };
       break;
     case LayerRegion::Shape::Box:
-      out.region = LatLonBox{ layer.region.latSouthDeg, layer.region.latNorthDeg,
-        layer.region.lonWestDeg, layer.region.lonEastDeg };
+      out.region = LatLonBox{ layer.region.latSouthDeg,
+        layer.region.latNorthDeg,
+        layer.region.lonWestDeg,
+        layer.region.lonEastDeg };
       break;
     case LayerRegion::Shape::Circle:
-      out.region = GeoCircle{ layer.region.centreLatDeg, layer.region.centreLonDeg,
-        layer.region.radiusM };
+      out.region =
+        GeoCircle{ layer.region.centreLatDeg, layer.region.centreLonDeg, layer.region.radiusM };
       break;
   }
   out.seed = layer.seed;
@@ -142,7 +145,7 @@ void validateSceneCloudBudget(const SceneCloudBudget& budget)
   {
     throw InputError("scene cloud budget: particles per cloud: expected an integer in "
                      "[1, 5000000], found " +
-      std::to_string(budget.particlesPerCloud));
+                     std::to_string(budget.particlesPerCloud));
   }
 }
 
@@ -191,8 +194,9 @@ std::vector<SceneCloud> selectSceneClouds(const std::vector<CloudField>& fields,
     out.push_back(std::move(entry.second));
   }
   // The map's order is (layer, cell id): a stable sort by distance keeps it for ties.
-  std::stable_sort(out.begin(), out.end(), [](const SceneCloud& a, const SceneCloud& b)
-    { return a.trackDistanceM < b.trackDistanceM; });
+  std::stable_sort(out.begin(),
+    out.end(),
+    [](const SceneCloud& a, const SceneCloud& b) { return a.trackDistanceM < b.trackDistanceM; });
   if (out.size() > budget.maxClouds)
   {
     out.resize(budget.maxClouds);

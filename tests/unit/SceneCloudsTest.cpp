@@ -147,7 +147,8 @@ TEST(SceneClouds, SelectionKeepsTheNearestWithinTheRadiusAndTheCount)
     ids.insert(c.cloud.cellId);
   }
   EXPECT_EQ(ids.size(), all.size());
-  EXPECT_TRUE(std::is_sorted(all.begin(), all.end(),
+  EXPECT_TRUE(std::is_sorted(all.begin(),
+    all.end(),
     [](const SceneCloud& a, const SceneCloud& b) { return a.trackDistanceM < b.trackDistanceM; }));
   // The draw radius is geodesic on the ground; the distance straight (ECEF, with the height
   // difference of up to ~1 km) is at most hypot(10 km, 1 km).
@@ -231,7 +232,8 @@ TEST(SceneClouds, ShadingUsesTheBudgetAndTheLightAtEachCloud)
     EXPECT_EQ(c.particles.size(), 200u);
     EXPECT_EQ(c.incident.size(), 200u);
     EXPECT_EQ(c.light.source, LightSource::Sun);
-    const CloudLight expected = lightForCloud(sun.sunDir, sun.moonDir, 0.5, c.source.cloud.position.heightM);
+    const CloudLight expected =
+      lightForCloud(sun.sunDir, sun.moonDir, 0.5, c.source.cloud.position.heightM);
     EXPECT_DOUBLE_EQ(c.light.direct.x, expected.direct.x);
     EXPECT_GE(c.transmittance, 0.0);
     EXPECT_LE(c.transmittance, 1.0);
@@ -244,8 +246,10 @@ TEST(SceneClouds, ShadingUsesTheBudgetAndTheLightAtEachCloud)
     }
   }
   // With the sun 53 degrees up the clouds are lit: some particle gets most of I_0.
-  const float brightest = std::max_element(shaded[0].incident.begin(), shaded[0].incident.end(),
-    [](const glm::vec3& a, const glm::vec3& b) { return a.y < b.y; })->y;
+  const float brightest = std::max_element(shaded[0].incident.begin(),
+    shaded[0].incident.end(),
+    [](const glm::vec3& a, const glm::vec3& b)
+    { return a.y < b.y; })->y;
   EXPECT_GT(brightest, 0.5f * float(shaded[0].sunlight.y));
 }
 

@@ -58,8 +58,8 @@ std::vector<CloudFieldLayer> cloudFieldLayers(const Weather& weather,
 /// near a second outside clouds: 24 clouds of 600 particles (14,400 splats).
 struct SceneCloudBudget
 {
-  double drawRadiusM = 15000.0;      ///< clouds whose base centre is within this of the track
-  std::size_t maxClouds = 24;        ///< at most this many, nearest the track first; >= 1
+  double drawRadiusM = 15000.0;        ///< clouds whose base centre is within this of the track
+  std::size_t maxClouds = 24;          ///< at most this many, nearest the track first; >= 1
   std::size_t particlesPerCloud = 600; ///< CloudBuilder particleCount per cloud; >= 1
 };
 
@@ -69,10 +69,10 @@ void validateSceneCloudBudget(const SceneCloudBudget& budget);
 /// A cloud chosen for a scene: which field it came from and how near the track it is.
 struct SceneCloud
 {
-  std::size_t layer = 0;         ///< index into the fields
+  std::size_t layer = 0; ///< index into the fields
   FieldCloud cloud;
-  double trackDistanceM = 0.0;   ///< straight-line (ECEF) distance from its base centre to the
-                                 ///< nearest track point
+  double trackDistanceM = 0.0; ///< straight-line (ECEF) distance from its base centre to the
+                               ///< nearest track point
 };
 
 /// The clouds of `fields` at `timeS` within budget.drawRadiusM of any point of `track` (at least
@@ -97,11 +97,11 @@ struct SceneSun
 struct ShadedCloud
 {
   SceneCloud source;
-  Particles particles;              ///< render frame (metres)
-  std::vector<glm::vec3> incident;  ///< ForwardScatteringResult::incident
-  CloudLight light;                 ///< at the cloud's base altitude
-  double transmittance = 1.0;       ///< past the other clouds (CloudShadowMap)
-  glm::dvec3 sunlight{ 0.0 };       ///< I_0 used: light.direct * transmittance
+  Particles particles;             ///< render frame (metres)
+  std::vector<glm::vec3> incident; ///< ForwardScatteringResult::incident
+  CloudLight light;                ///< at the cloud's base altitude
+  double transmittance = 1.0;      ///< past the other clouds (CloudShadowMap)
+  glm::dvec3 sunlight{ 0.0 };      ///< I_0 used: light.direct * transmittance
 };
 
 /// Builds (budget.particlesPerCloud particles each), lights and shades `clouds` in `origin`'s
