@@ -1,6 +1,7 @@
 // `sim_demo run [SCENE] [--out DIR] [--window]`: fly the scene's path, write frames, a per-frame
-// CSV, summary.json and report.md. Until scene files land (issue #6) it flies the built-in
-// placeholder scene.
+// CSV, summary.json and report.md (FlownScene.h builds the scene from the scene file).
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
@@ -12,11 +13,13 @@
 
 #include "cloudlayer/Errors.h"
 #include "cloudlayer/FrameStatistics.h"
+#include "cloudlayer/SceneFile.h"
+#include "cloudlayer/UtcTime.h"
 #include "cloudlayer/vtk/RenderContext.h"
 
 #include "Commands.h"
 #include "FrameIO.h"
-#include "PlaceholderScene.h"
+#include "FlownScene.h"
 #include "Plots.h"
 
 namespace sim_demo
@@ -27,38 +30,99 @@ using nlohmann::ordered_json;
 
 namespace
 {
+// The scene `sim_demo run` flies without a SCENE argument.
+constexpr const char* DEFAULT_SCENE = "fair_weather_flyby";
+// Frames a run renders by default: the scene's duration at its step, at most this many.
+constexpr int DEFAULT_MAX_FRAMES = 90;
+
 CommandSpec runSpec()
 {
   return { "run", "sim_demo run [SCENE] [--out DIR] [--window] [options]",
-    "Fly the scene's path headless (or in a window), writing PNG frames, frames.csv, summary.json\n"
-    "and report.md. Without SCENE it flies the built-in placeholder scene (terrain, aircraft,\n"
-    "eight small cumulus clouds drawn as splats) into out/default.",
+    "Fly a scene file (config/scenes/NAME.toml by bare name, or a path) headless (or in a\n"
+    "window), writing PNG frames, frames.csv, summary.json and report.md. Without SCENE it flies\n"
+    "the shipped scene fair_weather_flyby.",
     { { "--out", "DIR", "output folder (default out/<scene stem>)" },
       { "--window", "", "render in an X window (backend x)" }, backendOption(),
-      { "--frames", "N", "frames to render, 1..100000 (default 300: 10 s at 1/30 s)" },
-      { "--size", "WxH", "image size (default 1280x720)" },
+      { "--frames", "N", "frames to render, 1..100000 (default: the scene's duration at its step, at most 90)" },
+      { "--size", "WxH", "image size (default: the scene's render size)" },
       { "--frame-every", "N", "write every Nth frame as PNG, 1..100000 (default 30)" },
-      { "--msaa", "N", "multisamples, 0..16 (default 0: off)" } },
+      { "--msaa", "N", "multisamples, 0..16 (default 0: off)" },
+      { "--utc", "TIME[,TIME...]", "light the scene for this UTC time (YYYY-MM-DDTHH:MM:SSZ) instead of\n"
+        "its start; several times: one frame each, side by side in DIR/montage.png" },
+      { "--max-clouds", "N", "clouds drawn, nearest the camera first, 1..10000 (default 24)" },
+      { "--particles", "N", "particles per cloud, 1..100000 (default 600)" } },
     1, "SCENE" };
 }
 
-std::string resolveSceneStem(const ParsedArgs& parsed)
+fs::path resolveScenePath(const ParsedArgs& parsed)
 {
-  if (parsed.positionals.empty())
-  {
-    return "default";
-  }
-  const std::string& scene = parsed.positionals.front();
+  const std::string scene = parsed.positionals.empty() ? DEFAULT_SCENE : parsed.positionals.front();
   const bool bareName = scene.find('/') == std::string::npos &&
     fs::path(scene).extension() != ".toml";
-  const fs::path path = bareName ? fs::path("config/scenes") / (scene + ".toml") : fs::path(scene);
-  if (!fs::exists(path))
+  if (!bareName)
   {
-    throw cloudlayer::InputError("scene '" + scene + "': no such file (looked for " +
-      path.string() + ")");
+    if (!fs::exists(scene))
+    {
+      throw cloudlayer::InputError("scene '" + scene + "': no such file");
+    }
+    return scene;
   }
-  throw cloudlayer::RuntimeFailure("scene " + path.string() +
-    ": scene files are not read yet (issue #6); run without SCENE for the placeholder scene");
+  const fs::path local = fs::path("config/scenes") / (scene + ".toml");
+  if (fs::exists(local))
+  {
+    return local;
+  }
+#ifdef CLOUDLAYER_CONFIG_DIR
+  // The source tree's config/, for a sim_demo run from elsewhere (the build tree, the tests).
+  const fs::path shipped = fs::path(CLOUDLAYER_CONFIG_DIR) / "scenes" / (scene + ".toml");
+  if (fs::exists(shipped))
+  {
+    return shipped;
+  }
+#endif
+  throw cloudlayer::InputError("scene '" + scene + "': no such file (looked for " +
+    local.string() + ")");
+}
+// One frame of the scene per time, each written as frames/utc_N.png, and all of them side by
+// side (left to right, in the order given) in montage.png.
+int runMontage(const cloudlayer::Scene& sceneFile, cloudlayer::vtk::RenderContext& context,
+  FlownSceneOptions sceneOptions, const std::vector<cloudlayer::UtcTime>& times,
+  const fs::path& out)
+{
+  std::vector<cloudlayer::vtk::RgbImage> images;
+  for (std::size_t k = 0; k < times.size(); ++k)
+  {
+    sceneOptions.utc = times[k];
+    FlownScene scene(sceneFile, context.renderWindow(), sceneOptions);
+    renderTimedMs(context);
+    images.push_back(cloudlayer::vtk::readFrame(context.renderWindow()));
+    encodeSrgbInPlace(images.back().rgb);
+    const fs::path png = out / "frames" / ("utc_" + std::to_string(k) + ".png");
+    cloudlayer::vtk::writePng(images.back(), png);
+    std::cerr << "sim_demo run: " << cloudlayer::formatUtcTime(times[k]) << ": sun "
+              << scene.sunElevationDeg() << " deg, light " << scene.lightSource() << ", exposure "
+              << scene.exposure() << " -> " << png.string() << "\n";
+    context.renderWindow()->RemoveRenderer(scene.renderer());
+  }
+  cloudlayer::vtk::RgbImage montage;
+  montage.width = images.front().width * int(images.size());
+  montage.height = images.front().height;
+  montage.rgb.assign(std::size_t(montage.width) * std::size_t(montage.height) * 3, 0);
+  for (std::size_t k = 0; k < images.size(); ++k)
+  {
+    const auto& image = images[k];
+    for (int y = 0; y < image.height; ++y)
+    {
+      const std::size_t row = std::size_t(image.width) * 3;
+      std::copy_n(image.rgb.begin() + std::ptrdiff_t(std::size_t(y) * row), row,
+        montage.rgb.begin() +
+          std::ptrdiff_t((std::size_t(y) * std::size_t(montage.width) + k * std::size_t(image.width)) * 3));
+    }
+  }
+  cloudlayer::vtk::writePng(montage, out / "montage.png");
+  std::cout << "sim_demo run: " << times.size() << " times side by side -> "
+            << (out / "montage.png").string() << "\n";
+  return 0;
 }
 } // namespace
 
@@ -71,24 +135,54 @@ int runCommand(const Args& args)
     std::cout << helpText(spec);
     return 0;
   }
-  const std::string stem = resolveSceneStem(parsed);
-  const int frames = parsed.intValue("--frames", 300, 1, 100000);
+  const fs::path scenePath = resolveScenePath(parsed);
+  const std::string stem = scenePath.stem().string();
+  const cloudlayer::Scene sceneFile = cloudlayer::loadSceneFile(scenePath);
+  const double stepS = sceneFile.stepS;
+  const int sceneFrames =
+    static_cast<int>(std::clamp(std::ceil(sceneFile.durationS / stepS - 1e-9), 1.0, 100000.0));
+  const int frames = parsed.intValue("--frames", std::min(sceneFrames, DEFAULT_MAX_FRAMES), 1, 100000);
   const int frameEvery = parsed.intValue("--frame-every", 30, 1, 100000);
-  const auto [width, height] = parsed.sizeValue("--size", { 1280, 720 });
+  const auto [width, height] =
+    parsed.sizeValue("--size", { sceneFile.render.width, sceneFile.render.height });
   const bool window = parsed.has("--window");
   const fs::path out = parsed.value("--out").value_or("out/" + stem);
-  const double stepS = 1.0 / 30.0;
+  FlownSceneOptions sceneOptions;
+  std::vector<cloudlayer::UtcTime> montageTimes;
+  if (const auto utc = parsed.value("--utc"))
+  {
+    std::stringstream list(*utc);
+    for (std::string item; std::getline(list, item, ',');)
+    {
+      montageTimes.push_back(cloudlayer::parseUtcTime(item, "sim_demo run: --utc"));
+    }
+    if (montageTimes.empty())
+    {
+      throw cloudlayer::InputError("sim_demo run: --utc: expected a UTC time, found ''");
+    }
+    sceneOptions.utc = montageTimes.front();
+  }
+  sceneOptions.budget.maxClouds = std::size_t(parsed.intValue("--max-clouds", 24, 1, 10000));
+  sceneOptions.budget.particlesPerCloud = std::size_t(parsed.intValue("--particles", 600, 1, 100000));
 
   cloudlayer::vtk::RenderContextOptions options;
   options.width = width;
   options.height = height;
   options.multiSamples = parsed.intValue("--msaa", 0, 0, 16);
   options.window = window;
-  const cloudlayer::BackendChoice backend = chooseBackend(parsed, window);
+  const cloudlayer::BackendChoice backend = chooseBackend(parsed, window, sceneFile.render.backend);
   auto context = cloudlayer::vtk::RenderContext::open(backend, options);
+  std::cerr << "sim_demo run: " << scenePath.string() << ": placing and shading the clouds\n";
   makeDirectories(out / "frames");
+  if (montageTimes.size() > 1)
+  {
+    return runMontage(sceneFile, *context, sceneOptions, montageTimes, out);
+  }
 
-  PlaceholderScene scene(context->renderWindow(), PlaceholderSettings{});
+  FlownScene scene(sceneFile, context->renderWindow(), sceneOptions);
+  std::cerr << "sim_demo run: " << scene.cloudCount() << " clouds, " << scene.particleCount()
+            << " particles; sun " << scene.sunElevationDeg() << " deg, light " << scene.lightSource()
+            << ", exposure " << scene.exposure() << "\n";
   std::ostringstream csv;
   csv << "frame,sim_time_s,frame_ms,segment,camera_x_m,camera_y_m,camera_z_m,png,"
          "particles_splatted,sorts,cloud_pass_ms\n";
@@ -108,12 +202,18 @@ int runCommand(const Args& args)
       std::ostringstream name;
       name << "frames/frame_" << std::setw(5) << std::setfill('0') << i << ".png";
       png = name.str();
-      cloudlayer::vtk::writePng(cloudlayer::vtk::readFrame(context->renderWindow()), out / png);
+      cloudlayer::vtk::RgbImage image = cloudlayer::vtk::readFrame(context->renderWindow());
+      encodeSrgbInPlace(image.rgb);
+      cloudlayer::vtk::writePng(image, out / png);
       written.push_back(png);
     }
     allMs.push_back(ms);
+    if ((i + 1) % 10 == 0 || i == frames - 1)
+    {
+      std::cerr << "sim_demo run: frame " << (i + 1) << "/" << frames << " (" << ms << " ms)\n";
+    }
     segmentMs[segment].push_back(ms);
-    const auto eye = scene.path().cameraPosition(t);
+    const auto eye = scene.cameraPosition(t);
     csv << i << ',' << t << ',' << ms << ',' << segment << ',' << eye.x << ',' << eye.y << ','
         << eye.z << ',' << png << ',' << scene.clouds()->GetParticlesSplatted() << ','
         << (scene.clouds()->GetSorts() - sortsBefore) << ',' << scene.clouds()->GetCloudPassMs()
@@ -137,6 +237,10 @@ int runCommand(const Args& args)
   json["height"] = height;
   json["frames"] = frames;
   json["sim_step_s"] = stepS;
+  json["clouds"] = scene.cloudCount();
+  json["particles"] = scene.particleCount();
+  json["sun_elevation_deg"] = scene.sunElevationDeg();
+  json["exposure"] = scene.exposure();
   json["warmup_frames"] = warmup;
   json["frame_ms"] = { { "mean", summary.mean }, { "p50", summary.p50 }, { "p95", summary.p95 },
     { "p99", summary.p99 }, { "max", summary.max } };
@@ -165,7 +269,7 @@ int runCommand(const Args& args)
   md << "- Renderer: **" << info.renderer << "** (" << info.vendor << ", " << info.version
      << "), backend " << json["backend"].get<std::string>() << " (" << info.platform << ")\n";
   md << "- " << frames << " frames at " << width << "x" << height
-     << ", fixed simulation step 1/30 s; MSAA " << options.multiSamples << "\n";
+     << ", fixed simulation step " << stepS << " s; MSAA " << options.multiSamples << "\n";
   md << "- Frame time (Render + glFinish, first " << warmup << " frames excluded): mean "
      << summary.mean << " ms, p50 " << summary.p50 << ", p95 " << summary.p95 << ", max "
      << summary.max << "\n";
@@ -174,8 +278,11 @@ int runCommand(const Args& args)
   {
     md << " " << name << " " << ms.size() << ";";
   }
-  md << "\n\nThe scene is the foundation's placeholder: terrain, aircraft and eight cumulus "
-        "humilis clouds (shaded on the CPU, drawn as particle splats by vtkCloudSplatPass).\n\n";
+  md << "\n\nScene " << scenePath.string() << ": " << scene.cloudCount() << " clouds of its weather ("
+     << scene.particleCount() << " particles, shaded on the CPU for the "
+     << scene.lightSource() << " at " << scene.sunElevationDeg()
+     << " deg sun elevation, drawn as splats by vtkCloudSplatPass), exposure " << scene.exposure()
+     << ".\n\n";
   for (const std::string& p : plots.files)
   {
     md << "![" << p << "](" << p << ")\n\n";
