@@ -27,6 +27,7 @@
 #include "cloudlayer/FrameStatistics.h"
 #include "cloudlayer/ImageMetrics.h"
 #include "cloudlayer/MonteCarloRenderer.h"
+#include "cloudlayer/MultipleScatteringAmbient.h"
 #include "cloudlayer/ParticleFile.h"
 #include "cloudlayer/PfmFile.h"
 #include "cloudlayer/ReferenceRenderer.h"
@@ -310,6 +311,7 @@ int shadeCommand(const Args& args)
       { "--sun-elev", "DEG", "sun elevation, [-90, 90] (default 35)" },
       { "--sun-az", "DEG", "sun azimuth from north, clockwise, [0, 360] (default 135)" },
       { "--phase", "NAME", "rayleigh|isotropic|hg:G|cs:G|twolobe[:G1:G2:W] (default twolobe)" },
+      { "--multiple-scattering", "SPEC", "also render splats_cpu_ms: splats_cpu plus higher scattering orders, octaves[:A:B:C:N] (EyeScattering.h)" },
       { "--spp", "N", "Monte Carlo samples per pixel, 0..1000000 (default: what fits about a minute; 0 skips it)" },
       { "--out", "DIR", "output folder (default out/shade)" }, backendOption() },
     0, "" };
@@ -351,6 +353,9 @@ int shadeCommand(const Args& args)
     cloudlayer::PhaseFunction::parse(parsed.value("--phase").value_or("twolobe"));
   const int size = parsed.intValue("--size", 512, 16, 4096);
   const double fov = parsed.numberValue("--fov", 1e-3, 179.0, false).value_or(40.0);
+  const std::optional<cloudlayer::MultipleScatteringOctaves> octaves = parsed.has("--multiple-scattering")
+    ? std::optional(cloudlayer::parseOctaves(*parsed.value("--multiple-scattering")))
+    : std::nullopt;
   const int sppOption = parsed.has("--spp") ? parsed.intValue("--spp", 0, 0, 1000000) : -1;
 
   const cloudlayer::OrientedBox bounds = cloudlayer::fitBounds(particles);
@@ -384,6 +389,10 @@ int shadeCommand(const Args& args)
   };
   std::vector<Rendering> renderings{ { "reference", true, {}, 0, 0 },
     { "splats_cpu", true, {}, 0, 0 }, { "single_scattering", false, {}, 0, 0 } };
+  if (octaves)
+  {
+    renderings.push_back({ "splats_cpu_ms", true, {}, 0, 0 });
+  }
   ordered_json glMissing = ordered_json::array();
   for (auto format : { cloudlayer::vtk::LightRasterFormat::Rgba8, cloudlayer::vtk::LightRasterFormat::Rgba32F })
   {
@@ -429,6 +438,11 @@ int shadeCommand(const Args& args)
     r.shadingMs = msSince(start);
     cloudlayer::EyeScatteringSettings eyeSettings;
     eyeSettings.phase = phase;
+    eyeSettings.sunlight = settings.sunlight;
+    if (r.name == "splats_cpu_ms")
+    {
+      eyeSettings.multipleScattering = octaves;
+    }
     const auto colours =
       cloudlayer::computeEyeScattering(particles, pass1.incident, toSun, camera.eye, eyeSettings);
     r.image = cloudlayer::compositeSplats(particles, colours, camera);
@@ -502,6 +516,7 @@ int shadeCommand(const Args& args)
   }
   json["exposure"] = exposure;
   json["montecarlo"] = mcInfo;
+  json["multiple_scattering"] = octaves ? ordered_json(cloudlayer::octavesName(*octaves)) : ordered_json(nullptr);
   json["renderings"] = ordered_json::array();
   // The references: the forward model ray marched, and full multiple scattering when it ran.
   // Top-level rel_rmse/psnr_db/max_abs are against "reference"; "against" holds every reference.
@@ -583,6 +598,12 @@ int shadeCommand(const Args& args)
   else
   {
     std::cout << "; " << mcPlan.why;
+  }
+  if (octaves && mcPlan.spp > 0)
+  {
+    std::cout << "; splats_cpu_ms " << json["renderings"][3]["ms"].get<double>()
+              << " ms, rel_rmse against montecarlo "
+              << json["renderings"][3]["against"]["montecarlo"]["rel_rmse"].get<double>();
   }
   std::cout << " -> " << (out / "shade.png").string() << "\n";
   printGlShadingSummary(json, gl.why);

@@ -1,5 +1,6 @@
 #include "cloudlayer/EyeScattering.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -23,17 +24,52 @@ glm::dvec3 checkedUnit(const glm::dvec3& v, const char* what)
   return v / length;
 }
 
+void checkSettings(const EyeScatteringSettings& settings)
+{
+  if (!settings.multipleScattering)
+  {
+    return;
+  }
+  validateOctaves(*settings.multipleScattering);
+  for (int c = 0; c < 3; ++c)
+  {
+    if (!(std::isfinite(settings.sunlight[c]) && settings.sunlight[c] >= 0.0f))
+    {
+      throw InputError("eye scattering: sunlight: expected finite components >= 0");
+    }
+  }
+}
+
 // Validates what both entry points take; returns the unit direction to the sun.
 glm::dvec3 checkInputs(const Particles& particles, std::span<const glm::vec3> incident,
-  const glm::dvec3& directionToSun)
+  const glm::dvec3& directionToSun, const EyeScatteringSettings& settings)
 {
   validateParticles(particles);
+  checkSettings(settings);
   if (incident.size() != particles.size())
   {
     throw InputError("eye scattering: expected one incident light per particle (" +
       std::to_string(particles.size()) + "), found " + std::to_string(incident.size()));
   }
   return checkedUnit(directionToSun, "sun direction");
+}
+
+// Octaves 1.. per unit sunlight for one channel, bounded (see the header).
+double higherOrders(double incident, double sunlight, double cosTheta, double albedo,
+  const EyeScatteringSettings& settings)
+{
+  if (!(sunlight > 0.0) || !(albedo > 0.0))
+  {
+    return 0.0;
+  }
+  const MultipleScatteringOctaves& o = *settings.multipleScattering;
+  const double transmittance = std::clamp(incident / sunlight, 0.0, 1.0);
+  const double tau = transmittance > 0.0 ? -std::log(transmittance) : 745.0; // exp(-745) = 0
+  const double h = higherOrderScatteringSource(tau, cosTheta, albedo, settings.phase, o);
+  const double integral =
+    4.0 * M_PI * higherOrderScatteringSource(tau, 0.0, albedo, PhaseFunction::isotropic(), o);
+  const double allowed = std::clamp(albedo, 0.0, 1.0) * (1.0 - transmittance);
+  return integral > allowed ? h * (allowed / integral) : h;
 }
 
 // The factor that multiplies I_k for a given cos(theta).
@@ -54,6 +90,17 @@ std::vector<glm::vec3> shade(const Particles& particles, std::span<const glm::ve
         factor *= particles.tau[k];
       }
       colours[k] = float(factor) * particles.colour[k] * incident[k];
+      if (settings.multipleScattering)
+      {
+        const double scale = paper ? double(particles.tau[k]) : 1.0;
+        glm::vec3 higher{ 0.0f };
+        for (int c = 0; c < 3; ++c)
+        {
+          higher[c] = float(scale * settings.sunlight[c] *
+            higherOrders(incident[k][c], settings.sunlight[c], cosTheta, particles.albedo[k], settings));
+        }
+        colours[k] += particles.colour[k] * higher;
+      }
     }
   });
   return colours;
@@ -64,7 +111,7 @@ std::vector<glm::vec3> computeEyeScattering(const Particles& particles,
   std::span<const glm::vec3> incident, const glm::dvec3& directionToSun,
   const glm::dvec3& eyePosition, const EyeScatteringSettings& settings)
 {
-  const glm::dvec3 toSun = checkInputs(particles, incident, directionToSun);
+  const glm::dvec3 toSun = checkInputs(particles, incident, directionToSun, settings);
   if (!(std::isfinite(eyePosition.x) && std::isfinite(eyePosition.y) && std::isfinite(eyePosition.z)))
   {
     throw InputError("eye scattering: eye position: expected finite coordinates");
@@ -80,7 +127,7 @@ std::vector<glm::vec3> computeEyeScatteringForDirection(const Particles& particl
   std::span<const glm::vec3> incident, const glm::dvec3& directionToSun,
   const glm::dvec3& directionToEye, const EyeScatteringSettings& settings)
 {
-  const glm::dvec3 toSun = checkInputs(particles, incident, directionToSun);
+  const glm::dvec3 toSun = checkInputs(particles, incident, directionToSun, settings);
   const glm::dvec3 toEye = checkedUnit(directionToEye, "eye direction");
   return shade(particles, incident, -toSun, settings, [&](std::size_t) { return toEye; });
 }

@@ -1,8 +1,11 @@
 #include "cloudlayer/MultipleScatteringAmbient.h"
 
 #include <algorithm>
+#include <array>
+#include <charconv>
 #include <cmath>
 #include <numbers>
+#include <string>
 
 #include "cloudlayer/Errors.h"
 
@@ -50,6 +53,62 @@ void validateOctaves(const MultipleScatteringOctaves& o)
       "multiple scattering: contributionScale must be in [0, extinctionScale] (energy)");
   if (!(o.eccentricityScale >= 0.0 && o.eccentricityScale <= 1.0))
     throw InputError("multiple scattering: eccentricityScale must be in [0, 1]");
+}
+
+MultipleScatteringOctaves parseOctaves(std::string_view text)
+{
+  const auto fail = [&]() {
+    return InputError("multiple scattering '" + escapeForMessage(text) +
+      "': expected octaves or octaves:A:B:C:N (0 < A <= 1, 0 <= B <= A, 0 <= C <= 1, N in 1..32)");
+  };
+  MultipleScatteringOctaves o;
+  if (text == "octaves")
+    return o;
+  if (!text.starts_with("octaves:"))
+    throw fail();
+  std::string_view rest = text.substr(8);
+  std::array<double, 3> scales{};
+  for (double& value : scales)
+  {
+    const std::size_t colon = rest.find(':');
+    if (colon == std::string_view::npos)
+      throw fail();
+    const std::string_view field = rest.substr(0, colon);
+    const auto r = std::from_chars(field.data(), field.data() + field.size(), value);
+    if (field.empty() || r.ec != std::errc() || r.ptr != field.data() + field.size())
+      throw fail();
+    rest.remove_prefix(colon + 1);
+  }
+  int n = 0;
+  const auto r = std::from_chars(rest.data(), rest.data() + rest.size(), n);
+  if (rest.empty() || r.ec != std::errc() || r.ptr != rest.data() + rest.size())
+    throw fail();
+  o.extinctionScale = scales[0];
+  o.contributionScale = scales[1];
+  o.eccentricityScale = scales[2];
+  o.octaves = n;
+  try
+  {
+    validateOctaves(o);
+  }
+  catch (const InputError&)
+  {
+    throw fail();
+  }
+  return o;
+}
+
+std::string octavesName(const MultipleScatteringOctaves& o)
+{
+  std::string s = "octaves";
+  for (double v : { o.extinctionScale, o.contributionScale, o.eccentricityScale })
+  {
+    std::array<char, 32> buffer{};
+    const auto r = std::to_chars(buffer.data(), buffer.data() + buffer.size(), v);
+    s += ':';
+    s.append(buffer.data(), r.ptr);
+  }
+  return s + ':' + std::to_string(o.octaves);
 }
 
 PhaseFunction scaledEccentricity(const PhaseFunction& phase, double factor)

@@ -1,4 +1,5 @@
 // Pass 2 (single scattering to the eye) on the CPU.
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -106,4 +107,129 @@ TEST(EyeScattering, ManyParticlesInParallelMatchOneByOne)
   const auto one =
     computeEyeScattering(single, std::vector<glm::vec3>{ glm::vec3(0.7f) }, { 0.3, 0.2, 0.9 }, eye);
   EXPECT_EQ(all[31234], one[0]);
+}
+
+// ---- Higher scattering orders (multipleScattering) ----
+
+namespace
+{
+// Source toward the eye for one grey particle (colour 1) under sunlight 1, incident I, albedo w,
+// sun at the zenith, eye along (sin t, 0, cos t).
+double shaded(double incident, float albedo, double cosTheta, const EyeScatteringSettings& s)
+{
+  Particles ps;
+  ps.push_back({ glm::vec3(0.0f), 10.0f, 2.0f, albedo, glm::vec3(1.0f) });
+  const std::vector<glm::vec3> in{ glm::vec3(float(incident)) };
+  // Sunlight travels along -z; cos(theta) = dot(travel, toEye) = -toEye.z.
+  const double sinTheta = std::sqrt(std::max(0.0, 1.0 - cosTheta * cosTheta));
+  return computeEyeScatteringForDirection(ps, in, { 0, 0, 1 }, { sinTheta, 0, -cosTheta }, s)[0].x;
+}
+
+EyeScatteringSettings withOctaves(MultipleScatteringOctaves o = {})
+{
+  EyeScatteringSettings s;
+  s.multipleScattering = o;
+  return s;
+}
+} // namespace
+
+// Off (the default), the colour is the two passes' single-scattering term exactly; one octave is
+// the same (octave 0 is what the passes already have).
+TEST(EyeScattering, OctavesAddNothingWhenDisabled)
+{
+  const EyeScatteringSettings off;
+  EXPECT_FALSE(off.multipleScattering.has_value());
+  MultipleScatteringOctaves one;
+  one.octaves = 1;
+  for (double mu : { -1.0, 0.0, 0.8 })
+    for (double incident : { 0.0, 0.1, 0.9 })
+    {
+      const double bare = shaded(incident, 0.9f, mu, off);
+      EXPECT_FLOAT_EQ(float(bare), float(0.9 * off.phase(mu) / (4.0 * M_PI) * incident));
+      EXPECT_EQ(shaded(incident, 0.9f, mu, withOctaves(one)), bare);
+    }
+}
+
+// Albedo 0 scatters nothing, whatever the octaves; a zero sunlight channel gets none.
+TEST(EyeScattering, OctavesAreZeroAtAlbedoZero)
+{
+  for (double incident : { 0.0, 0.3, 1.0 })
+    EXPECT_EQ(shaded(incident, 0.0f, 0.2, withOctaves()), 0.0);
+  Particles ps = oneParticle();
+  EyeScatteringSettings s = withOctaves();
+  s.sunlight = glm::vec3(1.0f, 0.0f, 1.0f);
+  const std::vector<glm::vec3> in{ glm::vec3(0.2f, 0.0f, 0.2f) };
+  const auto c = computeEyeScatteringForDirection(ps, in, { 0, 0, 1 }, { 1, 0, 0 }, s);
+  EXPECT_EQ(c[0].y, 0.0f);
+  EXPECT_GT(c[0].x, 0.0f);
+}
+
+// The bound: integrated over all directions, single plus higher orders scatter at most
+// albedo * I_0 (a particle lit by the unattenuated sun), and the higher orders add at most
+// albedo * (I_0 - I_k), the light removed on the way in. Midpoint rule in cos(theta), 4000
+// nodes (the droplet forward peak is resolved to 1e-4, MultipleScatteringAmbientTest); the
+// 2e-3 slack covers it and float rounding. Deep inside (I_k -> 0) the octaves give light where
+// single scattering gives none.
+TEST(EyeScattering, OctavesAreBoundedByTheLightRemoved)
+{
+  MultipleScatteringOctaves strong; // b = a = 1: every octave as strong as octave 0
+  strong.extinctionScale = 1.0;
+  strong.contributionScale = 1.0;
+  strong.octaves = 16;
+  for (const MultipleScatteringOctaves& o : { MultipleScatteringOctaves{}, strong })
+    for (float albedo : { 0.5f, 0.9f, 1.0f })
+      for (double incident : { 1.0, 0.9, 0.5, 0.1, 1e-3, 0.0 })
+      {
+        const EyeScatteringSettings s = withOctaves(o);
+        const EyeScatteringSettings off;
+        const int n = 4000;
+        double total = 0.0;
+        double single = 0.0;
+        for (int i = 0; i < n; ++i)
+        {
+          const double mu = -1.0 + (i + 0.5) * 2.0 / n;
+          total += shaded(incident, albedo, mu, s);
+          single += shaded(incident, albedo, mu, off);
+        }
+        total *= 2.0 / n * 2.0 * M_PI;
+        single *= 2.0 / n * 2.0 * M_PI;
+        EXPECT_LE(total, albedo * (1.0 + 2e-3)) << albedo << " " << incident;
+        EXPECT_LE(total - single, albedo * (1.0 - incident) + 2e-3) << albedo << " " << incident;
+        EXPECT_GE(total, single * (1.0 - 1e-6));
+        if (incident == 0.0)
+          EXPECT_GT(total, 0.1 * albedo);
+        if (incident == 1.0)
+          EXPECT_NEAR(total, single, 1e-6); // nothing removed: nothing to add
+      }
+}
+
+// More albedo, more light, in every direction and depth.
+TEST(EyeScattering, OctavesAreMonotoneInAlbedo)
+{
+  const EyeScatteringSettings s = withOctaves();
+  for (double incident : { 0.9, 0.3, 0.01, 0.0 })
+    for (double mu : { -1.0, 0.0, 0.95 })
+    {
+      double previous = -1.0;
+      for (float albedo : { 0.0f, 0.2f, 0.5f, 0.8f, 0.95f, 1.0f })
+      {
+        const double v = shaded(incident, albedo, mu, s);
+        EXPECT_GE(v, previous) << incident << " " << mu << " " << albedo;
+        previous = v;
+      }
+    }
+}
+
+TEST(EyeScattering, OctavesRejectBadSettings)
+{
+  const Particles ps = oneParticle();
+  const std::vector<glm::vec3> one{ glm::vec3(0.5f) };
+  EyeScatteringSettings s = withOctaves();
+  s.multipleScattering->contributionScale = 0.9; // above extinctionScale
+  EXPECT_THROW(computeEyeScatteringForDirection(ps, one, { 0, 0, 1 }, { 1, 0, 0 }, s), InputError);
+  s = withOctaves();
+  s.sunlight = glm::vec3(1.0f, NAN, 1.0f);
+  EXPECT_THROW(computeEyeScatteringForDirection(ps, one, { 0, 0, 1 }, { 1, 0, 0 }, s), InputError);
+  s.sunlight = glm::vec3(-1.0f);
+  EXPECT_THROW(computeEyeScatteringForDirection(ps, one, { 0, 0, 1 }, { 1, 0, 0 }, s), InputError);
 }

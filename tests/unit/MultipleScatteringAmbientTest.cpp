@@ -125,3 +125,19 @@ TEST(MultipleScatteringAmbient, RejectsInvalidOctaves)
   o.eccentricityScale = 1.5;
   EXPECT_THROW(cloudlayer::validateOctaves(o), cloudlayer::InputError);
 }
+
+TEST(MultipleScatteringAmbient, ParsesAndNamesOctaves)
+{
+  const MultipleScatteringOctaves d = cloudlayer::parseOctaves("octaves");
+  EXPECT_EQ(d.octaves, MultipleScatteringOctaves{}.octaves);
+  const MultipleScatteringOctaves o = cloudlayer::parseOctaves("octaves:0.8:0.65:0.25:4");
+  EXPECT_EQ(o.extinctionScale, 0.8);
+  EXPECT_EQ(o.contributionScale, 0.65);
+  EXPECT_EQ(o.eccentricityScale, 0.25);
+  EXPECT_EQ(o.octaves, 4);
+  EXPECT_EQ(cloudlayer::octavesName(o), "octaves:0.8:0.65:0.25:4");
+  for (const char* bad : { "", "octave", "octaves:", "octaves:0.5:0.5:0.5", "octaves:0.5:0.5:0.5:8:1",
+         "octaves:0.5:0.6:0.5:8", "octaves:0.5:0.5:0.5:0", "octaves:0.5:0.5:0.5:33",
+         "octaves:nan:0.5:0.5:8", "octaves: 0.5:0.5:0.5:8", "octaves:0.5:0.5:0.5:8x" })
+    EXPECT_THROW(cloudlayer::parseOctaves(bad), cloudlayer::InputError) << bad;
+}

@@ -9,6 +9,21 @@
 // and pass 2 share I_k and each forms its own factor. `ScatteringMode::Paper` uses the paper's
 // linear form a_k tau_k p(theta_k) / (4 pi) I_k (per pixel times the Gaussian G(rho)).
 // The splats composite back to front: E_k = S_k alpha + (1 - alpha) E_{k-1}.
+//
+// Optionally (`multipleScattering`, off by default) the light scattered many times inside the
+// cloud is added: Wrenninge's octaves from 1 on (MultipleScatteringAmbient.h), per colour channel
+// c, for the optical depth toward the sun that pass 1 implies, tau_kc = -ln(T_kc) with
+// T_kc = I_kc / sunlight_c clamped to [0, 1] (pass 1's forward-scattered light makes this an
+// effective depth, below the true one):
+//
+//   S_k += colour_k * sunlight * s_k * H(tau_k, theta_k)     (times tau_k in the paper mode)
+//
+// H = higherOrderScatteringSource. The bound ("no light created"): integrated over all
+// directions, a particle's octaves 1.. add at most the light pass 1 removed on the way to it,
+// a_k (1 - T_k) I_0, so that single plus higher orders never scatter more than a particle fully
+// lit by the sun at the cloud's edge, a_k I_0: s_k = min(1, a_k (1 - T_k) / Hbar), Hbar the
+// octaves' integral over the sphere (their phase functions have mean 1).
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -16,6 +31,7 @@
 
 #include "cloudlayer/Cloud.h"
 #include "cloudlayer/ForwardScattering.h"
+#include "cloudlayer/MultipleScatteringAmbient.h"
 #include "cloudlayer/PhaseFunction.h"
 
 namespace cloudlayer
@@ -25,13 +41,21 @@ struct EyeScatteringSettings
 {
   PhaseFunction phase = PhaseFunction::cloudDroplets();
   ScatteringMode mode = ScatteringMode::Bounded;
+  /// Higher scattering orders (the octaves above); none when empty (default: the two passes of
+  /// the paper alone). Validated by validateOctaves.
+  std::optional<MultipleScatteringOctaves> multipleScattering;
+  /// The sunlight at the cloud's edge that pass 1 was run with (ForwardScatteringSettings::
+  /// sunlight): turns I_k into a transmittance for the octaves. Finite, >= 0 per component; a
+  /// zero component adds nothing to that channel. Unused without multipleScattering.
+  glm::vec3 sunlight{ 1.0f };
 };
 
 /// Per-particle splat colours for an eye at `eyePosition` (metres, cloud frame): each particle
 /// sees the eye along its own direction. `incident` is pass 1's I_k (same order as the
 /// particles); `directionToSun` as for computeForwardScattering. An eye exactly at a particle's
 /// centre uses the sun's direction for that particle (theta = 0 is as good as any: the particle
-/// surrounds the eye). Throws InputError on mismatched sizes or a non-finite input.
+/// surrounds the eye). Throws InputError on mismatched sizes, a non-finite input or invalid
+/// octaves / sunlight.
 std::vector<glm::vec3> computeEyeScattering(const Particles& particles,
   std::span<const glm::vec3> incident, const glm::dvec3& directionToSun,
   const glm::dvec3& eyePosition, const EyeScatteringSettings& settings = {});

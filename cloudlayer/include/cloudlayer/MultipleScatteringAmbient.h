@@ -29,6 +29,9 @@
 // is albedo * sum (albedo b)^i exp(-a^i tau) <= albedo (1 - (albedo b)^N) / (1 - albedo b). In a
 // deep cloud, octave i integrated over depth gives (b / a)^i times octave 0's: with b > a the
 // light would grow with every octave added, so b <= a is required.
+#include <string>
+#include <string_view>
+
 #include "cloudlayer/PhaseFunction.h"
 
 namespace cloudlayer
@@ -48,6 +51,13 @@ struct MultipleScatteringOctaves
 
 /// Throws InputError unless every field is in its documented range (NaN fails).
 void validateOctaves(const MultipleScatteringOctaves& octaves);
+
+/// "octaves" (the defaults) or "octaves:A:B:C:N" (extinctionScale, contributionScale,
+/// eccentricityScale, octaves), validated. Throws InputError with the expected forms otherwise.
+MultipleScatteringOctaves parseOctaves(std::string_view text);
+
+/// The spelling parseOctaves reads back: "octaves:A:B:C:N" (shortest round-trip numbers).
+std::string octavesName(const MultipleScatteringOctaves& octaves);
 
 /// S(tau, theta) above, all octaves. `opticalDepthToSun` >= 0 (negative is clamped to 0),
 /// `cosTheta` as in PhaseFunction (dot of the direction sunlight travels with the direction to
