@@ -69,6 +69,10 @@ double higherOrders(double incident, double sunlight, double cosTheta, double al
   const double integral =
     4.0 * M_PI * higherOrderScatteringSource(tau, 0.0, albedo, PhaseFunction::isotropic(), o);
   const double allowed = std::clamp(albedo, 0.0, 1.0) * (1.0 - transmittance);
+  if (o.bound == OctaveBound::Series)
+  {
+    return h; // bounded by the series itself (validateOctaves: b <= a)
+  }
   return integral > allowed ? h * (allowed / integral) : h;
 }
 

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numbers>
 #include <string>
+#include <utility>
 
 #include "cloudlayer/Errors.h"
 
@@ -59,14 +60,28 @@ MultipleScatteringOctaves parseOctaves(std::string_view text)
 {
   const auto fail = [&]() {
     return InputError("multiple scattering '" + escapeForMessage(text) +
-      "': expected octaves or octaves:A:B:C:N (0 < A <= 1, 0 <= B <= A, 0 <= C <= 1, N in 1..32)");
+      "': expected octaves[_series] or octaves[_series]:A:B:C:N (0 < A <= 1, 0 <= B <= A, 0 <= C <= 1, N in 1..32)");
   };
   MultipleScatteringOctaves o;
-  if (text == "octaves")
+  std::string_view rest = text;
+  for (const auto& [prefix, bound] :
+    { std::pair{ std::string_view("octaves_series"), OctaveBound::Series },
+      std::pair{ std::string_view("octaves"), OctaveBound::LightRemoved } })
+  {
+    if (rest.starts_with(prefix))
+    {
+      o.bound = bound;
+      rest.remove_prefix(prefix.size());
+      break;
+    }
+  }
+  if (rest.size() == text.size())
+    throw fail(); // neither prefix
+  if (rest.empty())
     return o;
-  if (!text.starts_with("octaves:"))
+  if (rest.front() != ':')
     throw fail();
-  std::string_view rest = text.substr(8);
+  rest.remove_prefix(1);
   std::array<double, 3> scales{};
   for (double& value : scales)
   {
@@ -100,7 +115,7 @@ MultipleScatteringOctaves parseOctaves(std::string_view text)
 
 std::string octavesName(const MultipleScatteringOctaves& o)
 {
-  std::string s = "octaves";
+  std::string s = o.bound == OctaveBound::Series ? "octaves_series" : "octaves";
   for (double v : { o.extinctionScale, o.contributionScale, o.eccentricityScale })
   {
     std::array<char, 32> buffer{};

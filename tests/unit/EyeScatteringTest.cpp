@@ -168,8 +168,8 @@ TEST(EyeScattering, OctavesAreZeroAtAlbedoZero)
 // albedo * I_0 (a particle lit by the unattenuated sun), and the higher orders add at most
 // albedo * (I_0 - I_k), the light removed on the way in. Midpoint rule in cos(theta), 4000
 // nodes (the droplet forward peak is resolved to 1e-4, MultipleScatteringAmbientTest); the
-// 2e-3 slack covers it and float rounding. Deep inside (I_k -> 0) the octaves give light where
-// single scattering gives none.
+// 2e-3 slack covers it and float rounding. Deep inside (I_k small) the octaves give far more
+// light than single scattering (at I_k = 0, an infinite depth, both give none).
 TEST(EyeScattering, OctavesAreBoundedByTheLightRemoved)
 {
   MultipleScatteringOctaves strong; // b = a = 1: every octave as strong as octave 0
@@ -196,17 +196,46 @@ TEST(EyeScattering, OctavesAreBoundedByTheLightRemoved)
         EXPECT_LE(total, albedo * (1.0 + 2e-3)) << albedo << " " << incident;
         EXPECT_LE(total - single, albedo * (1.0 - incident) + 2e-3) << albedo << " " << incident;
         EXPECT_GE(total, single * (1.0 - 1e-6));
-        if (incident == 0.0)
-          EXPECT_GT(total, 0.1 * albedo);
+        if (incident == 1e-3 && o.extinctionScale == 0.5) // tau 6.9: octave 1 alone is 16 b I_k
+        {
+          EXPECT_GT(total, 5.0 * single);
+        }
         if (incident == 1.0)
+        {
           EXPECT_NEAR(total, single, 1e-6); // nothing removed: nothing to add
+        }
       }
+}
+
+// OctaveBound::Series keeps only the series' bound: albedo / (1 - albedo b) I_0 in all, and
+// adds light at the lit edge (I_k = I_0) where LightRemoved adds none.
+TEST(EyeScattering, SeriesBoundIsTheGeometricSeries)
+{
+  MultipleScatteringOctaves o;
+  o.bound = OctaveBound::Series;
+  const EyeScatteringSettings s = withOctaves(o);
+  for (float albedo : { 0.5f, 1.0f })
+    for (double incident : { 1.0, 0.3, 0.0 })
+    {
+      const int n = 4000;
+      double total = 0.0;
+      for (int i = 0; i < n; ++i)
+        total += shaded(incident, albedo, -1.0 + (i + 0.5) * 2.0 / n, s);
+      total *= 2.0 / n * 2.0 * M_PI;
+      EXPECT_LE(total, albedo / (1.0 - albedo * o.contributionScale) * (1.0 + 2e-3));
+      if (incident == 1.0)
+      {
+        EXPECT_GT(total, albedo * (1.0 + 0.5 * albedo * o.contributionScale));
+      }
+    }
 }
 
 // More albedo, more light, in every direction and depth.
 TEST(EyeScattering, OctavesAreMonotoneInAlbedo)
 {
-  const EyeScatteringSettings s = withOctaves();
+  MultipleScatteringOctaves series;
+  series.bound = OctaveBound::Series;
+  for (const EyeScatteringSettings& s : { withOctaves(), withOctaves(series) })
   for (double incident : { 0.9, 0.3, 0.01, 0.0 })
     for (double mu : { -1.0, 0.0, 0.95 })
     {

@@ -136,8 +136,13 @@ TEST(MultipleScatteringAmbient, ParsesAndNamesOctaves)
   EXPECT_EQ(o.eccentricityScale, 0.25);
   EXPECT_EQ(o.octaves, 4);
   EXPECT_EQ(cloudlayer::octavesName(o), "octaves:0.8:0.65:0.25:4");
+  EXPECT_EQ(o.bound, cloudlayer::OctaveBound::LightRemoved);
+  EXPECT_EQ(cloudlayer::parseOctaves("octaves_series").bound, cloudlayer::OctaveBound::Series);
+  const MultipleScatteringOctaves s = cloudlayer::parseOctaves("octaves_series:1:0.9:0:16");
+  EXPECT_EQ(s.bound, cloudlayer::OctaveBound::Series);
+  EXPECT_EQ(cloudlayer::octavesName(s), "octaves_series:1:0.9:0:16");
   for (const char* bad : { "", "octave", "octaves:", "octaves:0.5:0.5:0.5", "octaves:0.5:0.5:0.5:8:1",
          "octaves:0.5:0.6:0.5:8", "octaves:0.5:0.5:0.5:0", "octaves:0.5:0.5:0.5:33",
-         "octaves:nan:0.5:0.5:8", "octaves: 0.5:0.5:0.5:8", "octaves:0.5:0.5:0.5:8x" })
+         "octaves:nan:0.5:0.5:8", "octaves: 0.5:0.5:0.5:8", "octaves:0.5:0.5:0.5:8x", "octaves_serie", "octaves_series:", "octavesx" })
     EXPECT_THROW(cloudlayer::parseOctaves(bad), cloudlayer::InputError) << bad;
 }

@@ -2,12 +2,12 @@
 // against the Monte Carlo reference: a measurement driver, disabled by default (it needs Monte
 // Carlo images, minutes each to render). Render them with
 //
-//   for v in front:180 side:90 back:0; do sim_demo shade --type cumulus_humilis --seed 1 \
+//   for v in front:180 side:90 back:0; do sim_demo shade --type cumulus_humilis --seed 1
 //     --size 48 --sun-elev 20 --sun-az ${v#*:} --spp 1024 --out DIR/${v%:*}; done
 //
-// then run
+// (one line each), then run
 //
-//   CLOUDLAYER_OCTAVE_FIT_DIR=DIR cloudlayer_unit_tests \
+//   CLOUDLAYER_OCTAVE_FIT_DIR=DIR cloudlayer_unit_tests
 //     --gtest_also_run_disabled_tests --gtest_filter='*OctaveFit*'
 //
 // It rebuilds the same cloud, camera (shade's framing view) and sun, renders splats_cpu with and
@@ -142,20 +142,23 @@ TEST(MultipleScatteringFit, DISABLED_OctaveFitAgainstMonteCarlo)
     for (double b : scales)
       for (double c : { 0.0, 0.25, 0.5, 0.75, 1.0 })
         for (int n : { 2, 4, 8, 16 })
+          for (OctaveBound bound : { OctaveBound::LightRemoved, OctaveBound::Series })
         {
           if (b > a)
             continue;
-          Point p{ { n, a, b, c }, {} };
+          Point p{ { n, a, b, c, bound }, {} };
           for (const View& v : views)
             p.err.push_back(relRmse(render(particles, v, p.o).view(), v.monteCarlo.view()));
           grid.push_back(std::move(p));
         }
   // Best point by mean rel_rmse over the views whose mask is set.
-  const auto best = [&](const std::vector<bool>& use) {
+  const auto best = [&](const std::vector<bool>& use, std::optional<OctaveBound> only = std::nullopt) {
     std::size_t bestIndex = 0;
     double bestScore = 1e300;
     for (std::size_t i = 0; i < grid.size(); ++i)
     {
+      if (only && grid[i].o.bound != *only)
+        continue;
       double s = 0.0;
       for (std::size_t k = 0; k < views.size(); ++k)
         s += use[k] ? grid[i].err[k] : 0.0;
@@ -173,6 +176,12 @@ TEST(MultipleScatteringFit, DISABLED_OctaveFitAgainstMonteCarlo)
     envOr("CLOUDLAYER_OCTAVE_FIT_TYPE", "cumulus_humilis").c_str(), (unsigned long long)options.seed,
     views[0].monteCarlo.width, grid.size(), pass1Ms, bareEyeMs, octaveEyeMs);
   std::printf("fit on all views: %s\n", octavesName(all.o).c_str());
+  for (OctaveBound bound : { OctaveBound::LightRemoved, OctaveBound::Series })
+  {
+    const Point& p = grid[best({ true, true, true }, bound)];
+    std::printf("  best with this bound: %s: front %.3f side %.3f back %.3f\n", octavesName(p.o).c_str(),
+      p.err[0], p.err[1], p.err[2]);
+  }
   std::printf("%-6s %10s %12s %14s %24s\n", "view", "bare", "default", "fitted(all)", "fitted(other two)");
   Point defaults{ {}, {} };
   for (const View& v : views)

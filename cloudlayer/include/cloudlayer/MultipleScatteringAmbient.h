@@ -37,6 +37,19 @@
 namespace cloudlayer
 {
 
+/// How the shading bounds the octaves it adds (EyeScattering.h).
+enum class OctaveBound
+{
+  /// Per particle, octaves 1.. integrated over directions add at most albedo (1 - T) I_0, the
+  /// light removed from the sunbeam on the way in: no particle scatters more than albedo I_0.
+  LightRemoved,
+  /// Only the series' own bound: per particle at most albedo (1 - (albedo b)^N) / (1 - albedo b)
+  /// I_0 in all; with b <= a the octaves integrated over a deep medium's depth stay finite, but a
+  /// particle near the lit face may scatter more than the sunlight it receives directly (as the
+  /// diffuse light inside a real cloud does).
+  Series,
+};
+
 struct MultipleScatteringOctaves
 {
   /// N, in [1, 32]. With 1 the sum is the single-scattering term alone.
@@ -47,16 +60,18 @@ struct MultipleScatteringOctaves
   double contributionScale = 0.5;
   /// c: octave i's asymmetry parameter is g c^i, in [0, 1].
   double eccentricityScale = 0.5;
+  OctaveBound bound = OctaveBound::LightRemoved;
 };
 
 /// Throws InputError unless every field is in its documented range (NaN fails).
 void validateOctaves(const MultipleScatteringOctaves& octaves);
 
 /// "octaves" (the defaults) or "octaves:A:B:C:N" (extinctionScale, contributionScale,
-/// eccentricityScale, octaves), validated. Throws InputError with the expected forms otherwise.
+/// eccentricityScale, octaves), validated; "octaves_series" in place of "octaves" selects
+/// OctaveBound::Series. Throws InputError with the expected forms otherwise.
 MultipleScatteringOctaves parseOctaves(std::string_view text);
 
-/// The spelling parseOctaves reads back: "octaves:A:B:C:N" (shortest round-trip numbers).
+/// The spelling parseOctaves reads back: "octaves[_series]:A:B:C:N" (shortest round-trip numbers).
 std::string octavesName(const MultipleScatteringOctaves& octaves);
 
 /// S(tau, theta) above, all octaves. `opticalDepthToSun` >= 0 (negative is clamped to 0),
