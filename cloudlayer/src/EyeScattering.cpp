@@ -1,6 +1,7 @@
 #include "cloudlayer/EyeScattering.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <string>
 
@@ -54,25 +55,24 @@ glm::dvec3 checkInputs(const Particles& particles, std::span<const glm::vec3> in
   return checkedUnit(directionToSun, "sun direction");
 }
 
-// Octaves 1.. per unit sunlight for one channel, bounded (see the header).
-double higherOrders(double incident, double sunlight, double cosTheta, double albedo,
-  const EyeScatteringSettings& settings)
+// Octaves 1.. per unit sunlight for one channel, bounded (see the header); `phases` holds
+// p_i(theta) / (4 pi).
+double higherOrders(double incident, double sunlight, double albedo, std::span<const double> phases,
+  const MultipleScatteringOctaves& o)
 {
   if (!(sunlight > 0.0) || !(albedo > 0.0))
   {
     return 0.0;
   }
-  const MultipleScatteringOctaves& o = *settings.multipleScattering;
   const double transmittance = std::clamp(incident / sunlight, 0.0, 1.0);
   const double tau = transmittance > 0.0 ? -std::log(transmittance) : 745.0; // exp(-745) = 0
-  const double h = higherOrderScatteringSource(tau, cosTheta, albedo, settings.phase, o);
-  const double integral =
-    4.0 * M_PI * higherOrderScatteringSource(tau, 0.0, albedo, PhaseFunction::isotropic(), o);
-  const double allowed = std::clamp(albedo, 0.0, 1.0) * (1.0 - transmittance);
+  double integral = 0.0;
+  const double h = higherOrderSourceFromPhases(tau, albedo, phases, o, integral);
   if (o.bound == OctaveBound::Series)
   {
     return h; // bounded by the series itself (validateOctaves: b <= a)
   }
+  const double allowed = std::clamp(albedo, 0.0, 1.0) * (1.0 - transmittance);
   return integral > allowed ? h * (allowed / integral) : h;
 }
 
@@ -84,6 +84,16 @@ std::vector<glm::vec3> shade(const Particles& particles, std::span<const glm::ve
   std::vector<glm::vec3> colours(particles.size());
   const bool paper = settings.mode == ScatteringMode::Paper;
   constexpr double INV_4PI = 1.0 / (4.0 * M_PI);
+  std::vector<PhaseFunction> octavePhases; // p_i, asymmetry scaled by c^i
+  if (settings.multipleScattering)
+  {
+    double c = 1.0;
+    for (int i = 0; i < settings.multipleScattering->octaves; ++i)
+    {
+      octavePhases.push_back(scaledEccentricity(settings.phase, c));
+      c *= settings.multipleScattering->eccentricityScale;
+    }
+  }
   parallelFor(particles.size(), [&](std::size_t begin, std::size_t end) {
     for (std::size_t k = begin; k < end; ++k)
     {
@@ -97,11 +107,18 @@ std::vector<glm::vec3> shade(const Particles& particles, std::span<const glm::ve
       if (settings.multipleScattering)
       {
         const double scale = paper ? double(particles.tau[k]) : 1.0;
+        std::array<double, 32> phases{}; // N <= 32 (validateOctaves)
+        for (std::size_t i = 0; i < octavePhases.size(); ++i)
+        {
+          phases[i] = octavePhases[i](cosTheta) * INV_4PI;
+        }
+        const std::span<const double> used(phases.data(), octavePhases.size());
         glm::vec3 higher{ 0.0f };
         for (int c = 0; c < 3; ++c)
         {
           higher[c] = float(scale * settings.sunlight[c] *
-            higherOrders(incident[k][c], settings.sunlight[c], cosTheta, particles.albedo[k], settings));
+            higherOrders(incident[k][c], settings.sunlight[c], particles.albedo[k], used,
+              *settings.multipleScattering));
         }
         colours[k] += particles.colour[k] * higher;
       }

@@ -126,6 +126,31 @@ std::string octavesName(const MultipleScatteringOctaves& o)
   return s + ':' + std::to_string(o.octaves);
 }
 
+double higherOrderSourceFromPhases(double tau,
+  double albedo,
+  std::span<const double> phaseOverFourPi,
+  const MultipleScatteringOctaves& o,
+  double& integral)
+{
+  const double t = std::max(tau, 0.0);
+  const double w = std::clamp(albedo, 0.0, 1.0);
+  const std::size_t n = std::min(std::size_t(std::max(o.octaves, 0)), phaseOverFourPi.size());
+  double weight = w * o.contributionScale; // (albedo b)^i, from i = 1
+  double extinction = o.extinctionScale;   // a^i
+  double sum = 0.0;
+  double total = 0.0;
+  for (std::size_t i = 1; i < n; ++i)
+  {
+    const double term = weight * std::exp(-extinction * t);
+    sum += term * phaseOverFourPi[i];
+    total += term;
+    weight *= w * o.contributionScale;
+    extinction *= o.extinctionScale;
+  }
+  integral = w * total;
+  return w * sum;
+}
+
 PhaseFunction scaledEccentricity(const PhaseFunction& phase, double factor)
 {
   const double f = std::clamp(factor, 0.0, 1.0);

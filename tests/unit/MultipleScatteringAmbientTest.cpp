@@ -1,5 +1,6 @@
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -145,4 +146,29 @@ TEST(MultipleScatteringAmbient, ParsesAndNamesOctaves)
          "octaves:0.5:0.6:0.5:8", "octaves:0.5:0.5:0.5:0", "octaves:0.5:0.5:0.5:33",
          "octaves:nan:0.5:0.5:8", "octaves: 0.5:0.5:0.5:8", "octaves:0.5:0.5:0.5:8x", "octaves_serie", "octaves_series:", "octavesx" })
     EXPECT_THROW(cloudlayer::parseOctaves(bad), cloudlayer::InputError) << bad;
+}
+
+// The prepared form matches higherOrderScatteringSource, and its integral the sphere integral.
+TEST(MultipleScatteringAmbient, FromPhasesMatchesTheDirectForm)
+{
+  const PhaseFunction phase = PhaseFunction::cloudDroplets();
+  MultipleScatteringOctaves o;
+  o.extinctionScale = 0.8;
+  o.contributionScale = 0.65;
+  o.eccentricityScale = 0.75;
+  for (double mu : { -1.0, 0.1, 0.99 })
+    for (double tau : { 0.0, 1.5, 12.0 })
+      for (double albedo : { 0.3, 1.0 })
+      {
+        std::vector<double> phases;
+        double c = 1.0;
+        for (int i = 0; i < o.octaves; ++i, c *= o.eccentricityScale)
+          phases.push_back(cloudlayer::scaledEccentricity(phase, c)(mu) / FOUR_PI);
+        double integral = 0.0;
+        const double h = cloudlayer::higherOrderSourceFromPhases(tau, albedo, phases, o, integral);
+        EXPECT_NEAR(h, cloudlayer::higherOrderScatteringSource(tau, mu, albedo, phase, o), 1e-12 * (1 + h));
+        const double iso = FOUR_PI * cloudlayer::higherOrderScatteringSource(
+          tau, 0.0, albedo, PhaseFunction::isotropic(), o);
+        EXPECT_NEAR(integral, iso, 1e-12);
+      }
 }

@@ -194,6 +194,20 @@ TEST(MultipleScatteringFit, DISABLED_OctaveFitAgainstMonteCarlo)
     std::printf("%-6s %10.3f %12.3f %14.3f %10.3f (%s)\n", views[k].name.c_str(), bare[k],
       defaults.err[k], all.err[k], loo.err[k], octavesName(loo.o).c_str());
   }
+  // Light in the image relative to the reference's (sum of all channels): below 1 means the term
+  // brings in no more light than full multiple scattering has.
+  const auto total = [](const LinearImage& im) {
+    double t = 0.0;
+    for (float v : im.rgb)
+      t += v;
+    return t;
+  };
+  for (const View& v : views)
+  {
+    std::printf("%-6s light / montecarlo's: bare %.3f, fitted(all) %.3f\n", v.name.c_str(),
+      total(render(particles, v, std::nullopt)) / total(v.monteCarlo),
+      total(render(particles, v, all.o)) / total(v.monteCarlo));
+  }
   // The claim the fit has to support: the fitted term brings every view closer to the reference.
   for (std::size_t k = 0; k < views.size(); ++k)
   {

@@ -29,6 +29,7 @@
 // is albedo * sum (albedo b)^i exp(-a^i tau) <= albedo (1 - (albedo b)^N) / (1 - albedo b). In a
 // deep cloud, octave i integrated over depth gives (b / a)^i times octave 0's: with b > a the
 // light would grow with every octave added, so b <= a is required.
+#include <span>
 #include <string>
 #include <string_view>
 
@@ -89,6 +90,17 @@ double higherOrderScatteringSource(double opticalDepthToSun,
   double albedo,
   const PhaseFunction& phase,
   const MultipleScatteringOctaves& octaves = {});
+
+/// higherOrderScatteringSource for phase values evaluated once per direction (the eye pass shades
+/// three channels and many particles with the same octaves): `phaseOverFourPi[i]` is
+/// scaledEccentricity(phase, c^i)(cosTheta) / (4 pi) for i in [0, N). Returns the source and
+/// writes its integral over all directions (albedo sum_{i>=1} (albedo b)^i exp(-a^i tau)) to
+/// `integral`. The octaves are not validated here (validate once with validateOctaves).
+double higherOrderSourceFromPhases(double opticalDepthToSun,
+  double albedo,
+  std::span<const double> phaseOverFourPi,
+  const MultipleScatteringOctaves& octaves,
+  double& integral);
 
 /// The phase function with its asymmetry scaled by `factor` in [0, 1] (unchanged for isotropic
 /// and Rayleigh).
