@@ -13,7 +13,8 @@
 // It rebuilds the same cloud, camera (shade's framing view) and sun, renders splats_cpu with and
 // without the octaves over a coarse grid of (A, B, C, N), prints rel_rmse against each view's
 // montecarlo.pfm, the best fit over all views and, for each view, the fit on the other two
-// tested on it (leave one out). CLOUDLAYER_OCTAVE_FIT_TYPE / _SEED / _ELEV override the cloud
+// tested on it (leave one out), the same per OctaveBound, and the spellings listed in
+// CLOUDLAYER_OCTAVE_FIT_ALSO (comma separated: test another seed's fit). CLOUDLAYER_OCTAVE_FIT_TYPE / _SEED / _ELEV override the cloud
 // type (default cumulus_humilis), seed (1) and sun elevation (20 degrees).
 #include <algorithm>
 #include <chrono>
@@ -181,6 +182,27 @@ TEST(MultipleScatteringFit, DISABLED_OctaveFitAgainstMonteCarlo)
     const Point& p = grid[best({ true, true, true }, bound)];
     std::printf("  best with this bound: %s: front %.3f side %.3f back %.3f\n", octavesName(p.o).c_str(),
       p.err[0], p.err[1], p.err[2]);
+    for (std::size_t k = 0; k < views.size(); ++k)
+    {
+      std::vector<bool> use(views.size(), true);
+      use[k] = false;
+      const Point& loo = grid[best(use, bound)];
+      std::printf("    fit without %s: %s, on %s %.3f\n", views[k].name.c_str(),
+        octavesName(loo.o).c_str(), views[k].name.c_str(), loo.err[k]);
+    }
+  }
+  // Given spellings (e.g. a fit on another seed), comma separated.
+  std::string also = envOr("CLOUDLAYER_OCTAVE_FIT_ALSO", "");
+  while (!also.empty())
+  {
+    const std::size_t comma = also.find(',');
+    const std::string spec = also.substr(0, comma);
+    also = comma == std::string::npos ? "" : also.substr(comma + 1);
+    const MultipleScatteringOctaves o = parseOctaves(spec);
+    std::printf("  given %s:", spec.c_str());
+    for (const View& v : views)
+      std::printf(" %s %.3f", v.name.c_str(), relRmse(render(particles, v, o).view(), v.monteCarlo.view()));
+    std::printf("\n");
   }
   std::printf("%-6s %10s %12s %14s %24s\n", "view", "bare", "default", "fitted(all)", "fitted(other two)");
   Point defaults{ {}, {} };
