@@ -172,11 +172,16 @@ TEST(EyeScattering, OctavesAreZeroAtAlbedoZero)
 // light than single scattering (at I_k = 0, an infinite depth, both give none).
 TEST(EyeScattering, OctavesAreBoundedByTheLightRemoved)
 {
-  MultipleScatteringOctaves strong; // b = a = 1: every octave as strong as octave 0
+  MultipleScatteringOctaves half; // a = b = c = 0.5
+  half.extinctionScale = 0.5;
+  half.contributionScale = 0.5;
+  half.eccentricityScale = 0.5;
+  half.bound = OctaveBound::LightRemoved;
+  MultipleScatteringOctaves strong = half; // b = a = 1: every octave as strong as octave 0
   strong.extinctionScale = 1.0;
   strong.contributionScale = 1.0;
   strong.octaves = 16;
-  for (const MultipleScatteringOctaves& o : { MultipleScatteringOctaves{}, strong })
+  for (const MultipleScatteringOctaves& o : { half, strong })
     for (float albedo : { 0.5f, 0.9f, 1.0f })
       for (double incident : { 1.0, 0.9, 0.5, 0.1, 1e-3, 0.0 })
       {
@@ -211,8 +216,8 @@ TEST(EyeScattering, OctavesAreBoundedByTheLightRemoved)
 // adds light at the lit edge (I_k = I_0) where LightRemoved adds none.
 TEST(EyeScattering, SeriesBoundIsTheGeometricSeries)
 {
-  MultipleScatteringOctaves o;
-  o.bound = OctaveBound::Series;
+  const MultipleScatteringOctaves o; // the defaults: Series
+  EXPECT_EQ(o.bound, OctaveBound::Series);
   const EyeScatteringSettings s = withOctaves(o);
   for (float albedo : { 0.5f, 1.0f })
     for (double incident : { 1.0, 0.3, 0.0 })
@@ -233,9 +238,9 @@ TEST(EyeScattering, SeriesBoundIsTheGeometricSeries)
 // More albedo, more light, in every direction and depth.
 TEST(EyeScattering, OctavesAreMonotoneInAlbedo)
 {
-  MultipleScatteringOctaves series;
-  series.bound = OctaveBound::Series;
-  for (const EyeScatteringSettings& s : { withOctaves(), withOctaves(series) })
+  MultipleScatteringOctaves removed;
+  removed.bound = OctaveBound::LightRemoved;
+  for (const EyeScatteringSettings& s : { withOctaves(), withOctaves(removed) })
   for (double incident : { 0.9, 0.3, 0.01, 0.0 })
     for (double mu : { -1.0, 0.0, 0.95 })
     {
@@ -254,7 +259,7 @@ TEST(EyeScattering, OctavesRejectBadSettings)
   const Particles ps = oneParticle();
   const std::vector<glm::vec3> one{ glm::vec3(0.5f) };
   EyeScatteringSettings s = withOctaves();
-  s.multipleScattering->contributionScale = 0.9; // above extinctionScale
+  s.multipleScattering->contributionScale = 0.9; // above extinctionScale 0.8
   EXPECT_THROW(computeEyeScatteringForDirection(ps, one, { 0, 0, 1 }, { 1, 0, 0 }, s), InputError);
   s = withOctaves();
   s.sunlight = glm::vec3(1.0f, NAN, 1.0f);

@@ -117,7 +117,7 @@ TEST(MultipleScatteringAmbient, RejectsInvalidOctaves)
   EXPECT_THROW(
     cloudlayer::multipleScatteringSource(1.0, 0.0, 1.0, phase, o), cloudlayer::InputError);
   o = {};
-  o.contributionScale = 0.6; // above extinctionScale 0.5: would grow with every octave
+  o.contributionScale = o.extinctionScale + 0.1; // would grow with every octave
   EXPECT_THROW(cloudlayer::validateOctaves(o), cloudlayer::InputError);
   o = {};
   o.extinctionScale = std::nan("");
@@ -131,6 +131,8 @@ TEST(MultipleScatteringAmbient, ParsesAndNamesOctaves)
 {
   const MultipleScatteringOctaves d = cloudlayer::parseOctaves("octaves");
   EXPECT_EQ(d.octaves, MultipleScatteringOctaves{}.octaves);
+  EXPECT_EQ(d.extinctionScale, MultipleScatteringOctaves{}.extinctionScale);
+  EXPECT_EQ(d.bound, cloudlayer::OctaveBound::LightRemoved);
   const MultipleScatteringOctaves o = cloudlayer::parseOctaves("octaves:0.8:0.65:0.25:4");
   EXPECT_EQ(o.extinctionScale, 0.8);
   EXPECT_EQ(o.contributionScale, 0.65);

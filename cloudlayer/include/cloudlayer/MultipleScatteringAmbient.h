@@ -51,23 +51,31 @@ enum class OctaveBound
   Series,
 };
 
+// Defaults: fitted against the Monte Carlo reference (MonteCarloRenderer.h) by a grid search
+// (tests/unit/MultipleScatteringFitTest.cpp: A, B in {0.2 .. 1}, C in {0, .25, .5, .75, 1},
+// N in {2, 4, 8, 16}, both bounds), mean rel_rmse over front-, side- and back-lit views of
+// cumulus_humilis seed 1 (48 px, 1024 spp, sun elevation 20 degrees): A 0.8, B 0.65, C 0.75,
+// N 8 with OctaveBound::Series. On seed 2, unseen, it gives rel_rmse 0.28 / 0.45 / 0.22 against
+// 0.76 / 0.88 / 0.69 for the two passes alone. (The placeholder 0.5 / 0.5 / 0.5 / 8 gave
+// 0.48 / 0.46 / 0.44 there.)
 struct MultipleScatteringOctaves
 {
   /// N, in [1, 32]. With 1 the sum is the single-scattering term alone.
   int octaves = 8;
   /// a: octave i sees optical depth a^i tau, in (0, 1].
-  double extinctionScale = 0.5;
+  double extinctionScale = 0.8;
   /// b: octave i is weighted b^i, in [0, extinctionScale].
-  double contributionScale = 0.5;
+  double contributionScale = 0.65;
   /// c: octave i's asymmetry parameter is g c^i, in [0, 1].
-  double eccentricityScale = 0.5;
-  OctaveBound bound = OctaveBound::LightRemoved;
+  double eccentricityScale = 0.75;
+  OctaveBound bound = OctaveBound::Series;
 };
 
 /// Throws InputError unless every field is in its documented range (NaN fails).
 void validateOctaves(const MultipleScatteringOctaves& octaves);
 
-/// "octaves" (the defaults) or "octaves:A:B:C:N" (extinctionScale, contributionScale,
+/// "octaves" (the defaults but OctaveBound::LightRemoved), "octaves_series" (the defaults) or
+/// "octaves:A:B:C:N" (extinctionScale, contributionScale,
 /// eccentricityScale, octaves), validated; "octaves_series" in place of "octaves" selects
 /// OctaveBound::Series. Throws InputError with the expected forms otherwise.
 MultipleScatteringOctaves parseOctaves(std::string_view text);
