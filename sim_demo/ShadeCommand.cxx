@@ -298,7 +298,8 @@ int shadeCommand(const Args& args)
     "with single scattering only (single_scattering.pfm), with the paper's GPU read-back shading\n"
     "in 8 bits and in float (splats_gl_u8.pfm, splats_gl_f32.pfm; needs a GL context, --backend),\n"
     "and the Monte Carlo reference (montecarlo.pfm, when its estimated cost fits or --spp is\n"
-    "given), each compared with each reference.",
+    "given), each compared with each reference; with --multiple-scattering also splats_cpu plus\n"
+    "higher scattering orders (splats_cpu_ms.pfm).",
     { { "--type", "TYPE", "cloud type (CONTRACTS.md §3)" },
       { "--seed", "N", "builder seed, 0..2147483647 (default 1)" },
       { "--particles", "FILE", "particle file (docs/particle-format.md) or CSV x,y,z,radius,tau,albedo" },

@@ -56,6 +56,17 @@ void validateOctaves(const MultipleScatteringOctaves& o)
     throw InputError("multiple scattering: eccentricityScale must be in [0, 1]");
 }
 
+MultipleScatteringOctaves seriesFitOctaves()
+{
+  MultipleScatteringOctaves o;
+  o.octaves = 8;
+  o.extinctionScale = 0.8;
+  o.contributionScale = 0.65;
+  o.eccentricityScale = 0.75;
+  o.bound = OctaveBound::Series;
+  return o;
+}
+
 MultipleScatteringOctaves parseOctaves(std::string_view text)
 {
   const auto fail = [&]() {
@@ -78,7 +89,7 @@ MultipleScatteringOctaves parseOctaves(std::string_view text)
   if (rest.size() == text.size())
     throw fail(); // neither prefix
   if (rest.empty())
-    return o;
+    return o.bound == OctaveBound::Series ? seriesFitOctaves() : o;
   if (rest.front() != ':')
     throw fail();
   rest.remove_prefix(1);

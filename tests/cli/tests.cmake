@@ -144,6 +144,13 @@ set(CLI_DEFS "-DSTDOUT_REGEX=GL read-back shadings skipped \\(no GL context: bac
   -DFILE_EXISTS=${CLI_OUT}/shade_no_gl/splats_cpu.pfm -DUNSET_ENV=DISPLAY)
 cli_test(shade_no_gl unit 0 shade --particles ${CMAKE_CURRENT_LIST_DIR}/../data/particles/three.csv --size 16
   --backend x --out ${CLI_OUT}/shade_no_gl)
+# --multiple-scattering adds splats_cpu_ms (the eye pass with the octaves, EyeScattering.h).
+set(CLI_DEFS "-DSTDOUT_REGEX=splats_cpu_ms [0-9.]+ ms, rel_rmse against montecarlo [0-9.]+"
+  -DFILE_EXISTS=${CLI_OUT}/shade_ms/splats_cpu_ms.pfm -DUNSET_ENV=DISPLAY)
+cli_test(shade_multiple_scattering unit 0 shade --particles ${CMAKE_CURRENT_LIST_DIR}/../data/particles/three.csv
+  --size 16 --spp 4 --backend x --multiple-scattering octaves_series --out ${CLI_OUT}/shade_ms)
+set(CLI_DEFS "-DSTDERR_REGEX=^error: multiple scattering 'octaves:0.5:0.7:0.5:8': expected octaves" -DSTDERR_LINES=1)
+cli_test(shade_bad_octaves unit 2 shade --type stratus --multiple-scattering octaves:0.5:0.7:0.5:8)
 set(CLI_DEFS "-DSTDERR_REGEX=^error: sim_demo shade: --type: expected one of .*, found 'cumulus_mediocre' \\(did you mean 'cumulus_mediocris'\\?\\)" -DSTDERR_LINES=1)
 cli_test(shade_bad_type unit 2 shade --type cumulus_mediocre --seed 1)
 set(CLI_DEFS "-DSTDERR_REGEX=^error: sim_demo shade: expected either --type TYPE --seed N or --particles FILE" -DSTDERR_LINES=1)

@@ -181,7 +181,7 @@ TEST(EyeScattering, OctavesAreBoundedByTheLightRemoved)
   strong.extinctionScale = 1.0;
   strong.contributionScale = 1.0;
   strong.octaves = 16;
-  for (const MultipleScatteringOctaves& o : { half, strong })
+  for (const MultipleScatteringOctaves& o : { half, strong, MultipleScatteringOctaves{} })
     for (float albedo : { 0.5f, 0.9f, 1.0f })
       for (double incident : { 1.0, 0.9, 0.5, 0.1, 1e-3, 0.0 })
       {
@@ -216,7 +216,7 @@ TEST(EyeScattering, OctavesAreBoundedByTheLightRemoved)
 // adds light at the lit edge (I_k = I_0) where LightRemoved adds none.
 TEST(EyeScattering, SeriesBoundIsTheGeometricSeries)
 {
-  const MultipleScatteringOctaves o; // the defaults: Series
+  const MultipleScatteringOctaves o = seriesFitOctaves();
   EXPECT_EQ(o.bound, OctaveBound::Series);
   const EyeScatteringSettings s = withOctaves(o);
   for (float albedo : { 0.5f, 1.0f })
@@ -238,9 +238,7 @@ TEST(EyeScattering, SeriesBoundIsTheGeometricSeries)
 // More albedo, more light, in every direction and depth.
 TEST(EyeScattering, OctavesAreMonotoneInAlbedo)
 {
-  MultipleScatteringOctaves removed;
-  removed.bound = OctaveBound::LightRemoved;
-  for (const EyeScatteringSettings& s : { withOctaves(), withOctaves(removed) })
+  for (const EyeScatteringSettings& s : { withOctaves(), withOctaves(seriesFitOctaves()) })
   for (double incident : { 0.9, 0.3, 0.01, 0.0 })
     for (double mu : { -1.0, 0.0, 0.95 })
     {
@@ -259,7 +257,7 @@ TEST(EyeScattering, OctavesRejectBadSettings)
   const Particles ps = oneParticle();
   const std::vector<glm::vec3> one{ glm::vec3(0.5f) };
   EyeScatteringSettings s = withOctaves();
-  s.multipleScattering->contributionScale = 0.9; // above extinctionScale 0.8
+  s.multipleScattering->extinctionScale = 0.5; // below contributionScale 1
   EXPECT_THROW(computeEyeScatteringForDirection(ps, one, { 0, 0, 1 }, { 1, 0, 0 }, s), InputError);
   s = withOctaves();
   s.sunlight = glm::vec3(1.0f, NAN, 1.0f);

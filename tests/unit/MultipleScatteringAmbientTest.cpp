@@ -67,7 +67,10 @@ TEST(MultipleScatteringAmbient, ZeroAtAlbedoZero)
 // the interior (tau 20: single scattering leaves exp(-20), the octaves keep far more).
 TEST(MultipleScatteringAmbient, BoundedByEnergy)
 {
-  const MultipleScatteringOctaves o;
+  MultipleScatteringOctaves o; // a = b = c = 0.5 (the defaults' b = 1 has no finite series bound)
+  o.extinctionScale = 0.5;
+  o.contributionScale = 0.5;
+  o.eccentricityScale = 0.5;
   const PhaseFunction phase = PhaseFunction::cloudDroplets();
   for (double albedo : { 0.5, 0.9, 1.0 })
   {
@@ -140,7 +143,9 @@ TEST(MultipleScatteringAmbient, ParsesAndNamesOctaves)
   EXPECT_EQ(o.octaves, 4);
   EXPECT_EQ(cloudlayer::octavesName(o), "octaves:0.8:0.65:0.25:4");
   EXPECT_EQ(o.bound, cloudlayer::OctaveBound::LightRemoved);
-  EXPECT_EQ(cloudlayer::parseOctaves("octaves_series").bound, cloudlayer::OctaveBound::Series);
+  const MultipleScatteringOctaves fit = cloudlayer::parseOctaves("octaves_series");
+  EXPECT_EQ(fit.bound, cloudlayer::OctaveBound::Series);
+  EXPECT_EQ(cloudlayer::octavesName(fit), cloudlayer::octavesName(cloudlayer::seriesFitOctaves()));
   const MultipleScatteringOctaves s = cloudlayer::parseOctaves("octaves_series:1:0.9:0:16");
   EXPECT_EQ(s.bound, cloudlayer::OctaveBound::Series);
   EXPECT_EQ(cloudlayer::octavesName(s), "octaves_series:1:0.9:0:16");

@@ -19,19 +19,18 @@
 //   S_k += colour_k * sunlight * s_k * H(tau_k, theta_k)     (times tau_k in the paper mode)
 //
 // H = higherOrderScatteringSource; s_k depends on the octaves' bound (OctaveBound):
-//  - LightRemoved ("no light created" per particle): integrated over all directions, a
-//    particle's octaves 1.. add at most the light pass 1 removed on the way to it,
+//  - LightRemoved ("no light created" per particle; the default): integrated over all
+//    directions, a particle's octaves 1.. add at most the light pass 1 removed on the way to it,
 //    a_k (1 - T_k) I_0, so that single plus higher orders never scatter more than a particle
 //    fully lit by the sun at the cloud's edge, a_k I_0: s_k = min(1, a_k (1 - T_k) / Hbar), Hbar
 //    the octaves' integral over the sphere (their phase functions have mean 1).
-//  - Series (s_k = 1; the fitted default): only the series' bound, a_k / (1 - a_k b) I_0 per
-//    particle in all. Measured against the Monte Carlo reference (MultipleScatteringFitTest),
-//    the fitted term's image holds 0.93-1.15 times the reference's light (1.15: side-lit): it
-//    can exceed full multiple scattering by that much, where the bare passes hold 0.12-0.30.
-// Measured (cumulus_humilis, 48 px, MC 1024 spp, sun elevation 20, fit on seed 1, tested on
-// seed 2): rel_rmse against the Monte Carlo reference front / side / back-lit 0.28 / 0.45 / 0.22
-// with the default octaves, 0.76 / 0.88 / 0.69 without. Cost: about 10x the bare eye pass
-// (1.1-1.3 ms against 0.1 ms for 2500 particles), small beside the compositing.
+//  - Series (s_k = 1): only the series' bound, a_k / (1 - a_k b) I_0 per particle in all; it
+//    can create light (seriesFitOctaves()).
+// Measured (cumulus_humilis, 48 px, Monte Carlo 1024 spp, sun elevation 20, fit on seed 1 and
+// tested on seed 2; MultipleScatteringFitTest): rel_rmse against the Monte Carlo reference
+// front / side / back-lit 0.27 / 0.40 / 0.55 with the default octaves, 0.76 / 0.88 / 0.69
+// without. Cost: about 10x the bare eye pass (1.1-1.3 ms against 0.1 ms for 2500 particles,
+// one core's share of the loaded 2-core machine), small beside the compositing.
 #include <optional>
 #include <span>
 #include <vector>

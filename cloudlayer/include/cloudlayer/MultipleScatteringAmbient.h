@@ -53,29 +53,39 @@ enum class OctaveBound
 
 // Defaults: fitted against the Monte Carlo reference (MonteCarloRenderer.h) by a grid search
 // (tests/unit/MultipleScatteringFitTest.cpp: A, B in {0.2 .. 1}, C in {0, .25, .5, .75, 1},
-// N in {2, 4, 8, 16}, both bounds), mean rel_rmse over front-, side- and back-lit views of
-// cumulus_humilis seed 1 (48 px, 1024 spp, sun elevation 20 degrees): A 0.8, B 0.65, C 0.75,
-// N 8 with OctaveBound::Series. On seed 2, unseen, it gives rel_rmse 0.28 / 0.45 / 0.22 against
-// 0.76 / 0.88 / 0.69 for the two passes alone. (The placeholder 0.5 / 0.5 / 0.5 / 8 gave
-// 0.48 / 0.46 / 0.44 there.)
+// N in {2, 4, 8, 16}), mean rel_rmse over front-, side- and back-lit views of cumulus_humilis
+// seed 1 (48 px, 1024 spp, sun elevation 20 degrees), with the bound that creates no light
+// (OctaveBound::LightRemoved): A 1, B 1, C 0, N 8 — every octave as deep as octave 0 and
+// isotropic, i.e. an isotropic ambient term that mostly saturates the bound. On seed 2, unseen:
+// rel_rmse 0.27 / 0.40 / 0.55 (front / side / back) against 0.76 / 0.88 / 0.69 for the two
+// passes alone (the remembered placeholder 0.5 / 0.5 / 0.5 / 8 gave 0.48 / 0.46 / 0.44). Fitting
+// on two views and testing on the third gave 0.51 / 0.59 / 0.56: the landscape is flat.
+// seriesFitOctaves() below is closer in dense clouds but adds light in thin ones.
 struct MultipleScatteringOctaves
 {
   /// N, in [1, 32]. With 1 the sum is the single-scattering term alone.
   int octaves = 8;
   /// a: octave i sees optical depth a^i tau, in (0, 1].
-  double extinctionScale = 0.8;
+  double extinctionScale = 1.0;
   /// b: octave i is weighted b^i, in [0, extinctionScale].
-  double contributionScale = 0.65;
+  double contributionScale = 1.0;
   /// c: octave i's asymmetry parameter is g c^i, in [0, 1].
-  double eccentricityScale = 0.75;
-  OctaveBound bound = OctaveBound::Series;
+  double eccentricityScale = 0.0;
+  OctaveBound bound = OctaveBound::LightRemoved;
 };
+
+/// The grid search's best with OctaveBound::Series (same fit as above): A 0.8, B 0.65, C 0.75,
+/// N 8. Seed 2, unseen: rel_rmse 0.28 / 0.45 / 0.22; fit on two views, tested on the third:
+/// 0.38 / 0.48 / 0.52. Its image holds 0.93-1.15 times the Monte Carlo image's light (the
+/// two passes alone 0.12-0.30), and in a thin cloud it creates light (three particles,
+/// tests/data/particles/three.csv, 32 px, 256 spp: rel_rmse 1.59 against 0.74 for the two
+/// passes; the default 0.73).
+MultipleScatteringOctaves seriesFitOctaves();
 
 /// Throws InputError unless every field is in its documented range (NaN fails).
 void validateOctaves(const MultipleScatteringOctaves& octaves);
 
-/// "octaves" (the defaults but OctaveBound::LightRemoved), "octaves_series" (the defaults) or
-/// "octaves:A:B:C:N" (extinctionScale, contributionScale,
+/// "octaves" (the defaults), "octaves_series" (seriesFitOctaves()) or "octaves:A:B:C:N" (extinctionScale, contributionScale,
 /// eccentricityScale, octaves), validated; "octaves_series" in place of "octaves" selects
 /// OctaveBound::Series. Throws InputError with the expected forms otherwise.
 MultipleScatteringOctaves parseOctaves(std::string_view text);
