@@ -226,8 +226,9 @@ TEST(MultipleScatteringFit, DISABLED_OctaveFitAgainstMonteCarlo)
   };
   for (const View& v : views)
   {
-    std::printf("%-6s light / montecarlo's: bare %.3f, fitted(all) %.3f\n", v.name.c_str(),
+    std::printf("%-6s light / montecarlo's: bare %.3f, default %.3f, fitted(all) %.3f\n", v.name.c_str(),
       total(render(particles, v, std::nullopt)) / total(v.monteCarlo),
+      total(render(particles, v, MultipleScatteringOctaves{})) / total(v.monteCarlo),
       total(render(particles, v, all.o)) / total(v.monteCarlo));
   }
   // The claim the fit has to support: the fitted term brings every view closer to the reference.

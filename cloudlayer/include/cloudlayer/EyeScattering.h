@@ -49,8 +49,11 @@ struct EyeScatteringSettings
 {
   PhaseFunction phase = PhaseFunction::cloudDroplets();
   ScatteringMode mode = ScatteringMode::Bounded;
-  /// Higher scattering orders (the octaves above); none when empty (default: the two passes of
-  /// the paper alone). Validated by validateOctaves.
+  /// Higher scattering orders (the octaves above); none when empty. Default empty, the two
+  /// passes of the paper alone, although the octaves measured closer to the Monte Carlo
+  /// reference in every view: the repository's own comparisons (bench shading rows, shade's
+  /// splats panels) are against the forward-model reference, which has no higher orders, and
+  /// only one cloud type was fitted. Validated by validateOctaves.
   std::optional<MultipleScatteringOctaves> multipleScattering;
   /// The sunlight at the cloud's edge that pass 1 was run with (ForwardScatteringSettings::
   /// sunlight): turns I_k into a transmittance for the octaves. Finite, >= 0 per component; a
