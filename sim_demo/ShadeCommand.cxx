@@ -312,7 +312,7 @@ int shadeCommand(const Args& args)
       { "--sun-elev", "DEG", "sun elevation, [-90, 90] (default 35)" },
       { "--sun-az", "DEG", "sun azimuth from north, clockwise, [0, 360] (default 135)" },
       { "--phase", "NAME", "rayleigh|isotropic|hg:G|cs:G|twolobe[:G1:G2:W] (default twolobe)" },
-      { "--multiple-scattering", "SPEC", "also render splats_cpu_ms: splats_cpu plus higher scattering orders, octaves[:A:B:C:N] (EyeScattering.h)" },
+      { "--multiple-scattering", "SPEC", "also render splats_cpu_ms: splats_cpu plus higher scattering orders, octaves[_series][:A:B:C:N] (MultipleScatteringAmbient.h)" },
       { "--spp", "N", "Monte Carlo samples per pixel, 0..1000000 (default: what fits about a minute; 0 skips it)" },
       { "--out", "DIR", "output folder (default out/shade)" }, backendOption() },
     0, "" };
