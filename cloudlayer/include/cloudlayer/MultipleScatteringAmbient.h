@@ -59,7 +59,9 @@ enum class OctaveBound
 // isotropic, i.e. an isotropic ambient term that mostly saturates the bound. On seed 2, unseen:
 // rel_rmse 0.27 / 0.40 / 0.55 (front / side / back) against 0.76 / 0.88 / 0.69 for the two
 // passes alone (the remembered placeholder 0.5 / 0.5 / 0.5 / 8 gave 0.48 / 0.46 / 0.44). Fitting
-// on two views and testing on the third gave 0.51 / 0.59 / 0.56: the landscape is flat.
+// on two views and testing on the third gave 0.51 / 0.59 / 0.56: the landscape is flat. On
+// cumulus_mediocris seed 1 (6000 particles, not fitted on): 0.40 / 0.45 / 0.59 against
+// 0.84 / 0.92 / 0.71 (seriesFitOctaves(): 0.41 / 0.39 / 0.31).
 // seriesFitOctaves() below is closer in dense clouds but adds light in thin ones.
 struct MultipleScatteringOctaves
 {
