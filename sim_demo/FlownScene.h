@@ -39,11 +39,10 @@ struct FlownSceneOptions
   std::optional<cloudlayer::UtcTime> utc;
   /// Multiplies the automatic exposure (1: as chosen).
   double exposureScale = 1.0;
-  /// Multiplies the clouds' exposure only: a stand-in, chosen by eye, for the light scattered
-  /// more than once inside a cloud, which the splat pass does not draw yet (the octaves of
-  /// MultipleScatteringAmbient.h and the sky's ambient are not wired into it). Without it a
-  /// cloud seen away from the sun is dark grey against the sky.
-  double cloudGain = 4.0;
+  /// Multiplies the clouds' exposure only (1: the automatic exposure alone). The higher
+  /// scattering orders and the sky's ambient are drawn by the eye pass (sceneEyeSettings), so no
+  /// by-eye gain is needed.
+  double cloudGain = 1.0;
 };
 
 /// The frame is linear (exposure x radiance, clamped, as vtkCloudSplatPass composites it); the

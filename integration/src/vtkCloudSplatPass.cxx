@@ -163,6 +163,23 @@ int vtkCloudSplatPass::AddCloud(const cloudlayer::Particles& particles,
   return int(in.clouds.size()) - 1;
 }
 
+void vtkCloudSplatPass::SetCloudEyeSettings(
+  int index, const cloudlayer::EyeScatteringSettings& settings)
+{
+  Internals& in = *this->Internal;
+  if (index < 0 || std::size_t(index) >= in.clouds.size())
+  {
+    throw cloudlayer::InputError("cloud splats: cloud index " + std::to_string(index) +
+      ": expected one in [0, " + std::to_string(in.clouds.size()) + ")");
+  }
+  // Validate now (not inside a VTK callback): an empty cloud shades nothing but checks them.
+  (void)cloudlayer::computeEyeScatteringForDirection(
+    cloudlayer::Particles{}, std::span<const glm::vec3>{}, glm::dvec3(0, 0, 1),
+    glm::dvec3(0, 0, 1), settings);
+  in.clouds[std::size_t(index)].eye = settings;
+  this->Modified();
+}
+
 void vtkCloudSplatPass::RemoveAllClouds()
 {
   Internals& in = *this->Internal;

@@ -1,5 +1,6 @@
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -66,7 +67,10 @@ TEST(MultipleScatteringAmbient, ZeroAtAlbedoZero)
 // the interior (tau 20: single scattering leaves exp(-20), the octaves keep far more).
 TEST(MultipleScatteringAmbient, BoundedByEnergy)
 {
-  const MultipleScatteringOctaves o;
+  MultipleScatteringOctaves o; // a = b = c = 0.5 (the defaults' b = 1 has no finite series bound)
+  o.extinctionScale = 0.5;
+  o.contributionScale = 0.5;
+  o.eccentricityScale = 0.5;
   const PhaseFunction phase = PhaseFunction::cloudDroplets();
   for (double albedo : { 0.5, 0.9, 1.0 })
   {
@@ -116,7 +120,7 @@ TEST(MultipleScatteringAmbient, RejectsInvalidOctaves)
   EXPECT_THROW(
     cloudlayer::multipleScatteringSource(1.0, 0.0, 1.0, phase, o), cloudlayer::InputError);
   o = {};
-  o.contributionScale = 0.6; // above extinctionScale 0.5: would grow with every octave
+  o.contributionScale = o.extinctionScale + 0.1; // would grow with every octave
   EXPECT_THROW(cloudlayer::validateOctaves(o), cloudlayer::InputError);
   o = {};
   o.extinctionScale = std::nan("");
@@ -124,4 +128,54 @@ TEST(MultipleScatteringAmbient, RejectsInvalidOctaves)
   o = {};
   o.eccentricityScale = 1.5;
   EXPECT_THROW(cloudlayer::validateOctaves(o), cloudlayer::InputError);
+}
+
+TEST(MultipleScatteringAmbient, ParsesAndNamesOctaves)
+{
+  const MultipleScatteringOctaves d = cloudlayer::parseOctaves("octaves");
+  EXPECT_EQ(d.octaves, MultipleScatteringOctaves{}.octaves);
+  EXPECT_EQ(d.extinctionScale, MultipleScatteringOctaves{}.extinctionScale);
+  EXPECT_EQ(d.bound, cloudlayer::OctaveBound::LightRemoved);
+  const MultipleScatteringOctaves o = cloudlayer::parseOctaves("octaves:0.8:0.65:0.25:4");
+  EXPECT_EQ(o.extinctionScale, 0.8);
+  EXPECT_EQ(o.contributionScale, 0.65);
+  EXPECT_EQ(o.eccentricityScale, 0.25);
+  EXPECT_EQ(o.octaves, 4);
+  EXPECT_EQ(cloudlayer::octavesName(o), "octaves:0.8:0.65:0.25:4");
+  EXPECT_EQ(o.bound, cloudlayer::OctaveBound::LightRemoved);
+  const MultipleScatteringOctaves fit = cloudlayer::parseOctaves("octaves_series");
+  EXPECT_EQ(fit.bound, cloudlayer::OctaveBound::Series);
+  EXPECT_EQ(cloudlayer::octavesName(fit), cloudlayer::octavesName(cloudlayer::seriesFitOctaves()));
+  const MultipleScatteringOctaves s = cloudlayer::parseOctaves("octaves_series:1:0.9:0:16");
+  EXPECT_EQ(s.bound, cloudlayer::OctaveBound::Series);
+  EXPECT_EQ(cloudlayer::octavesName(s), "octaves_series:1:0.9:0:16");
+  for (const char* bad : { "", "octave", "octaves:", "octaves:0.5:0.5:0.5", "octaves:0.5:0.5:0.5:8:1",
+         "octaves:0.5:0.6:0.5:8", "octaves:0.5:0.5:0.5:0", "octaves:0.5:0.5:0.5:33",
+         "octaves:nan:0.5:0.5:8", "octaves: 0.5:0.5:0.5:8", "octaves:0.5:0.5:0.5:8x", "octaves_serie", "octaves_series:", "octavesx" })
+    EXPECT_THROW(cloudlayer::parseOctaves(bad), cloudlayer::InputError) << bad;
+}
+
+// The prepared form matches higherOrderScatteringSource, and its integral the sphere integral.
+TEST(MultipleScatteringAmbient, FromPhasesMatchesTheDirectForm)
+{
+  const PhaseFunction phase = PhaseFunction::cloudDroplets();
+  MultipleScatteringOctaves o;
+  o.extinctionScale = 0.8;
+  o.contributionScale = 0.65;
+  o.eccentricityScale = 0.75;
+  for (double mu : { -1.0, 0.1, 0.99 })
+    for (double tau : { 0.0, 1.5, 12.0 })
+      for (double albedo : { 0.3, 1.0 })
+      {
+        std::vector<double> phases;
+        double c = 1.0;
+        for (int i = 0; i < o.octaves; ++i, c *= o.eccentricityScale)
+          phases.push_back(cloudlayer::scaledEccentricity(phase, c)(mu) / FOUR_PI);
+        double integral = 0.0;
+        const double h = cloudlayer::higherOrderSourceFromPhases(tau, albedo, phases, o, integral);
+        EXPECT_NEAR(h, cloudlayer::higherOrderScatteringSource(tau, mu, albedo, phase, o), 1e-12 * (1 + h));
+        const double iso = FOUR_PI * cloudlayer::higherOrderScatteringSource(
+          tau, 0.0, albedo, PhaseFunction::isotropic(), o);
+        EXPECT_NEAR(integral, iso, 1e-12);
+      }
 }

@@ -238,6 +238,12 @@ TEST(SceneClouds, ShadingUsesTheBudgetAndTheLightAtEachCloud)
     EXPECT_GE(c.transmittance, 0.0);
     EXPECT_LE(c.transmittance, 1.0);
     EXPECT_DOUBLE_EQ(c.sunlight.y, expected.direct.y * c.transmittance);
+    // The eye pass: octaves on the same I_0 as pass 1, the sky's mean radiance as ambient.
+    ASSERT_TRUE(c.eye.multipleScattering.has_value());
+    EXPECT_EQ(c.eye.multipleScattering->bound, OctaveBound::LightRemoved);
+    EXPECT_EQ(c.eye.sunlight, glm::vec3(c.sunlight));
+    EXPECT_EQ(c.eye.ambientRadiance, glm::vec3(expected.sky.meanRadiance));
+    EXPECT_GT(c.eye.ambientRadiance.z, 0.0f); // daytime sky light
     // Pass 1 is bounded by the sunlight it was given (ForwardScattering.h); float rounding.
     for (const glm::vec3& i : c.incident)
     {

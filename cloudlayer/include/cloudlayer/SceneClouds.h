@@ -19,6 +19,7 @@
 #include "cloudlayer/CloudField.h"
 #include "cloudlayer/CloudInstance.h"
 #include "cloudlayer/CloudLight.h"
+#include "cloudlayer/EyeScattering.h"
 #include "cloudlayer/FloatingOrigin.h"
 #include "cloudlayer/GeoFrame.h"
 #include "cloudlayer/PhaseFunction.h"
@@ -102,7 +103,16 @@ struct ShadedCloud
   CloudLight light;                ///< at the cloud's base altitude
   double transmittance = 1.0;      ///< past the other clouds (CloudShadowMap)
   glm::dvec3 sunlight{ 0.0 };      ///< I_0 used: light.direct * transmittance
+  /// The eye pass for this cloud (sceneEyeSettings): its phase, the octaves and the sky ambient.
+  EyeScatteringSettings eye;
 };
+
+/// The eye-pass settings a scene's cloud is drawn with (DESIGN.md §2's ambient): `phase`, the
+/// higher scattering orders with the default octaves (MultipleScatteringOctaves{}: the fit under
+/// OctaveBound::LightRemoved, which creates no light) on pass 1's `sunlight`, and the sky light
+/// `light.sky.meanRadiance` as the isotropic ambient (EyeScattering.h). Pure.
+EyeScatteringSettings sceneEyeSettings(
+  const CloudLight& light, const glm::dvec3& sunlight, const PhaseFunction& phase);
 
 /// Builds (budget.particlesPerCloud particles each), lights and shades `clouds` in `origin`'s
 /// render frame. The directions of `sun` are taken as the render frame's (the curvature over a
