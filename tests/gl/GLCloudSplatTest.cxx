@@ -45,6 +45,15 @@
 
 namespace
 {
+// The eye pass the splat pass uses by default: the two passes alone, bounded.
+cloudlayer::EyeScatteringSettings boundedEye(const cloudlayer::PhaseFunction& phase)
+{
+  cloudlayer::EyeScatteringSettings s;
+  s.phase = phase;
+  s.mode = cloudlayer::ScatteringMode::Bounded;
+  return s;
+}
+
 constexpr int SIZE = 256;
 
 // (a) Thresholds, 8-bit levels. Measured on llvmpipe (Mesa 22.3.6, LLVM 15), EGL and OSMesa
@@ -163,7 +172,7 @@ TEST(CloudSplatPass, MatchesTheCpuReference)
 {
   const TestCloud& c = testCloud();
   const auto colours = cloudlayer::computeEyeScattering(c.particles, c.incident, c.toSun, c.camera.eye,
-    cloudlayer::EyeScatteringSettings{ c.phase, cloudlayer::ScatteringMode::Bounded });
+    boundedEye(c.phase));
   const cloudlayer::LinearImage cpu = cloudlayer::compositeSplats(c.particles, colours, c.camera);
   const float peak = *std::max_element(cpu.rgb.begin(), cpu.rgb.end());
   ASSERT_GT(peak, 0.0f);
@@ -210,7 +219,7 @@ TEST(CloudSplatPass, TwoOverlappingCloudsCompositeAsOne)
     const glm::dvec3 origin = cloud == 0 ? originA : originB;
     const glm::dvec3 toSun = cloud == 0 ? c.toSun : toSunB;
     const auto s = cloudlayer::computeEyeScattering(c.particles, c.incident, toSun,
-      c.camera.eye - origin, cloudlayer::EyeScatteringSettings{ c.phase, cloudlayer::ScatteringMode::Bounded });
+      c.camera.eye - origin, boundedEye(c.phase));
     for (std::size_t k = 0; k < c.particles.size(); ++k)
     {
       cloudlayer::Particle p = c.particles[k];
