@@ -33,6 +33,7 @@
 #include <vtk_glew.h>
 
 #include "cloudlayer/CloudBuilder.h"
+#include "cloudlayer/Errors.h"
 #include "cloudlayer/EyeScattering.h"
 #include "cloudlayer/ForwardScattering.h"
 #include "cloudlayer/FrameExposure.h"
@@ -202,6 +203,56 @@ TEST(CloudSplatPass, MatchesTheCpuReference)
             << "\n";
   EXPECT_LE(diff.maxAbs, CPU_MAX_ABS);
   EXPECT_LE(diff.meanAbs, CPU_MEAN_ABS);
+}
+
+// Per-cloud eye settings (the octaves and a sky ambient, as scenes draw them) reach the GL
+// colours: the frame matches the CPU reference shaded with the same settings, within the same
+// thresholds as the default above, and is brighter than the default would be. An index out of
+// range or bad settings are refused.
+TEST(CloudSplatPass, PerCloudEyeSettingsMatchTheCpuReference)
+{
+  const TestCloud& c = testCloud();
+  cloudlayer::EyeScatteringSettings eye = boundedEye(c.phase);
+  eye.multipleScattering = cloudlayer::MultipleScatteringOctaves{};
+  eye.ambientRadiance = glm::vec3(0.05f, 0.08f, 0.12f);
+  const auto colours =
+    cloudlayer::computeEyeScattering(c.particles, c.incident, c.toSun, c.camera.eye, eye);
+  const cloudlayer::LinearImage cpu = cloudlayer::compositeSplats(c.particles, colours, c.camera);
+  const float peak = *std::max_element(cpu.rgb.begin(), cpu.rgb.end());
+  ASSERT_GT(peak, 0.0f);
+  const double exposure = 0.9 / peak;
+  gltest::Image expected;
+  expected.width = cpu.width;
+  expected.height = cpu.height;
+  expected.rgb = cloudlayer::exposeTo8Bit(cpu, exposure);
+
+  Scene scene;
+  scene.clouds->SetExposure(exposure);
+  const int index = scene.clouds->AddCloud(c.particles, c.incident, c.phase, c.toSun);
+  EXPECT_THROW(scene.clouds->SetCloudEyeSettings(index + 1, eye), cloudlayer::InputError);
+  EXPECT_THROW(scene.clouds->SetCloudEyeSettings(-1, eye), cloudlayer::InputError);
+  cloudlayer::EyeScatteringSettings bad = eye;
+  bad.ambientRadiance = glm::vec3(-1.0f);
+  EXPECT_THROW(scene.clouds->SetCloudEyeSettings(index, bad), cloudlayer::InputError);
+  const double d = cameraDistance(c.camera);
+  applyCamera(scene.renderer, c.camera, 0.05 * d, 3.0 * d);
+  const gltest::Image plain = scene.render();
+  scene.clouds->SetCloudEyeSettings(index, eye);
+  const gltest::Image gl = scene.render();
+  save(gl, "cloud_splat_eye_settings_gl.png");
+  save(expected, "cloud_splat_eye_settings_cpu.png");
+  const auto diff = cloudlayer::compareImages(gl.view(), expected.view(), 2);
+  std::cout << "gl vs cpu splats, octaves + ambient: max " << diff.maxAbs << ", mean "
+            << diff.meanAbs << "\n";
+  EXPECT_LE(diff.maxAbs, CPU_MAX_ABS);
+  EXPECT_LE(diff.meanAbs, CPU_MEAN_ABS);
+  double sumPlain = 0.0, sumEye = 0.0;
+  for (std::size_t i = 0; i < gl.rgb.size(); ++i)
+  {
+    sumPlain += plain.rgb[i];
+    sumEye += gl.rgb[i];
+  }
+  EXPECT_GT(sumEye, sumPlain * 1.05); // the extra light is not lost on the way to the GL
 }
 
 TEST(CloudSplatPass, TwoOverlappingCloudsCompositeAsOne)
