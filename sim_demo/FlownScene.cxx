@@ -219,11 +219,13 @@ FlownScene::FlownScene(const cloudlayer::Scene& scene,
   const glm::dvec3 eye0 = start.position;
   for (const ShadedCloud& cloud : shaded)
   {
-    mClouds->AddCloud(cloud.particles,
+    const int index = mClouds->AddCloud(cloud.particles,
       cloud.incident,
-      PhaseFunction::cloudDroplets(),
+      cloud.eye.phase,
       cloud.light.directionToLight,
       glm::dvec3(0.0));
+    // Octaves and sky ambient (SceneClouds.h's sceneEyeSettings).
+    mClouds->SetCloudEyeSettings(index, cloud.eye);
     const OrientedBox box = fitBounds(cloud.particles);
     mBounds.push_back(box);
     farthest = std::max(farthest,

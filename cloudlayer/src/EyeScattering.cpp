@@ -28,6 +28,13 @@ glm::dvec3 checkedUnit(const glm::dvec3& v, const char* what)
 
 void checkSettings(const EyeScatteringSettings& settings)
 {
+  for (int c = 0; c < 3; ++c)
+  {
+    if (!(std::isfinite(settings.ambientRadiance[c]) && settings.ambientRadiance[c] >= 0.0f))
+    {
+      throw InputError("eye scattering: ambient radiance: expected finite components >= 0");
+    }
+  }
   if (!settings.multipleScattering)
   {
     return;
@@ -77,6 +84,14 @@ double higherOrders(double incident, double sunlight, double albedo, std::span<c
   return integral > allowed ? h * (allowed / integral) : h;
 }
 
+// Sky light scattered once toward the eye, one channel (see the header): a (1 - T) L_sky with T
+// the transmittance toward the sun that pass 1 implies (0 where the sunlight is 0).
+double skyAmbient(double incident, double sunlight, double albedo, double radiance)
+{
+  const double transmittance = sunlight > 0.0 ? std::clamp(incident / sunlight, 0.0, 1.0) : 0.0;
+  return std::clamp(albedo, 0.0, 1.0) * (1.0 - transmittance) * radiance;
+}
+
 // The factor that multiplies I_k for a given cos(theta).
 template <typename DirectionToEye>
 std::vector<glm::vec3> shade(const Particles& particles, std::span<const glm::vec3> incident,
@@ -85,6 +100,7 @@ std::vector<glm::vec3> shade(const Particles& particles, std::span<const glm::ve
   std::vector<glm::vec3> colours(particles.size());
   const bool paper = settings.mode == ScatteringMode::Paper;
   constexpr double INV_4PI = 1.0 / (4.0 * M_PI);
+  const bool ambient = settings.ambientRadiance != glm::vec3(0.0f);
   std::vector<PhaseFunction> octavePhases; // p_i, asymmetry scaled by c^i
   if (settings.multipleScattering)
   {
@@ -100,37 +116,36 @@ std::vector<glm::vec3> shade(const Particles& particles, std::span<const glm::ve
     {
       const double cosTheta = glm::dot(travel, directionToEye(k));
       const double factor = settings.phase(cosTheta) * INV_4PI * particles.albedo[k];
-      if (!paper && !settings.multipleScattering)
-      {
-        colours[k] = float(factor) * particles.colour[k] * incident[k];
-        continue;
-      }
-      glm::dvec3 colour = factor * glm::dvec3(particles.colour[k]) * glm::dvec3(incident[k]);
-      if (paper)
-      {
-        colour *= double(particles.tau[k]);
-      }
+      // The paper's linear form scales everything by tau (any finite float).
+      const double scale = paper ? double(particles.tau[k]) : 1.0;
+      glm::dvec3 c = factor * scale * glm::dvec3(particles.colour[k]) * glm::dvec3(incident[k]);
       if (settings.multipleScattering)
       {
-        const double scale = paper ? double(particles.tau[k]) : 1.0;
         std::array<double, 32> phases{}; // N <= 32 (validateOctaves)
         for (std::size_t i = 0; i < octavePhases.size(); ++i)
         {
           phases[i] = octavePhases[i](cosTheta) * INV_4PI;
         }
         const std::span<const double> used(phases.data(), octavePhases.size());
-        for (int c = 0; c < 3; ++c)
+        for (int ch = 0; ch < 3; ++ch)
         {
-          colour[c] += double(particles.colour[k][c]) * scale * settings.sunlight[c] *
-            higherOrders(incident[k][c], settings.sunlight[c], particles.albedo[k], used,
+          c[ch] += scale * double(particles.colour[k][ch]) * double(settings.sunlight[ch]) *
+            higherOrders(incident[k][ch], settings.sunlight[ch], particles.albedo[k], used,
               *settings.multipleScattering);
         }
       }
-      // The paper's linear form grows with tau (any finite float) and I_k (up to
-      // PAPER_MODE_LIMIT): formed in double and clamped at PAPER_MODE_LIMIT, as pass 1's raster
-      // is, so that it never overflows float to inf (and inf * 0 to NaN in the splats).
-      colours[k] =
-        paper ? glm::vec3(glm::min(colour, glm::dvec3(PAPER_MODE_LIMIT))) : glm::vec3(colour);
+      if (ambient)
+      {
+        for (int ch = 0; ch < 3; ++ch)
+        {
+          c[ch] += scale * double(particles.colour[k][ch]) *
+            skyAmbient(incident[k][ch], settings.sunlight[ch], particles.albedo[k],
+              settings.ambientRadiance[ch]);
+        }
+      }
+      // Paper mode: clamped at PAPER_MODE_LIMIT, as pass 1's raster is, so that it never
+      // overflows float to inf (and inf * 0 to NaN in the splats).
+      colours[k] = paper ? glm::vec3(glm::min(c, glm::dvec3(PAPER_MODE_LIMIT))) : glm::vec3(c);
     }
   });
   return colours;

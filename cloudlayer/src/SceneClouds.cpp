@@ -242,9 +242,21 @@ std::vector<ShadedCloud> shadeSceneClouds(const std::vector<SceneCloud>& clouds,
     settings.sunlight = glm::vec3(shaded.sunlight);
     shaded.incident =
       computeForwardScattering(shaded.particles, shaded.light.directionToLight, settings).incident;
+    shaded.eye = sceneEyeSettings(shaded.light, shaded.sunlight, phase);
     out.push_back(std::move(shaded));
   }
   return out;
+}
+
+EyeScatteringSettings sceneEyeSettings(
+  const CloudLight& light, const glm::dvec3& sunlight, const PhaseFunction& phase)
+{
+  EyeScatteringSettings eye;
+  eye.phase = phase;
+  eye.multipleScattering = MultipleScatteringOctaves{};
+  eye.sunlight = glm::vec3(sunlight);
+  eye.ambientRadiance = glm::vec3(light.sky.meanRadiance);
+  return eye;
 }
 
 } // namespace cloudlayer

@@ -265,3 +265,78 @@ TEST(EyeScattering, OctavesRejectBadSettings)
   s.sunlight = glm::vec3(-1.0f);
   EXPECT_THROW(computeEyeScatteringForDirection(ps, one, { 0, 0, 1 }, { 1, 0, 0 }, s), InputError);
 }
+
+// ---- Sky ambient (ambientRadiance) ----
+
+namespace
+{
+EyeScatteringSettings withAmbient(glm::vec3 radiance)
+{
+  EyeScatteringSettings s;
+  s.ambientRadiance = radiance;
+  return s;
+}
+} // namespace
+
+// Off (zero, the default) it adds nothing: the colour is the single-scattering term exactly.
+TEST(EyeScattering, AmbientAddsNothingWhenOff)
+{
+  const EyeScatteringSettings off;
+  EXPECT_EQ(off.ambientRadiance, glm::vec3(0.0f));
+  for (double mu : { -1.0, 0.0, 0.8 })
+    for (double incident : { 0.0, 0.1, 0.9 })
+      EXPECT_FLOAT_EQ(float(shaded(incident, 0.9f, mu, off)),
+        float(0.9 * off.phase(mu) / (4.0 * M_PI) * incident));
+}
+
+// The ambient is a (1 - T) L exactly on top of single scattering (T = I / sunlight), so it is
+// bounded by a * L (no light created beyond the sky's radiance), zero at albedo 0 and zero for a
+// particle the sun reaches unattenuated. Tolerance: float rounding (4 ulp, EXPECT_FLOAT_EQ).
+TEST(EyeScattering, AmbientIsAlbedoTimesShadowTimesSky)
+{
+  const float sky = 0.3f;
+  const EyeScatteringSettings off;
+  const EyeScatteringSettings on = withAmbient(glm::vec3(sky));
+  for (float albedo : { 0.0f, 0.5f, 1.0f })
+    for (double incident : { 0.0, 0.25, 1.0 })
+    {
+      const double extra = shaded(incident, albedo, 0.3, on) - shaded(incident, albedo, 0.3, off);
+      EXPECT_NEAR(extra, albedo * (1.0 - incident) * sky, 1e-6);
+      EXPECT_LE(extra, albedo * sky + 1e-6);
+      if (albedo == 0.0f)
+      {
+        EXPECT_EQ(shaded(incident, albedo, 0.3, on), 0.0);
+      }
+    }
+  // Independent of the view direction (isotropic sky, normalised phase).
+  EXPECT_FLOAT_EQ(float(shaded(0.2, 0.9f, -1.0, on) - shaded(0.2, 0.9f, -1.0, off)),
+    float(shaded(0.2, 0.9f, 0.9, on) - shaded(0.2, 0.9f, 0.9, off)));
+}
+
+// Per channel, times the particle's colour; a zero sunlight channel counts as fully shadowed.
+TEST(EyeScattering, AmbientIsPerChannel)
+{
+  const Particles ps = oneParticle(2.0f, 0.8f); // colour (1, 0.5, 0.25)
+  EyeScatteringSettings s = withAmbient(glm::vec3(0.2f, 0.4f, 0.8f));
+  s.sunlight = glm::vec3(1.0f, 0.0f, 1.0f);
+  const std::vector<glm::vec3> in{ glm::vec3(1.0f, 0.0f, 0.5f) };
+  EyeScatteringSettings bare = s;
+  bare.ambientRadiance = glm::vec3(0.0f);
+  const auto c = computeEyeScatteringForDirection(ps, in, { 0, 0, 1 }, { 1, 0, 0 }, s);
+  const auto b = computeEyeScatteringForDirection(ps, in, { 0, 0, 1 }, { 1, 0, 0 }, bare);
+  EXPECT_NEAR(c[0].x - b[0].x, 0.0, 1e-7);                         // T = 1
+  EXPECT_NEAR(c[0].y - b[0].y, 0.8 * 0.5 * 1.0 * 0.4, 1e-6);       // T = 0 (no sunlight)
+  EXPECT_NEAR(c[0].z - b[0].z, 0.8 * 0.25 * 0.5 * 0.8, 1e-6);      // T = 0.5
+}
+
+TEST(EyeScattering, AmbientRejectsBadRadiance)
+{
+  const Particles ps = oneParticle();
+  const std::vector<glm::vec3> one{ glm::vec3(0.5f) };
+  EXPECT_THROW(computeEyeScatteringForDirection(ps, one, { 0, 0, 1 }, { 1, 0, 0 },
+                 withAmbient(glm::vec3(0.1f, -0.1f, 0.1f))),
+    InputError);
+  EXPECT_THROW(computeEyeScatteringForDirection(ps, one, { 0, 0, 1 }, { 1, 0, 0 },
+                 withAmbient(glm::vec3(INFINITY))),
+    InputError);
+}

@@ -32,6 +32,18 @@
 // front / side / back-lit 0.27 / 0.40 / 0.55 with the default octaves, 0.76 / 0.88 / 0.69
 // without. Cost: about 10x the bare eye pass (1.1-1.3 ms against 0.1 ms for 2500 particles,
 // one core's share of the loaded 2-core machine), small beside the compositing.
+//
+// Optionally (`ambientRadiance`, zero by default) isotropic sky light scattered once toward the
+// eye (DESIGN.md §2's ambient (a)), per channel c:
+//
+//   S_k += colour_k * a_k * (1 - T_kc) * L_c                  (times tau_k in the paper mode)
+//
+// L the sky's mean radiance (CloudLight.h: light.sky.meanRadiance) and T_kc as above (0 where
+// sunlight_c is 0). Isotropic light of radiance L scattered once with a normalised phase function
+// gives at most a_k L, so this never exceeds the sky's own radiance (no light created). (1 - T)
+// stands in for how much the particle's own direct light is shadowed: the sky fills the cloud's
+// dark side, and adds little where the sun already reaches a particle unattenuated. An
+// approximation, not fitted against the Monte Carlo reference (which has no sky light).
 #include <optional>
 #include <span>
 #include <vector>
@@ -60,6 +72,9 @@ struct EyeScatteringSettings
   /// sunlight): turns I_k into a transmittance for the octaves. Finite, >= 0 per component; a
   /// zero component adds nothing to that channel. Unused without multipleScattering.
   glm::vec3 sunlight{ 1.0f };
+  /// The sky's mean radiance for the ambient term above; zero (the default) adds nothing.
+  /// Finite, >= 0 per component. Same units as sunlight.
+  glm::vec3 ambientRadiance{ 0.0f };
 };
 
 /// Per-particle splat colours for an eye at `eyePosition` (metres, cloud frame): each particle

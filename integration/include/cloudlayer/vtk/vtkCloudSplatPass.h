@@ -30,6 +30,7 @@
 #include <vtkRenderPass.h>
 
 #include "cloudlayer/Cloud.h"
+#include "cloudlayer/EyeScattering.h"
 #include "cloudlayer/PhaseFunction.h"
 #include "cloudlayer/SplatOrder.h"
 
@@ -76,6 +77,12 @@ public:
   int AddCloud(const cloudlayer::Particles& particles, std::span<const glm::vec3> incident,
     const cloudlayer::PhaseFunction& phase, const glm::dvec3& directionToSun,
     const glm::dvec3& originM = glm::dvec3(0.0));
+  /// Replaces cloud `index`'s eye-pass settings (its phase function included): e.g. the
+  /// octaves (multipleScattering, with `sunlight` = pass 1's I_0) and the sky ambient
+  /// (ambientRadiance). AddCloud's default is EyeScatteringSettings{} with its phase, the two
+  /// passes alone. Throws cloudlayer::InputError for an index out of range (the settings are
+  /// validated here, by computeEyeScattering on an empty cloud).
+  void SetCloudEyeSettings(int index, const cloudlayer::EyeScatteringSettings& settings);
   void RemoveAllClouds();
   int GetNumberOfClouds() const;
   std::size_t GetNumberOfParticles() const;
