@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs what is missing (Debian 12), builds, and runs the main job: `sim_demo run` on the
-# default scene, headless, into out/default (PNG frames, frames.csv, summary.json, report.md).
+# default scene (config/scenes/fair_weather_flyby.toml), headless, into out/fair_weather_flyby
+# (PNG frames, frames.csv, summary.json, report.md).
 # Extra arguments go to sim_demo run (e.g. --backend osmesa, --size 640x360).
 set -euo pipefail
 cd "$(dirname "$0")/.."

@@ -190,9 +190,12 @@ std::optional<BenchSuite> makeSuite(const std::string& name)
     suite.height = 720;
     suite.shadingParticleCounts = { 1000, 10000, 100000, 300000 };
     suite.gpuShadingParticleCounts = suite.shadingParticleCounts;
-    suite.cases = { placeholderCase("placeholder_fine", std::nullopt, fine, 1.0 / 30.0, 300, 0),
-      placeholderCase("placeholder_coarse", "placeholder_fine", coarse, 1.0 / 30.0, 300, 0),
-      placeholderCase("placeholder_fine_msaa4", "placeholder_fine", fine, 1.0 / 30.0, 300, 4) };
+    // 150 measured frames at a 1/15 s step fly the same 10 s of path as 300 at 1/30 s would:
+    // since the placeholder draws real clouds (splats), a frame inside one costs 1-4 s on
+    // llvmpipe at 1280x720, and 300 frames a case took the suite past its 10 minutes.
+    suite.cases = { placeholderCase("placeholder_fine", std::nullopt, fine, 1.0 / 15.0, 150, 0),
+      placeholderCase("placeholder_coarse", "placeholder_fine", coarse, 1.0 / 15.0, 150, 0),
+      placeholderCase("placeholder_fine_msaa4", "placeholder_fine", fine, 1.0 / 15.0, 150, 4) };
     return suite;
   }
   return std::nullopt;

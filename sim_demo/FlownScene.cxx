@@ -89,7 +89,8 @@ FlownScene::FlownScene(const cloudlayer::Scene& scene,
     const FlightPose start = mPath->sample(mPath->startTimeS());
     renderOrigin =
       GeodeticPosition{ start.position.latitudeDeg, start.position.longitudeDeg, elevation };
-    const double span = std::min(scene.durationS, mPath->endTimeS() - mPath->startTimeS());
+    const double span = std::min({ options.flownSpanS.value_or(scene.durationS), scene.durationS,
+      mPath->endTimeS() - mPath->startTimeS() });
     for (double t = 0.0;; t += TRACK_SAMPLE_S)
     {
       track.push_back(mPath->sample(mPath->startTimeS() + std::min(t, span)).position);

@@ -43,6 +43,9 @@ struct FlownSceneOptions
   /// scattering orders and the sky's ambient are drawn by the eye pass (sceneEyeSettings), so no
   /// by-eye gain is needed.
   double cloudGain = 1.0;
+  /// Seconds of the scene that are flown (a run of fewer frames than the scene's duration): the
+  /// clouds are chosen along that part of the path only. Unset: the scene's duration.
+  std::optional<double> flownSpanS;
 };
 
 /// The frame is linear (exposure x radiance, clamped, as vtkCloudSplatPass composites it); the

@@ -148,6 +148,7 @@ int runCommand(const Args& args)
   const bool window = parsed.has("--window");
   const fs::path out = parsed.value("--out").value_or("out/" + stem);
   FlownSceneOptions sceneOptions;
+  sceneOptions.flownSpanS = double(frames) * stepS;
   std::vector<cloudlayer::UtcTime> montageTimes;
   if (const auto utc = parsed.value("--utc"))
   {
