@@ -91,7 +91,7 @@ TEST(SceneFile, InlineMetarWeatherAndDefaults)
   EXPECT_EQ(s.timeRate, 10.0);
   EXPECT_EQ(s.objects[0].shape, SceneObject::Shape::Sphere);
   EXPECT_EQ(s.objects[0].radiusM, 8.0);
-  EXPECT_EQ(s.render.backend, "egl");
+  EXPECT_EQ(s.render.backend, "auto");
   EXPECT_EQ(s.render.width, 1280); // default
   EXPECT_FALSE(s.effects.splitClouds);
   EXPECT_TRUE(s.effects.haze); // default
