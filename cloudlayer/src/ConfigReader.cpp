@@ -772,6 +772,14 @@ bool startsWithAt(std::string_view text, std::size_t i, std::string_view prefix)
   return text.substr(i, prefix.size()) == prefix;
 }
 
+// Characters of bare keys, numbers and dates: a quote right after one does not open a string
+// (`x = 5abc'...` is a bad value, not a string), so what follows it is checked as outside one.
+bool isBareTokenChar(char c)
+{
+  return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' ||
+    c == '-' || c == '+' || c == ':';
+}
+
 // Non-ASCII text is valid TOML only inside strings and comments. Debian's toml++ 3.3.0 reaches
 // __builtin_unreachable() (undefined behaviour, found by fuzz/fuzz_weather_file) when it tests a
 // non-ASCII character for whitespace: outside strings and comments, and in a multi-line basic
@@ -857,7 +865,7 @@ void checkNonAsciiPlacement(std::string_view text, std::string_view fileName)
         ++i;
       }
     }
-    else if (c == '"' || c == '\'')
+    else if ((c == '"' || c == '\'') && !(i > 0 && isBareTokenChar(text[i - 1])))
     {
       // A one-line string: to its closing quote or the end of the line (the parser reports an
       // unterminated one).

@@ -355,6 +355,10 @@ INSTANTIATE_TEST_SUITE_P(ConfigReader,
       "a = \"\"\"x\\\n  \xc4\xb0\"\"\"\n",
       "t.toml:2:3: error: invalid TOML: expected an ASCII character first after a line-ending "
       "backslash (a limit of the TOML parser), found '\xc4\xb0'" },
+    BadText{ "nonAsciiAfterQuoteInBareValue", // found by fuzz_weather_file
+      "m = 5e'\xef\xb2\xbf" "e\"\n",
+      "t.toml:1:8: error: invalid TOML: expected ASCII outside strings and comments, found "
+      "'\xef\xb2\xbf'" },
     BadText{ "nonAsciiEscape",
       "a = \"\"\"x\\\xc4\xb0\"\"\"\n",
       "t.toml:1:10: error: invalid TOML: expected an escape sequence after a backslash, found "
