@@ -6,11 +6,13 @@
 #include <iomanip>
 #include <iostream>
 #include <map>
+#include <memory>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
 #include <vtkRenderWindow.h>
 
+#include "cloudlayer/ContactSheet.h"
 #include "cloudlayer/Errors.h"
 #include "cloudlayer/FrameStatistics.h"
 #include "cloudlayer/SceneFile.h"
@@ -21,6 +23,7 @@
 #include "FrameIO.h"
 #include "FlownScene.h"
 #include "Plots.h"
+#include "VideoWriter.h"
 
 namespace sim_demo
 {
@@ -34,6 +37,8 @@ namespace
 constexpr const char* DEFAULT_SCENE = "fair_weather_flyby";
 // Frames a run renders by default: the scene's duration at its step, at most this many.
 constexpr int DEFAULT_MAX_FRAMES = 90;
+constexpr std::size_t CONTACT_SHEET_THUMBNAILS = 12;
+constexpr int CONTACT_SHEET_THUMB_WIDTH = 320;
 
 CommandSpec runSpec()
 {
@@ -47,6 +52,7 @@ CommandSpec runSpec()
       { "--size", "WxH", "image size (default: the scene's render size)" },
       { "--frame-every", "N", "write every Nth frame as PNG, 1..100000 (default 30)" },
       { "--msaa", "N", "multisamples, 0..16 (default 0: off)" },
+      { "--no-video", "", "no DIR/flight.mp4, even when ffmpeg is installed" },
       { "--utc", "TIME[,TIME...]", "light the scene for this UTC time (YYYY-MM-DDTHH:MM:SSZ) instead of\n"
         "its start; several times: one frame each, side by side in DIR/montage.png" },
       { "--max-clouds", "N", "clouds drawn, nearest the camera first, 1..10000 (default 24)" },
@@ -190,6 +196,29 @@ int runCommand(const Args& args)
   std::vector<double> allMs;
   std::map<std::string, std::vector<double>> segmentMs;
   std::vector<std::string> written;
+
+  // The report's contact sheet: thumbnails of frames spread over the whole flight.
+  const std::vector<std::size_t> sheetFrames =
+    cloudlayer::chooseContactSheetFrames(std::size_t(frames), CONTACT_SHEET_THUMBNAILS);
+  const cloudlayer::ContactSheetLayout sheetLayout = cloudlayer::contactSheetLayout(
+    sheetFrames.size(), width, height, std::min(width, CONTACT_SHEET_THUMB_WIDTH));
+  std::vector<std::vector<std::uint8_t>> sheetThumbs;
+  // The MP4: every frame, at the scene's own rate, when ffmpeg is there.
+  std::unique_ptr<VideoWriter> video;
+  std::string videoProblem;
+  if (parsed.has("--no-video"))
+  {
+    videoProblem = "not asked for (--no-video)";
+  }
+  else if (const auto ffmpeg = findFfmpeg())
+  {
+    video = std::make_unique<VideoWriter>(
+      *ffmpeg, out / "flight.mp4", out / "ffmpeg.log", width, height, 1.0 / stepS);
+  }
+  else
+  {
+    videoProblem = "ffmpeg is not installed (apt-get install ffmpeg)";
+  }
   for (int i = 0; i < frames; ++i)
   {
     const double t = i * stepS;
@@ -198,15 +227,30 @@ int runCommand(const Args& args)
     const double ms = renderTimedMs(*context);
     const std::string segment(cloudlayer::flightSegmentName(scene.segmentAt(t)));
     std::string png;
-    if (i % frameEvery == 0 || i == frames - 1)
+    const bool writePngNow = i % frameEvery == 0 || i == frames - 1;
+    const bool inSheet =
+      std::binary_search(sheetFrames.begin(), sheetFrames.end(), std::size_t(i));
+    if (writePngNow || inSheet || video)
     {
-      std::ostringstream name;
-      name << "frames/frame_" << std::setw(5) << std::setfill('0') << i << ".png";
-      png = name.str();
       cloudlayer::vtk::RgbImage image = cloudlayer::vtk::readFrame(context->renderWindow());
       encodeSrgbInPlace(image.rgb);
-      cloudlayer::vtk::writePng(image, out / png);
-      written.push_back(png);
+      if (writePngNow)
+      {
+        std::ostringstream name;
+        name << "frames/frame_" << std::setw(5) << std::setfill('0') << i << ".png";
+        png = name.str();
+        cloudlayer::vtk::writePng(image, out / png);
+        written.push_back(png);
+      }
+      if (inSheet)
+      {
+        sheetThumbs.push_back(
+          cloudlayer::boxReduce(image.view(), sheetLayout.thumbWidth, sheetLayout.thumbHeight));
+      }
+      if (video)
+      {
+        video->write(image);
+      }
     }
     allMs.push_back(ms);
     if ((i + 1) % 10 == 0 || i == frames - 1)
@@ -221,6 +265,25 @@ int runCommand(const Args& args)
         << '\n';
   }
   writeText((out / "frames.csv").string(), csv.str());
+  if (video)
+  {
+    videoProblem = video->finish();
+    video.reset();
+  }
+  {
+    std::vector<cloudlayer::ImageView8> views;
+    for (const auto& thumb : sheetThumbs)
+    {
+      views.push_back({ thumb, sheetLayout.thumbWidth, sheetLayout.thumbHeight, 3 });
+    }
+    const std::uint8_t background[3] = { 24, 24, 24 };
+    cloudlayer::vtk::RgbImage sheet;
+    sheet.width = sheetLayout.width;
+    sheet.height = sheetLayout.height;
+    sheet.rgb = cloudlayer::composeContactSheet(
+      views, sheetLayout, sheetLayout.thumbWidth, sheetLayout.thumbHeight, background, true);
+    cloudlayer::vtk::writePng(sheet, out / "contact_sheet.png");
+  }
 
   // Warm-up frames (shader compilation, llvmpipe's JIT) are kept in the CSV, not in the summary.
   const int warmup = std::min(10, frames - 1);
@@ -252,6 +315,13 @@ int runCommand(const Args& args)
   }
   json["segments"] = segs;
   json["pngs"] = written;
+  json["contact_sheet"] = "contact_sheet.png";
+  json["contact_sheet_frames"] = sheetFrames;
+  json["video"] = videoProblem.empty() ? ordered_json("flight.mp4") : ordered_json(nullptr);
+  if (!videoProblem.empty())
+  {
+    json["video_missing"] = videoProblem;
+  }
   if (!context->skippedBackends().empty())
   {
     json["skipped_backends"] = context->skippedBackends();
@@ -288,6 +358,22 @@ int runCommand(const Args& args)
   {
     md << "![" << p << "](" << p << ")\n\n";
   }
+  md << "## Contact sheet\n\nFrames";
+  for (std::size_t k : sheetFrames)
+  {
+    md << " " << k;
+  }
+  md << " (left to right, top to bottom):\n\n![contact sheet](contact_sheet.png)\n\n";
+  md << "## Video\n\n";
+  if (videoProblem.empty())
+  {
+    md << "[flight.mp4](flight.mp4): every frame, " << (1.0 / stepS) << " frames a second.\n\n";
+  }
+  else
+  {
+    md << "No MP4: " << videoProblem << ".\n\n";
+  }
+  md << "## Frames\n\n";
   const std::size_t shown[] = { 0, written.size() / 2, written.size() - 1 };
   for (std::size_t k = 0; k < 3; ++k)
   {

@@ -25,7 +25,16 @@ set(BAD_SCENE ${CMAKE_CURRENT_LIST_DIR}/../data/bad_scene/bad_fov.toml)
 set(CLI_DEFS "-DSTDERR_REGEX=^[^\n]*bad_fov\\.toml:17:11: error: camera\\.fov_deg: expected " -DSTDERR_LINES=1)
 cli_test(run_bad_scene unit 2 run ${BAD_SCENE} --frames 1)
 
-# A scene with a flight path: the camera moves along it (frames.csv's camera columns change).
-set(CLI_DEFS "-DSTDOUT_REGEX=sim_demo run: 3 frames on " -DFILE_EXISTS=${CLI_OUT}/scene_path/frames.csv)
+# A scene with a flight path: the camera moves along it (frames.csv's camera columns change);
+# the report's contact sheet is written.
+set(CLI_DEFS "-DSTDOUT_REGEX=sim_demo run: 3 frames on " -DFILE_EXISTS=${CLI_OUT}/scene_path/contact_sheet.png)
 cli_test(run_scene_path gl 0 run ${CMAKE_CURRENT_LIST_DIR}/../data/scenes/path_flyby.toml --frames 3
   --size 160x90 --out ${CLI_OUT}/scene_path)
+
+# The run's MP4, where ffmpeg is installed (it is optional: the report says when it is missing).
+find_program(CLOUDLAYER_FFMPEG ffmpeg)
+if(CLOUDLAYER_FFMPEG)
+  set(CLI_DEFS "-DSTDOUT_REGEX=sim_demo run: 4 frames on " -DFILE_EXISTS=${CLI_OUT}/scene_video/flight.mp4)
+  cli_test(run_scene_video gl 0 run fair_weather_flyby --frames 4 --size 160x90
+    --out ${CLI_OUT}/scene_video)
+endif()
