@@ -71,6 +71,42 @@ struct Tracer
   std::uint64_t queries = 0;
   std::uint64_t collisions = 0;
 
+  // The tentative collisions of o + t d with the majorant: exponential steps of rate m through
+  // each cell of the walk. `visit(t, m)` is called at each; it returns true to stop the walk.
+  // Returns whether a visit stopped it (false: the ray left the field). Delta and ratio
+  // tracking differ only in what they do at a tentative collision.
+  template <class Visit> bool walkTentativeCollisions(const glm::dvec3& o,
+    const glm::dvec3& d,
+    Random& rng,
+    Visit&& visit)
+  {
+    MajorantWalk walk(field, o, d);
+    double t0 = 0.0;
+    double t1 = 0.0;
+    double m = 0.0;
+    while (walk.next(t0, t1, m))
+    {
+      if (!(m > 0.0))
+      {
+        continue;
+      }
+      for (double t = t0;;)
+      {
+        t -= std::log1p(-rng.uniform()) / m;
+        if (t >= t1)
+        {
+          break;
+        }
+        ++queries;
+        if (visit(t, m))
+        {
+          return true;
+        }
+      }
+    }
+    return false;
+  }
+
   // Delta tracking: the distance to the next real collision along o + t d, false if the ray
   // leaves the field first.
   bool track(const glm::dvec3& o,
@@ -79,71 +115,38 @@ struct Tracer
     double& tHit,
     DensitySample& hit)
   {
-    MajorantWalk walk(field, o, d);
-    double t0 = 0.0;
-    double t1 = 0.0;
-    double m = 0.0;
-    while (walk.next(t0, t1, m))
-    {
-      if (!(m > 0.0))
+    return walkTentativeCollisions(o, d, rng,
+      [&](double t, double m)
       {
-        continue;
-      }
-      double t = t0;
-      for (;;)
-      {
-        t -= std::log1p(-rng.uniform()) / m;
-        if (t >= t1)
-        {
-          break;
-        }
         hit = field.sample(o + d * t);
-        ++queries;
         if (rng.uniform() * m < hit.sigma)
         {
           tHit = t;
           return true;
         }
-      }
-    }
-    return false;
+        return false;
+      });
   }
 
   // Ratio tracking: an unbiased estimate of the transmittance from o along d out of the field.
   double transmittance(const glm::dvec3& o, const glm::dvec3& d, Random& rng)
   {
-    MajorantWalk walk(field, o, d);
-    double t0 = 0.0;
-    double t1 = 0.0;
-    double m = 0.0;
     double weight = 1.0;
-    while (walk.next(t0, t1, m))
-    {
-      if (!(m > 0.0))
+    const bool absorbed = walkTentativeCollisions(o, d, rng,
+      [&](double t, double m)
       {
-        continue;
-      }
-      double t = t0;
-      for (;;)
-      {
-        t -= std::log1p(-rng.uniform()) / m;
-        if (t >= t1)
-        {
-          break;
-        }
-        ++queries;
         weight *= std::max(0.0, 1.0 - field.sigma(o + d * t) / m);
         if (weight < SHADOW_ROULETTE_WEIGHT)
         {
           if (rng.uniform() < 0.5)
           {
-            return 0.0;
+            return true; // Russian roulette ended the shadow ray
           }
           weight *= 2.0;
         }
-      }
-    }
-    return weight;
+        return false;
+      });
+    return absorbed ? 0.0 : weight;
   }
 
   // One path from `eye` along `d`: the radiance estimate per channel.
