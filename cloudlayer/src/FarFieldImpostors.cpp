@@ -7,6 +7,7 @@
 #include <sstream>
 #include <string>
 #include <tuple>
+#include <utility>
 
 #include <glm/geometric.hpp>
 
@@ -75,11 +76,16 @@ void validateFarFieldSettings(const FarFieldSettings& s)
   {
     badSetting("reanchorFraction", "a number in (0, 0.5]", s.reanchorFraction);
   }
+  if (!(s.hysteresisFraction >= 0.0 && s.hysteresisFraction <= 0.5))
+  {
+    badSetting("hysteresisFraction", "a number in [0, 0.5]", s.hysteresisFraction);
+  }
 }
 
 FarFieldLayout layoutFarField(std::span<const FarFieldCloud> clouds,
   const glm::dvec3& anchorM,
-  const FarFieldSettings& s)
+  const FarFieldSettings& s,
+  const FarFieldLayout* previous)
 {
   validateFarFieldSettings(s);
   if (!finite(anchorM))
@@ -92,6 +98,23 @@ FarFieldLayout layoutFarField(std::span<const FarFieldCloud> clouds,
   const double logRatio = std::log(s.ringRatio);
   const double binDeg = 360.0 / s.azimuthSectors;
   std::map<std::tuple<std::uint32_t, int, int>, std::size_t> index;
+  std::map<std::pair<std::uint32_t, std::uint64_t>, const FarFieldPlace*> before;
+  if (previous)
+  {
+    for (const FarFieldPlace& place : previous->places)
+    {
+      before.emplace(std::make_pair(place.group, place.id), &place);
+    }
+  }
+  const double margin = s.hysteresisFraction * s.farFieldDistanceM;
+  const double marginDeg = std::asin(std::min(1.0, margin / s.farFieldDistanceM)) / DEG;
+  auto ringInner = [&](int ring) { return s.farFieldDistanceM * std::pow(s.ringRatio, ring); };
+  auto ringOuter = [&](int ring)
+  {
+    return ring == s.maxRings - 1 ? std::numeric_limits<double>::infinity()
+                                  : s.farFieldDistanceM * std::pow(s.ringRatio, ring + 1);
+  };
+  layout.places.resize(clouds.size());
   for (std::size_t i = 0; i < clouds.size(); ++i)
   {
     const FarFieldCloud& c = clouds[i];
@@ -101,18 +124,52 @@ FarFieldLayout layoutFarField(std::span<const FarFieldCloud> clouds,
         ": expected a finite centre and a finite radius >= 0");
     }
     const double d = horizontalDistance(c.centreM, anchorM);
-    if (d < s.farFieldDistanceM)
-    {
-      layout.nearClouds.push_back(i);
-      continue;
-    }
-    const int ring = std::min(s.maxRings - 1, int(std::floor(std::log(d / s.farFieldDistanceM) / logRatio)));
     double az = std::atan2(c.centreM.x - anchorM.x, c.centreM.y - anchorM.y) / DEG;
     if (az < 0.0)
     {
       az += 360.0;
     }
-    const int bin = std::min(s.azimuthSectors - 1, int(az / binDeg));
+    FarFieldPlace& place = layout.places[i];
+    place.group = c.group;
+    place.id = c.id;
+    // Natural place, then the previous one where hysteresis keeps it.
+    place.ring = d < s.farFieldDistanceM
+      ? -1
+      : std::min(s.maxRings - 1, int(std::floor(std::log(d / s.farFieldDistanceM) / logRatio)));
+    place.azimuth = std::min(s.azimuthSectors - 1, int(az / binDeg));
+    if (const auto found = before.find({ c.group, c.id }); found != before.end())
+    {
+      const FarFieldPlace& old = *found->second;
+      if (old.ring < 0)
+      {
+        if (d < s.farFieldDistanceM + margin)
+        {
+          place.ring = -1;
+        }
+      }
+      else if (old.ring < s.maxRings && old.azimuth < s.azimuthSectors &&
+        d >= s.farFieldDistanceM - margin && d >= ringInner(old.ring) - margin &&
+        d < ringOuter(old.ring) + margin)
+      {
+        // Circular distance (degrees) from az to the old bin [a0, a0 + binDeg).
+        const double a0 = old.azimuth * binDeg;
+        const double off = std::fmod(az - a0 + 360.0, 360.0); // in [0, 360)
+        const double outside = off < binDeg ? 0.0 : std::min(off - binDeg, 360.0 - off);
+        if (outside <= marginDeg)
+        {
+          place.ring = old.ring;
+          place.azimuth = old.azimuth;
+        }
+      }
+    }
+    if (place.ring < 0)
+    {
+      place.azimuth = 0; // a near cloud has no bin
+      layout.nearClouds.push_back(i);
+      continue;
+    }
+    const int ring = place.ring;
+    const int bin = place.azimuth;
     const auto key = std::make_tuple(c.group, ring, bin);
     auto [it, added] = index.try_emplace(key, 0);
     if (added)
@@ -121,10 +178,8 @@ FarFieldLayout layoutFarField(std::span<const FarFieldCloud> clouds,
       sector.group = c.group;
       sector.ring = ring;
       sector.azimuth = bin;
-      sector.innerDistanceM = s.farFieldDistanceM * std::pow(s.ringRatio, ring);
-      sector.outerDistanceM = ring == s.maxRings - 1
-        ? std::numeric_limits<double>::infinity()
-        : s.farFieldDistanceM * std::pow(s.ringRatio, ring + 1);
+      sector.innerDistanceM = ringInner(ring);
+      sector.outerDistanceM = ringOuter(ring);
       it->second = layout.sectors.size();
       layout.sectors.push_back(std::move(sector));
     }
@@ -149,8 +204,11 @@ FarFieldLayout layoutFarField(std::span<const FarFieldCloud> clouds,
       layout.sectorOf[i] = int(k);
     }
     sector.centreM = mean / double(sector.members.size());
+    sector.nearestDistanceM = std::numeric_limits<double>::infinity();
     for (std::size_t i : sector.members)
     {
+      sector.nearestDistanceM = std::min(sector.nearestDistanceM,
+        std::max(1.0, horizontalDistance(clouds[i].centreM, anchorM) - clouds[i].radiusM));
       sector.radiusM = std::max(sector.radiusM, glm::length(clouds[i].centreM - sector.centreM) + clouds[i].radiusM);
     }
     std::sort(sector.memberIds.begin(), sector.memberIds.end());
@@ -214,7 +272,7 @@ SectorDecision decideSectorImpostor(const std::optional<SectorCapture>& capture,
 {
   SectorDecision d;
   const double halfWidthRad = M_PI / s.azimuthSectors;
-  d.maxMoveM = sector.innerDistanceM * (s.toleranceDeg * DEG) / halfWidthRad;
+  d.maxMoveM = sector.nearestDistanceM * (s.toleranceDeg * DEG) / halfWidthRad;
   if (!capture)
   {
     d.verdict = SectorVerdict::NoCapture;

@@ -10,6 +10,8 @@
 #include <chrono>
 #include <cmath>
 #include <iostream>
+#include <map>
+#include <optional>
 #include <tuple>
 #include <vector>
 
@@ -180,7 +182,7 @@ TEST(FarFieldImpostors, ReanchorBeyondTheFraction)
 // it; a lateral move just under x = tol / (1/near - 1/far) keeps it and one 10 % over
 // regenerates for the angular error (the small-angle estimate holds to 2 % here, the margins
 // are 5 %); a move straight toward the sector never raises the angular error but beyond the
-// rule-4 limit (innerDistance tol / halfWidth = 222 m) regenerates; a member gone (or a new one)
+// rule-4 limit (nearest member distance tol / halfWidth = 222 m) regenerates; a member gone (or a new one)
 // regenerates for membership.
 TEST(FarFieldImpostors, SectorStaleness)
 {
@@ -215,7 +217,7 @@ TEST(FarFieldImpostors, SectorStaleness)
 
   const SectorDecision toward = decideSectorImpostor(cap, sector, eye + view * 200.0, s);
   EXPECT_EQ(toward.verdict, SectorVerdict::Keep);
-  EXPECT_NEAR(toward.maxMoveM, sector.innerDistanceM * s.toleranceDeg * DEG / (M_PI / 16.0), 1e-9);
+  EXPECT_NEAR(toward.maxMoveM, sector.nearestDistanceM * s.toleranceDeg * DEG / (M_PI / 16.0), 1e-9);
   EXPECT_NEAR(toward.maxMoveM, 222.0, 1.0);
   EXPECT_LT(decideSectorImpostor(cap, sector, eye + view * 2000.0, s).angularErrorDeg, 1e-6);
   EXPECT_EQ(decideSectorImpostor(cap, sector, eye + view * 230.0, s).verdict, SectorVerdict::EyeMoved);
@@ -225,6 +227,181 @@ TEST(FarFieldImpostors, SectorStaleness)
   ASSERT_EQ(changed.sectors.size(), 1u);
   EXPECT_EQ(decideSectorImpostor(cap, changed.sectors[0], eye, s).verdict, SectorVerdict::MembershipChanged);
   EXPECT_EQ(sectorVerdictName(SectorVerdict::MembershipChanged), "membership_changed");
+}
+
+// Hysteresis: laid out again around an anchor moved by 1.05 km (the re-anchor distance of 1 km
+// plus a frame's overshoot) in each of 8 directions, with the previous layout given, no cloud of
+// the 5,125 changes its place; without it, hundreds do (printed) and most sectors change
+// membership. Moved far (10 km), clouds do change place: the hysteresis does not freeze the
+// layout.
+TEST(FarFieldImpostors, ReanchorKeepsMembershipWithHysteresis)
+{
+  const FieldFixture f = cumulusToFiftyKm();
+  const FarFieldSettings s;
+  const FarFieldLayout first = layoutFarField(f.clouds, glm::dvec3(0.0), s);
+  auto changedPlaces = [&](const FarFieldLayout& a, const FarFieldLayout& b)
+  {
+    int n = 0;
+    for (std::size_t i = 0; i < f.clouds.size(); ++i)
+    {
+      n += (a.places[i].ring != b.places[i].ring || a.places[i].azimuth != b.places[i].azimuth) ? 1 : 0;
+    }
+    return n;
+  };
+  for (int k = 0; k < 8; ++k)
+  {
+    const double a = k * M_PI / 4.0;
+    const glm::dvec3 anchor(1050.0 * std::sin(a), 1050.0 * std::cos(a), 0.0);
+    const FarFieldLayout kept = layoutFarField(f.clouds, anchor, s, &first);
+    const FarFieldLayout fresh = layoutFarField(f.clouds, anchor, s);
+    EXPECT_EQ(changedPlaces(first, kept), 0) << k;
+    const int moved = changedPlaces(first, fresh);
+    EXPECT_GT(moved, 100) << k;
+    if (k == 0)
+    {
+      std::cout << "re-anchor by 1.05 km: " << moved << " of " << f.clouds.size()
+                << " clouds change place without hysteresis, 0 with it\n";
+    }
+  }
+  const FarFieldLayout far = layoutFarField(f.clouds, glm::dvec3(0.0, 10000.0, 0.0), s, &first);
+  EXPECT_GT(changedPlaces(first, far), 100);
+}
+
+// A 60 s flight at 80 m/s (1,800 frames of 1/30 s) through the 5,125-cloud field, the pass's
+// loop as the header describes it: re-anchor (with the previous layout) when needed, then per
+// sector decide; the stale sectors are re-captured most urgent first within a budget of 2 per
+// frame (as ImpostorBudget would spread them; urgency: no capture or membership first, else
+// angular error / tolerance or move / allowed move), the rest wait. Printed: re-anchors, stale
+// decisions by reason, regenerations per second, the most stale at once, and the worst urgency
+// a sector reached before it was regenerated. Asserted: the budget keeps up (no sector waits
+// until its error doubles the tolerance: worst urgency < 2; nothing left waiting at the end
+// beyond one frame's budget), no sector is regenerated on two frames in a row but for
+// membership (no storm), and with the hysteresis a re-anchor leaves most sectors as they were
+// (membership regenerations under a quarter of sectors per re-anchor).
+namespace
+{
+struct FlightStats
+{
+  int reanchors = 0;
+  int regenerated = 0;
+  int membership = 0;
+  int consecutive = 0;
+  int waitingAtEnd = 0;
+  double worstUrgency = 0.0;
+  std::size_t sectors = 0;
+};
+} // namespace
+
+static FlightStats flyThroughField(const FieldFixture& f, const FarFieldSettings& s, const char* label)
+{
+  const double dt = 1.0 / 30.0;
+  const int budget = 2;
+  const glm::dvec3 velocity(0.0, 80.0, 0.0);
+  glm::dvec3 eye(0.0, 0.0, 1500.0);
+  using Key = std::tuple<std::uint32_t, int, int>;
+  FarFieldLayout layout = layoutFarField(f.clouds, eye, s);
+  std::map<Key, SectorCapture> captures;
+  for (const FarFieldSector& sector : layout.sectors)
+  {
+    captures[std::make_tuple(sector.group, sector.ring, sector.azimuth)] = captureSector(sector, f.clouds, eye);
+  }
+  std::map<Key, int> lastFrame;
+  int reanchors = 0;
+  int membership = 0;
+  int regenerated = 0;
+  int mostStale = 0;
+  int consecutive = 0;
+  int waitingAtEnd = 0;
+  double worstUrgency = 0.0;
+  std::map<SectorVerdict, int> staleFrames;
+  std::vector<double> layoutMs;
+  for (int frame = 1; frame <= 1800; ++frame)
+  {
+    eye += velocity * dt;
+    if (needsFarFieldReanchor(layout.anchorM, eye, s))
+    {
+      const auto t0 = std::chrono::steady_clock::now();
+      layout = layoutFarField(f.clouds, eye, s, &layout);
+      layoutMs.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+      ++reanchors;
+    }
+    std::vector<std::pair<double, std::size_t>> stale; // (urgency, sector)
+    for (std::size_t k = 0; k < layout.sectors.size(); ++k)
+    {
+      const FarFieldSector& sector = layout.sectors[k];
+      const auto found = captures.find(std::make_tuple(sector.group, sector.ring, sector.azimuth));
+      const std::optional<SectorCapture> capture =
+        found == captures.end() ? std::nullopt : std::optional<SectorCapture>(found->second);
+      const SectorDecision d = decideSectorImpostor(capture, sector, eye, s);
+      const double urgency = std::max(d.angularErrorDeg / s.toleranceDeg, d.movedM / d.maxMoveM);
+      if (d.verdict == SectorVerdict::MembershipChanged || d.verdict == SectorVerdict::NoCapture)
+      {
+        stale.push_back({ 1e9, k });
+      }
+      else if (d.verdict != SectorVerdict::Keep)
+      {
+        stale.push_back({ urgency, k });
+        worstUrgency = std::max(worstUrgency, urgency);
+      }
+      if (d.verdict != SectorVerdict::Keep)
+      {
+        ++staleFrames[d.verdict];
+      }
+    }
+    mostStale = std::max(mostStale, int(stale.size()));
+    std::sort(stale.begin(), stale.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+    for (int j = 0; j < std::min(budget, int(stale.size())); ++j)
+    {
+      const FarFieldSector& sector = layout.sectors[stale[std::size_t(j)].second];
+      const Key key = std::make_tuple(sector.group, sector.ring, sector.azimuth);
+      if (stale[std::size_t(j)].first < 1e9 && lastFrame.count(key) && lastFrame[key] == frame - 1)
+      {
+        ++consecutive;
+      }
+      membership += stale[std::size_t(j)].first >= 1e9 ? 1 : 0;
+      captures[key] = captureSector(sector, f.clouds, eye);
+      lastFrame[key] = frame;
+      ++regenerated;
+    }
+    if (frame == 1800)
+    {
+      waitingAtEnd = int(stale.size()) - std::min(budget, int(stale.size()));
+    }
+  }
+  std::sort(layoutMs.begin(), layoutMs.end());
+  std::cout << label << ": 60 s at 80 m/s over " << f.clouds.size() << " clouds (" << layout.sectors.size()
+            << " sectors), budget " << budget << " per frame: " << reanchors
+            << " re-anchors (layout median " << (layoutMs.empty() ? 0.0 : layoutMs[layoutMs.size() / 2])
+            << " ms), " << regenerated << " regenerations (" << regenerated / 60.0 << " per s; "
+            << membership << " for membership), at most " << mostStale
+            << " stale at once, worst urgency before regeneration " << worstUrgency
+            << " (stale sector-frames: angular " << staleFrames[SectorVerdict::AngularError]
+            << ", eye moved " << staleFrames[SectorVerdict::EyeMoved] << ", membership "
+            << staleFrames[SectorVerdict::MembershipChanged] << ")\n";
+  FlightStats stats;
+  stats.reanchors = reanchors;
+  stats.regenerated = regenerated;
+  stats.membership = membership;
+  stats.consecutive = consecutive;
+  stats.waitingAtEnd = waitingAtEnd;
+  stats.worstUrgency = worstUrgency;
+  stats.sectors = layout.sectors.size();
+  return stats;
+}
+
+TEST(FarFieldImpostors, FlightRegenerationsStayBounded)
+{
+  const FieldFixture f = cumulusToFiftyKm();
+  const FlightStats with = flyThroughField(f, FarFieldSettings{}, "hysteresis 0.1");
+  FarFieldSettings none;
+  none.hysteresisFraction = 0.0;
+  const FlightStats without = flyThroughField(f, none, "no hysteresis");
+  EXPECT_GE(with.reanchors, 4); // 4.8 km flown, re-anchored every 1 km
+  EXPECT_EQ(with.consecutive, 0);
+  EXPECT_LT(with.worstUrgency, 2.0);
+  EXPECT_LE(with.waitingAtEnd, 2);
+  EXPECT_GT(with.regenerated, 100);
+  EXPECT_LT(with.membership, without.membership);
 }
 
 TEST(FarFieldImpostors, BadInputThrowsOneClearLine)

@@ -19,6 +19,20 @@
 // centres, radius holding every member's sphere) and its ring's distances. The number of
 // far-field items is at most groups * rings * azimuthSectors, whatever the number of clouds.
 //
+// Hysteresis at re-anchoring: laid out again around a new anchor with the previous layout
+// given, a cloud keeps its previous place (near, or its sector) while it lies within a margin
+// m = hysteresisFraction * farFieldDistanceM of it: a near cloud stays near below D + m; a far
+// cloud stays in its sector while its distance is within [inner - m, outer + m) (and >= D - m)
+// and its azimuth within the bin widened by asin(m / D). A re-anchor moves the anchor by about
+// reanchorFraction * D, which changes a cloud's distance by at most that and its azimuth by at
+// most asin(that / D); with m at least that (default m = 2 * 5 % of D) one re-anchor moves no
+// cloud out of its place, and clouds change sector only once they are a margin past their bin,
+// instead of every sector changing membership at every re-anchor. Measured (FarFieldImpostors
+// test, 4/8 cumulus to 50 km, 5,125 clouds, 48 sectors, 60 s at 80 m/s, 4 re-anchors): 75
+// membership regenerations with the default margin against 192 (every sector, every re-anchor)
+// without; about 1,000 sector regenerations in all (16.6 per second), which a budget of 2 per
+// frame absorbs with no sector's error above 1.07 times the tolerance.
+//
 // When a sector's impostor is stale (decideSectorImpostor), in this order:
 //   1. no capture yet;
 //   2. membership changed (the sorted member ids differ from the capture's);
@@ -28,8 +42,9 @@
 //      point) seen from the current eye (0 at capture); regenerate above toleranceDeg (default
 //      0.125, SkyWorks). A lateral move x gives about x (1/near - 1/far) radians: 131 m for a
 //      ring [20, 30] km at 0.125 degrees;
-//   4. eye moved: the eye moved more than innerDistance * tol / halfWidth from the capture
-//      (tol the tolerance and halfWidth half the sector's azimuth width, radians). Rule 3 does
+//   4. eye moved: the eye moved more than nearest * tol / halfWidth from the capture (nearest
+//      the sector's nearest member distance, tol the tolerance and halfWidth half the sector's
+//      azimuth width, radians). Rule 3 does
 //      not see a move straight toward the sector, which scales it: moving x toward content at
 //      distance r scales it by x / r, so the sector's edge (halfWidth from its centre) moves by
 //      (x / r) halfWidth; this keeps that within the tolerance (222 m for 16 sectors at 20 km).
@@ -57,6 +72,9 @@ inline constexpr double DEFAULT_FAR_FIELD_TOLERANCE_DEG = 0.125;
 /// Default re-anchor fraction of farFieldDistanceM (1 km for 20 km): far-field clouds stay at
 /// least 95 % of farFieldDistanceM from the eye.
 inline constexpr double DEFAULT_FAR_FIELD_REANCHOR_FRACTION = 0.05;
+/// Default membership margin as a fraction of farFieldDistanceM: twice the re-anchor fraction,
+/// so that a re-anchor (plus a frame's overshoot) moves no cloud out of its place.
+inline constexpr double DEFAULT_FAR_FIELD_HYSTERESIS_FRACTION = 0.1;
 
 struct FarFieldSettings
 {
@@ -66,6 +84,7 @@ struct FarFieldSettings
   int maxRings = 32;                                       ///< in [1, 1000]; farther -> last ring
   double toleranceDeg = DEFAULT_FAR_FIELD_TOLERANCE_DEG;   ///< in (0, 10]
   double reanchorFraction = DEFAULT_FAR_FIELD_REANCHOR_FRACTION; ///< in (0, 0.5]
+  double hysteresisFraction = DEFAULT_FAR_FIELD_HYSTERESIS_FRACTION; ///< in [0, 0.5]
 };
 
 /// Throws InputError naming the bad field (`error: far field: ringRatio: expected ...`).
@@ -91,6 +110,17 @@ struct FarFieldSector
   double radiusM = 0.0;                 ///< bounding sphere around centreM
   double innerDistanceM = 0.0;          ///< the ring's inner horizontal distance
   double outerDistanceM = 0.0;          ///< the ring's outer one (infinity for the last ring)
+  /// The smallest horizontal distance from the anchor of a member's sphere (metres, >= 1).
+  double nearestDistanceM = 0.0;
+};
+
+/// Where a cloud was put: ring -1 (and azimuth 0) for a near cloud.
+struct FarFieldPlace
+{
+  std::uint32_t group = 0;
+  std::uint64_t id = 0;
+  int ring = -1;
+  int azimuth = 0;
 };
 
 struct FarFieldLayout
@@ -99,15 +129,19 @@ struct FarFieldLayout
   std::vector<std::size_t> nearClouds;  ///< drawn alone, increasing
   std::vector<FarFieldSector> sectors;  ///< non-empty ones, by (group, ring, azimuth)
   std::vector<int> sectorOf;            ///< per cloud: index into sectors, -1 for near clouds
+  std::vector<FarFieldPlace> places;    ///< per cloud: its place (what hysteresis reads)
   /// Draw items: near clouds plus sectors.
   std::size_t drawItems() const { return nearClouds.size() + sectors.size(); }
 };
 
-/// The layout of `clouds` around `anchorM` (render frame). Throws InputError for bad settings,
-/// a non-finite anchor, or a cloud with a non-finite centre or a negative radius.
+/// The layout of `clouds` around `anchorM` (render frame); with `previous` (the layout before
+/// this re-anchor, clouds matched by (group, id)) the hysteresis above applies. Throws
+/// InputError for bad settings, a non-finite anchor, or a cloud with a non-finite centre or a
+/// negative radius.
 FarFieldLayout layoutFarField(std::span<const FarFieldCloud> clouds,
   const glm::dvec3& anchorM,
-  const FarFieldSettings& settings = {});
+  const FarFieldSettings& settings = {},
+  const FarFieldLayout* previous = nullptr);
 
 /// True when the eye is horizontally further than reanchorFraction * farFieldDistanceM from the
 /// anchor (then lay the field out again around the eye).
