@@ -26,19 +26,20 @@ void checkContrast(double c)
 {
   if (!(c > 0.0 && c < 1.0))
   {
-    throw InputError("sheet fog: contrast threshold: expected a number in (0, 1), found " +
-      numberText(c));
+    throw InputError(
+      "sheet fog: contrast threshold: expected a number in (0, 1), found " + numberText(c));
   }
 }
 } // namespace
 
-std::vector<SheetTile> tileSheet(
-  const Particles& particles, double tileSizeM, const glm::dvec2& gridOriginM)
+std::vector<SheetTile> tileSheet(const Particles& particles,
+  double tileSizeM,
+  const glm::dvec2& gridOriginM)
 {
   if (!(tileSizeM >= 10.0 && tileSizeM <= 1e6))
   {
-    throw InputError("sheet tiles: tile size: expected metres in [10, 1e6], found " +
-      numberText(tileSizeM));
+    throw InputError(
+      "sheet tiles: tile size: expected metres in [10, 1e6], found " + numberText(tileSizeM));
   }
   if (!(std::isfinite(gridOriginM.x) && std::isfinite(gridOriginM.y)))
   {
@@ -55,7 +56,7 @@ std::vector<SheetTile> tileSheet(
     if (!(std::abs(fx) < 2e9 && std::abs(fy) < 2e9))
     {
       throw InputError("sheet tiles: particle " + std::to_string(i) +
-        ": more than 2e9 tiles from the grid origin");
+                       ": more than 2e9 tiles from the grid origin");
     }
     const auto key = std::make_pair(int(fy), int(fx));
     auto [it, added] = index.try_emplace(key, tiles.size());
@@ -105,17 +106,18 @@ void validateSheetLayerBand(const SheetLayerBand& band)
 {
   if (!std::isfinite(band.baseM))
   {
-    throw InputError("sheet layer: baseM: expected a finite height, found " + numberText(band.baseM));
+    throw InputError(
+      "sheet layer: baseM: expected a finite height, found " + numberText(band.baseM));
   }
   if (!(band.topM > band.baseM && std::isfinite(band.topM)))
   {
-    throw InputError("sheet layer: topM: expected a finite height above baseM, found " +
-      numberText(band.topM));
+    throw InputError(
+      "sheet layer: topM: expected a finite height above baseM, found " + numberText(band.topM));
   }
   if (!(band.inCloudVisibilityM > 0.0 && std::isfinite(band.inCloudVisibilityM)))
   {
     throw InputError("sheet layer: inCloudVisibilityM: expected finite metres > 0, found " +
-      numberText(band.inCloudVisibilityM));
+                     numberText(band.inCloudVisibilityM));
   }
 }
 
@@ -124,8 +126,8 @@ double extinctionForVisibility(double visibilityM, double contrastThreshold)
   checkContrast(contrastThreshold);
   if (!(visibilityM > 0.0 && std::isfinite(visibilityM)))
   {
-    throw InputError("sheet fog: visibility: expected finite metres > 0, found " +
-      numberText(visibilityM));
+    throw InputError(
+      "sheet fog: visibility: expected finite metres > 0, found " + numberText(visibilityM));
   }
   return -std::log(contrastThreshold) / visibilityM;
 }
@@ -135,8 +137,10 @@ bool cameraInsideLayer(double cameraZM, const SheetLayerBand& band)
   return cameraZM >= band.baseM && cameraZM <= band.topM;
 }
 
-double inLayerPathLengthM(
-  double cameraZM, double directionZ, double distanceM, const SheetLayerBand& band)
+double inLayerPathLengthM(double cameraZM,
+  double directionZ,
+  double distanceM,
+  const SheetLayerBand& band)
 {
   if (!(distanceM > 0.0))
   {
@@ -195,7 +199,8 @@ glm::dvec3 sheetFogColour(const Particles& particles,
   if (eyeSources.size() != particles.size())
   {
     throw InputError("sheet fog colour: expected one eye-pass source per particle, found " +
-      std::to_string(eyeSources.size()) + " for " + std::to_string(particles.size()));
+                     std::to_string(eyeSources.size()) + " for " +
+                     std::to_string(particles.size()));
   }
   glm::dvec3 sum(0.0);
   double opacity = 0.0;
@@ -217,8 +222,7 @@ glm::dvec3 sheetFogColour(const Particles& particles,
     {
       if (i >= particles.size())
       {
-        throw InputError("sheet fog colour: particle index " + std::to_string(i) +
-          " out of range");
+        throw InputError("sheet fog colour: particle index " + std::to_string(i) + " out of range");
       }
       add(i);
     }
@@ -232,12 +236,11 @@ glm::dvec3 sheetFogColour(const Particles& particles,
 
 double meanExtinctionPerM(const Particles& particles, const OrientedBox& volume)
 {
-  const double v =
-    8.0 * volume.halfExtentsM.x * volume.halfExtentsM.y * volume.halfExtentsM.z;
+  const double v = 8.0 * volume.halfExtentsM.x * volume.halfExtentsM.y * volume.halfExtentsM.z;
   if (!(v > 0.0 && std::isfinite(v)))
   {
-    throw InputError("mean extinction: expected a box of finite volume > 0, found " +
-      numberText(v) + " m^3");
+    throw InputError(
+      "mean extinction: expected a box of finite volume > 0, found " + numberText(v) + " m^3");
   }
   double mass = 0.0;
   for (std::size_t i = 0; i < particles.size(); ++i)
@@ -248,8 +251,9 @@ double meanExtinctionPerM(const Particles& particles, const OrientedBox& volume)
   return mass / v;
 }
 
-double inCloudVisibilityM(
-  const Particles& particles, const OrientedBox& volume, double contrastThreshold)
+double inCloudVisibilityM(const Particles& particles,
+  const OrientedBox& volume,
+  double contrastThreshold)
 {
   checkContrast(contrastThreshold);
   const double beta = meanExtinctionPerM(particles, volume);

@@ -17,8 +17,8 @@ namespace
 double projectedRadius(const OrientedBox& box, const glm::dvec3& l)
 {
   return std::abs(glm::dot(box.axes[0], l)) * box.halfExtentsM.x +
-    std::abs(glm::dot(box.axes[1], l)) * box.halfExtentsM.y +
-    std::abs(glm::dot(box.axes[2], l)) * box.halfExtentsM.z;
+         std::abs(glm::dot(box.axes[1], l)) * box.halfExtentsM.y +
+         std::abs(glm::dot(box.axes[2], l)) * box.halfExtentsM.z;
 }
 
 int kindRank(SplitDrawKind k)
@@ -79,8 +79,8 @@ ObjectInCloud objectInCloud(const OrientedBox& object, const OrientedBox& cloud)
   }
   for (int corner = 0; corner < 8; ++corner)
   {
-    const glm::dvec3 sign((corner & 1) ? 1.0 : -1.0, (corner & 2) ? 1.0 : -1.0,
-      (corner & 4) ? 1.0 : -1.0);
+    const glm::dvec3 sign(
+      (corner & 1) ? 1.0 : -1.0, (corner & 2) ? 1.0 : -1.0, (corner & 4) ? 1.0 : -1.0);
     const glm::dvec3 p = object.centre + object.axes * (sign * object.halfExtentsM);
     if (!cloud.contains(p))
     {
@@ -90,8 +90,8 @@ ObjectInCloud objectInCloud(const OrientedBox& object, const OrientedBox& cloud)
   return ObjectInCloud::Inside;
 }
 
-std::vector<std::size_t> cloudsHoldingObject(
-  const OrientedBox& object, std::span<const OrientedBox> clouds)
+std::vector<std::size_t> cloudsHoldingObject(const OrientedBox& object,
+  std::span<const OrientedBox> clouds)
 {
   std::vector<std::size_t> out;
   for (std::size_t i = 0; i < clouds.size(); ++i)
@@ -147,13 +147,15 @@ CloudSplitPlan planCloudSplit(const OrientedBox& object,
     if (next < plan.splitClouds.size() && plan.splitClouds[next] == i)
     {
       ++next;
-      plan.order.push_back(
-        { SplitDrawKind::FarPart, i, 0.5 * (std::max(e.farM, plan.splitDepthM) + plan.splitDepthM) });
+      plan.order.push_back({ SplitDrawKind::FarPart,
+        i,
+        0.5 * (std::max(e.farM, plan.splitDepthM) + plan.splitDepthM) });
       // The near part's key stays below the split even when the cloud's near face is beyond it
       // (the object overlapping the cloud's far face): the middle of [min(near, split), split],
       // nudged below the split when that interval is empty.
       const double nearKey = 0.5 * (std::min(e.nearM, plan.splitDepthM) + plan.splitDepthM);
-      plan.order.push_back({ SplitDrawKind::NearPart, i,
+      plan.order.push_back({ SplitDrawKind::NearPart,
+        i,
         nearKey < plan.splitDepthM ? nearKey : std::nextafter(plan.splitDepthM, -HUGE_VAL) });
     }
     else
@@ -162,7 +164,8 @@ CloudSplitPlan planCloudSplit(const OrientedBox& object,
     }
   }
   plan.order.push_back({ SplitDrawKind::Object, 0, plan.splitDepthM });
-  std::stable_sort(plan.order.begin(), plan.order.end(),
+  std::stable_sort(plan.order.begin(),
+    plan.order.end(),
     [](const SplitDrawItem& a, const SplitDrawItem& b)
     {
       if (a.keyM != b.keyM)

@@ -5,6 +5,8 @@
 #include <sstream>
 #include <string>
 
+#include <glm/geometric.hpp>
+
 #include "cloudlayer/Errors.h"
 
 namespace cloudlayer
@@ -23,7 +25,7 @@ std::string numberText(double v)
 [[noreturn]] void badSetting(const char* field, const char* expected, double found)
 {
   throw InputError(std::string("depth partitions: ") + field + ": expected " + expected +
-    ", found " + numberText(found));
+                   ", found " + numberText(found));
 }
 
 double steps(int bits)
@@ -82,8 +84,22 @@ void validateDepthPartitionSettings(const DepthPartitionSettings& s)
   }
 }
 
-std::vector<DepthPartition> computeDepthPartitions(
-  const DepthPartitionSettings& s, std::span<const DepthItem> items)
+DepthItem depthItemForBox(const OrientedBox& box,
+  const glm::dvec3& eye,
+  const glm::dvec3& forward,
+  bool translucent)
+{
+  const double c = glm::dot(box.centre - eye, forward);
+  double r = 0.0;
+  for (int i = 0; i < 3; ++i)
+  {
+    r += std::abs(glm::dot(box.axes[i], forward)) * box.halfExtentsM[i];
+  }
+  return { c - r, c + r, c, translucent };
+}
+
+std::vector<DepthPartition> computeDepthPartitions(const DepthPartitionSettings& s,
+  std::span<const DepthItem> items)
 {
   validateDepthPartitionSettings(s);
   const double ratio = maxPartitionRatio(s.relativeTolerance, s.bits);
@@ -94,9 +110,9 @@ std::vector<DepthPartition> computeDepthPartitions(
   if (k > s.maxPartitions)
   {
     throw InputError("depth partitions: [" + numberText(s.nearM) + ", " + numberText(s.farM) +
-      "] m at a relative tolerance of " + numberText(s.relativeTolerance) + " needs " +
-      std::to_string(k) + " partitions, more than maxPartitions " +
-      std::to_string(s.maxPartitions));
+                     "] m at a relative tolerance of " + numberText(s.relativeTolerance) +
+                     " needs " + std::to_string(k) + " partitions, more than maxPartitions " +
+                     std::to_string(s.maxPartitions));
   }
   // Boundaries b_0 = near < b_1 < ... < b_k = far, equal ratios.
   std::vector<double> b(k + 1);

@@ -29,8 +29,8 @@ std::string numberText(double v)
 
 [[noreturn]] void badSetting(const char* field, const char* expected, double found)
 {
-  throw InputError(std::string("far field: ") + field + ": expected " + expected + ", found " +
-    numberText(found));
+  throw InputError(
+    std::string("far field: ") + field + ": expected " + expected + ", found " + numberText(found));
 }
 
 bool finite(const glm::dvec3& v)
@@ -121,7 +121,7 @@ FarFieldLayout layoutFarField(std::span<const FarFieldCloud> clouds,
     if (!finite(c.centreM) || !(c.radiusM >= 0.0 && std::isfinite(c.radiusM)))
     {
       throw InputError("far field: cloud " + std::to_string(i) +
-        ": expected a finite centre and a finite radius >= 0");
+                       ": expected a finite centre and a finite radius >= 0");
     }
     const double d = horizontalDistance(c.centreM, anchorM);
     double az = std::atan2(c.centreM.x - anchorM.x, c.centreM.y - anchorM.y) / DEG;
@@ -133,9 +133,10 @@ FarFieldLayout layoutFarField(std::span<const FarFieldCloud> clouds,
     place.group = c.group;
     place.id = c.id;
     // Natural place, then the previous one where hysteresis keeps it.
-    place.ring = d < s.farFieldDistanceM
-      ? -1
-      : std::min(s.maxRings - 1, int(std::floor(std::log(d / s.farFieldDistanceM) / logRatio)));
+    place.ring =
+      d < s.farFieldDistanceM
+        ? -1
+        : std::min(s.maxRings - 1, int(std::floor(std::log(d / s.farFieldDistanceM) / logRatio)));
     place.azimuth = std::min(s.azimuthSectors - 1, int(az / binDeg));
     if (const auto found = before.find({ c.group, c.id }); found != before.end())
     {
@@ -148,8 +149,8 @@ FarFieldLayout layoutFarField(std::span<const FarFieldCloud> clouds,
         }
       }
       else if (old.ring < s.maxRings && old.azimuth < s.azimuthSectors &&
-        d >= s.farFieldDistanceM - margin && d >= ringInner(old.ring) - margin &&
-        d < ringOuter(old.ring) + margin)
+               d >= s.farFieldDistanceM - margin && d >= ringInner(old.ring) - margin &&
+               d < ringOuter(old.ring) + margin)
       {
         // Circular distance (degrees) from az to the old bin [a0, a0 + binDeg).
         const double a0 = old.azimuth * binDeg;
@@ -209,20 +210,24 @@ FarFieldLayout layoutFarField(std::span<const FarFieldCloud> clouds,
     {
       sector.nearestDistanceM = std::min(sector.nearestDistanceM,
         std::max(1.0, horizontalDistance(clouds[i].centreM, anchorM) - clouds[i].radiusM));
-      sector.radiusM = std::max(sector.radiusM, glm::length(clouds[i].centreM - sector.centreM) + clouds[i].radiusM);
+      sector.radiusM = std::max(
+        sector.radiusM, glm::length(clouds[i].centreM - sector.centreM) + clouds[i].radiusM);
     }
     std::sort(sector.memberIds.begin(), sector.memberIds.end());
   }
   return layout;
 }
 
-bool needsFarFieldReanchor(const glm::dvec3& anchorM, const glm::dvec3& eyeM, const FarFieldSettings& s)
+bool needsFarFieldReanchor(const glm::dvec3& anchorM,
+  const glm::dvec3& eyeM,
+  const FarFieldSettings& s)
 {
   return horizontalDistance(anchorM, eyeM) > s.reanchorFraction * s.farFieldDistanceM;
 }
 
-SectorCapture captureSector(
-  const FarFieldSector& sector, std::span<const FarFieldCloud> clouds, const glm::dvec3& eyeM)
+SectorCapture captureSector(const FarFieldSector& sector,
+  std::span<const FarFieldCloud> clouds,
+  const glm::dvec3& eyeM)
 {
   SectorCapture capture;
   capture.eyeM = eyeM;

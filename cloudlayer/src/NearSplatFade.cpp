@@ -25,7 +25,7 @@ std::string numberText(double v)
 [[noreturn]] void badSetting(const char* field, const char* expected, double found)
 {
   throw InputError(std::string("near splat fade: ") + field + ": expected " + expected +
-    ", found " + numberText(found));
+                   ", found " + numberText(found));
 }
 } // namespace
 
@@ -76,8 +76,8 @@ double nearSplatFadeWeight(double distanceM,
 
 double particleQuadHalfSizeM(const Particles& particles, std::size_t i)
 {
-  return splatHalfSize(double(particles.radiusM[i]) * double(SIGMA_PER_RADIUS),
-    double(particles.tau[i]));
+  return splatHalfSize(
+    double(particles.radiusM[i]) * double(SIGMA_PER_RADIUS), double(particles.tau[i]));
 }
 
 std::vector<float> nearSplatFadeWeights(const Particles& particles,
@@ -89,13 +89,14 @@ std::vector<float> nearSplatFadeWeights(const Particles& particles,
   if (!(tanHalfFovY > 0.0 && tanHalfFovY < 1e6))
   {
     throw InputError("near splat fade: tan(fovy / 2): expected a number in (0, 1e6), found " +
-      numberText(tanHalfFovY));
+                     numberText(tanHalfFovY));
   }
   std::vector<float> w(particles.size());
   for (std::size_t i = 0; i < particles.size(); ++i)
   {
     const double d = glm::length(glm::dvec3(particles.centre[i]) - eye);
-    w[i] = float(nearSplatFadeWeight(d, particleQuadHalfSizeM(particles, i), tanHalfFovY, settings));
+    w[i] =
+      float(nearSplatFadeWeight(d, particleQuadHalfSizeM(particles, i), tanHalfFovY, settings));
   }
   return w;
 }
@@ -110,7 +111,7 @@ SplatFillCost estimateSplatFillCost(const Particles& particles,
   {
     throw InputError("splat fill cost: near plane: expected a finite number of metres > 0, "
                      "found " +
-      numberText(nearPlaneM));
+                     numberText(nearPlaneM));
   }
   if (fade)
   {

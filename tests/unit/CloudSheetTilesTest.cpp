@@ -48,7 +48,8 @@ TEST(CloudSheetTiles, TilesPartitionAndBoundTheParticles)
       ASSERT_FALSE(tile.particles.empty());
       if (k > 0)
       {
-        EXPECT_LT(std::make_pair(tiles[k - 1].iy, tiles[k - 1].ix), std::make_pair(tile.iy, tile.ix));
+        EXPECT_LT(
+          std::make_pair(tiles[k - 1].iy, tiles[k - 1].ix), std::make_pair(tile.iy, tile.ix));
       }
       EXPECT_TRUE(std::is_sorted(tile.particles.begin(), tile.particles.end()));
       EXPECT_EQ(tile.bounds.axes, glm::dmat3(1.0));
@@ -181,7 +182,8 @@ TEST(CloudSheetTiles, VisibilityFromTheParticles)
     for (double y = -190.0; y <= 190.0; y += 20.0)
       for (double z = -90.0; z <= 90.0; z += 20.0)
       {
-        p.push_back(Particle{ glm::vec3(float(x), float(y), float(z)), 30.0f, 0.5f, 0.9f, glm::vec3(1.0f) });
+        p.push_back(
+          Particle{ glm::vec3(float(x), float(y), float(z)), 30.0f, 0.5f, 0.9f, glm::vec3(1.0f) });
       }
   OrientedBox box;
   box.halfExtentsM = glm::dvec3(200.0, 200.0, 100.0);
@@ -191,7 +193,8 @@ TEST(CloudSheetTiles, VisibilityFromTheParticles)
   const int n = 400;
   for (int i = 0; i < n; ++i)
   {
-    sum += cloudDensity(p, { rng.uniform(-120.0, 120.0), rng.uniform(-120.0, 120.0), rng.uniform(-20.0, 20.0) });
+    sum += cloudDensity(
+      p, { rng.uniform(-120.0, 120.0), rng.uniform(-120.0, 120.0), rng.uniform(-20.0, 20.0) });
   }
   EXPECT_NEAR(sum / n, beta, 0.01 * beta);
   EXPECT_NEAR(inCloudVisibilityM(p, box), 2.995732 / beta, 1e-6 / beta);

@@ -39,10 +39,10 @@ std::string kinds(const CloudSplitPlan& plan)
   std::string s;
   for (const SplitDrawItem& item : plan.order)
   {
-    s += item.kind == SplitDrawKind::Cloud ? 'C'
-      : item.kind == SplitDrawKind::FarPart ? 'F'
-      : item.kind == SplitDrawKind::Object  ? 'O'
-                                             : 'N';
+    s += item.kind == SplitDrawKind::Cloud     ? 'C'
+         : item.kind == SplitDrawKind::FarPart ? 'F'
+         : item.kind == SplitDrawKind::Object  ? 'O'
+                                               : 'N';
   }
   return s;
 }
@@ -70,7 +70,8 @@ TEST(CloudSplit, OrientedBoxOverlapCases)
   const OrientedBox e1 = box({ 0, 0, 0 }, { 1, 1, 1 }, rotation(M_PI / 4, { 0, 0, 1 }));
   const OrientedBox e2 = box({ 0, 2 * s2 + 0.1, 0 }, { 1, 1, 1 }, rotation(M_PI / 4, { 1, 0, 0 }));
   EXPECT_FALSE(orientedBoxesOverlap(e1, e2));
-  EXPECT_TRUE(orientedBoxesOverlap(e1, box({ 0, 2 * s2 - 0.1, 0 }, { 1, 1, 1 }, rotation(M_PI / 4, { 1, 0, 0 }))));
+  EXPECT_TRUE(orientedBoxesOverlap(
+    e1, box({ 0, 2 * s2 - 0.1, 0 }, { 1, 1, 1 }, rotation(M_PI / 4, { 1, 0, 0 }))));
 }
 
 // Sampled check: for 2,000 random pairs, whenever the test says apart, no point of a 9^3 grid
@@ -88,7 +89,8 @@ TEST(CloudSplit, OrientedBoxOverlapAgreesWithSampling)
     {
       return box({ rng.uniform(-2, 2), rng.uniform(-2, 2), rng.uniform(-2, 2) },
         { rng.uniform(0.1, 1.5), rng.uniform(0.1, 1.5), rng.uniform(0.1, 1.5) },
-        rotation(rng.uniform(0, 2 * M_PI), { rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(0.1, 1) }));
+        rotation(rng.uniform(0, 2 * M_PI),
+          { rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(0.1, 1) }));
     };
     const OrientedBox a = randomBox();
     const OrientedBox b = randomBox();
@@ -114,8 +116,8 @@ TEST(CloudSplit, OrientedBoxOverlapAgreesWithSampling)
 // Which clouds hold an aircraft (a 40 m box): inside, overlapping one face, apart.
 TEST(CloudSplit, CloudsHoldingTheObject)
 {
-  const OrientedBox second = box({ 3000.0, 5000.0, 1500.0 }, { 500.0, 500.0, 400.0 },
-    rotation(0.3, { 0, 0, 1 }));
+  const OrientedBox second =
+    box({ 3000.0, 5000.0, 1500.0 }, { 500.0, 500.0, 400.0 }, rotation(0.3, { 0, 0, 1 }));
   const std::vector<OrientedBox> clouds = { CLOUD, second };
   const OrientedBox inside = box(CLOUD.centre, AIRCRAFT_HALF);
   EXPECT_EQ(objectInCloud(inside, CLOUD), ObjectInCloud::Inside);
@@ -131,7 +133,8 @@ TEST(CloudSplit, CloudsHoldingTheObject)
 // extreme corners (1e-9 m).
 TEST(CloudSplit, DepthExtentIsTheBoxProjection)
 {
-  const OrientedBox b = box({ 10.0, 2000.0, -30.0 }, { 40.0, 10.0, 5.0 }, rotation(0.7, { 0.2, 0.3, 1.0 }));
+  const OrientedBox b =
+    box({ 10.0, 2000.0, -30.0 }, { 40.0, 10.0, 5.0 }, rotation(0.7, { 0.2, 0.3, 1.0 }));
   const glm::dvec3 eye(5.0, -10.0, 3.0);
   const glm::dvec3 f = glm::normalize(glm::dvec3(0.1, 1.0, -0.05));
   const DepthExtent e = depthExtent(b, eye, f);
@@ -155,13 +158,16 @@ TEST(CloudSplit, DepthExtentIsTheBoxProjection)
 TEST(CloudSplit, BehindInFrontAndInside)
 {
   const std::vector<OrientedBox> clouds = { CLOUD };
-  const CloudSplitPlan behind = planCloudSplit(box({ 0.0, 6500.0, 1500.0 }, AIRCRAFT_HALF), clouds, EYE, FORWARD);
+  const CloudSplitPlan behind =
+    planCloudSplit(box({ 0.0, 6500.0, 1500.0 }, AIRCRAFT_HALF), clouds, EYE, FORWARD);
   EXPECT_TRUE(behind.splitClouds.empty());
   EXPECT_EQ(kinds(behind), "OC");
-  const CloudSplitPlan front = planCloudSplit(box({ 0.0, 3000.0, 1500.0 }, AIRCRAFT_HALF), clouds, EYE, FORWARD);
+  const CloudSplitPlan front =
+    planCloudSplit(box({ 0.0, 3000.0, 1500.0 }, AIRCRAFT_HALF), clouds, EYE, FORWARD);
   EXPECT_TRUE(front.splitClouds.empty());
   EXPECT_EQ(kinds(front), "CO");
-  const CloudSplitPlan inside = planCloudSplit(box({ 100.0, 5200.0, 1450.0 }, AIRCRAFT_HALF), clouds, EYE, FORWARD * 3.0);
+  const CloudSplitPlan inside =
+    planCloudSplit(box({ 100.0, 5200.0, 1450.0 }, AIRCRAFT_HALF), clouds, EYE, FORWARD * 3.0);
   EXPECT_EQ(inside.splitClouds, std::vector<std::size_t>{ 0 });
   EXPECT_EQ(kinds(inside), "FON");
   EXPECT_NEAR(inside.splitDepthM, 5200.0, 1e-9);
@@ -175,11 +181,12 @@ TEST(CloudSplit, BehindInFrontAndInside)
 TEST(CloudSplit, OrderWithSeveralClouds)
 {
   const std::vector<OrientedBox> clouds = {
-    box({ 0.0, 2000.0, 1500.0 }, { 300.0, 300.0, 300.0 }), // in front
-    CLOUD,                                                  // holds the object
+    box({ 0.0, 2000.0, 1500.0 }, { 300.0, 300.0, 300.0 }),   // in front
+    CLOUD,                                                   // holds the object
     box({ 200.0, 9000.0, 1500.0 }, { 500.0, 500.0, 400.0 }), // behind
   };
-  const CloudSplitPlan plan = planCloudSplit(box(CLOUD.centre, AIRCRAFT_HALF), clouds, EYE, FORWARD);
+  const CloudSplitPlan plan =
+    planCloudSplit(box(CLOUD.centre, AIRCRAFT_HALF), clouds, EYE, FORWARD);
   EXPECT_EQ(kinds(plan), "CFONC");
   EXPECT_EQ(plan.order.front().cloud, 2u);
   EXPECT_EQ(plan.order.back().cloud, 0u);
@@ -187,7 +194,8 @@ TEST(CloudSplit, OrderWithSeveralClouds)
   {
     EXPECT_GE(plan.order[i - 1].keyM, plan.order[i].keyM);
   }
-  const CloudSplitPlan face = planCloudSplit(box({ 0.0, 4500.0, 1500.0 }, AIRCRAFT_HALF), clouds, EYE, FORWARD);
+  const CloudSplitPlan face =
+    planCloudSplit(box({ 0.0, 4500.0, 1500.0 }, AIRCRAFT_HALF), clouds, EYE, FORWARD);
   EXPECT_EQ(kinds(face), "CFONC");
 }
 
@@ -195,10 +203,12 @@ TEST(CloudSplit, OrderWithSeveralClouds)
 // around the clouds, none inside).
 TEST(CloudSplit, NoSplitWhenNoObjectIsInACloud)
 {
-  const std::vector<OrientedBox> clouds = { CLOUD, box({ 3000.0, 5000.0, 1500.0 }, { 500.0, 500.0, 400.0 }) };
+  const std::vector<OrientedBox> clouds = { CLOUD,
+    box({ 3000.0, 5000.0, 1500.0 }, { 500.0, 500.0, 400.0 }) };
   for (int i = 0; i < 30; ++i)
   {
-    const glm::dvec3 p(-1000.0 + 200.0 * i, 5000.0 + (i % 3 - 1) * 2000.0, 1500.0 + (i % 2) * 1000.0);
+    const glm::dvec3 p(
+      -1000.0 + 200.0 * i, 5000.0 + (i % 3 - 1) * 2000.0, 1500.0 + (i % 2) * 1000.0);
     const OrientedBox object = box(p, AIRCRAFT_HALF);
     bool inAny = false;
     for (const OrientedBox& c : clouds)
@@ -255,6 +265,8 @@ TEST(CloudSplit, ParticlesPartitionExactly)
 TEST(CloudSplit, BadViewThrows)
 {
   const std::vector<OrientedBox> clouds = { CLOUD };
-  EXPECT_THROW(planCloudSplit(box(CLOUD.centre, AIRCRAFT_HALF), clouds, EYE, glm::dvec3(0.0)), InputError);
-  EXPECT_THROW(planCloudSplit(box(CLOUD.centre, AIRCRAFT_HALF), clouds, glm::dvec3(NAN), FORWARD), InputError);
+  EXPECT_THROW(
+    planCloudSplit(box(CLOUD.centre, AIRCRAFT_HALF), clouds, EYE, glm::dvec3(0.0)), InputError);
+  EXPECT_THROW(
+    planCloudSplit(box(CLOUD.centre, AIRCRAFT_HALF), clouds, glm::dvec3(NAN), FORWARD), InputError);
 }

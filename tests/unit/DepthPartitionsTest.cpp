@@ -9,6 +9,8 @@
 #include <cmath>
 #include <vector>
 
+#include <glm/geometric.hpp>
+
 #include "cloudlayer/Errors.h"
 
 namespace
@@ -51,7 +53,8 @@ TEST(DepthPartitions, ResolutionFormulaMatchesAdjacentDepths)
     double n;
     double f;
   };
-  for (const Range r : { Range{ 1.0, 2e5 }, Range{ 0.1, 1e3 }, Range{ 447.0, 2e5 }, Range{ 10.0, 50.0 } })
+  for (const Range r :
+    { Range{ 1.0, 2e5 }, Range{ 0.1, 1e3 }, Range{ 447.0, 2e5 }, Range{ 10.0, 50.0 } })
   {
     int checked = 0;
     for (int bits : { 16, 24, 32 })
@@ -84,7 +87,8 @@ TEST(DepthPartitions, ResolutionFormulaMatchesAdjacentDepths)
 TEST(DepthPartitions, PartitionsMeetTheTolerance)
 {
   EXPECT_NEAR(maxPartitionRatio(1e-3), 16778.215, 1e-3);
-  for (const auto& [tol, count] : std::vector<std::pair<double, std::size_t>>{ { 1e-3, 2 }, { 1e-4, 2 }, { 1e-5, 3 }, { 1e-6, 5 }, { 1.0, 1 } })
+  for (const auto& [tol, count] : std::vector<std::pair<double, std::size_t>>{
+         { 1e-3, 2 }, { 1e-4, 2 }, { 1e-5, 3 }, { 1e-6, 5 }, { 1.0, 1 } })
   {
     DepthPartitionSettings s;
     s.relativeTolerance = tol;
@@ -98,7 +102,8 @@ TEST(DepthPartitions, PartitionsMeetTheTolerance)
       {
         EXPECT_EQ(parts[i].nearM, parts[i - 1].farM);
       }
-      EXPECT_NEAR(parts[i].farM / parts[i].nearM, std::pow(2e5, 1.0 / double(count)),
+      EXPECT_NEAR(parts[i].farM / parts[i].nearM,
+        std::pow(2e5, 1.0 / double(count)),
         1e-9 * parts[i].farM / parts[i].nearM);
       for (int j = 1; j <= 200; ++j)
       {
@@ -129,7 +134,8 @@ TEST(DepthPartitions, CloudAt100KmOrderedAgainstTerrain)
   const std::vector<DepthItem> items = { { cloud - 600.0, cloud + 600.0, cloud, true } };
   const std::vector<DepthPartition> parts = computeDepthPartitions({}, items);
   const DepthAssignment c = assignDepthItem(parts, items[0]);
-  const DepthAssignment t = assignDepthItem(parts, { terrainNear - 5000.0, terrainFar + 5000.0, 0.0, false });
+  const DepthAssignment t =
+    assignDepthItem(parts, { terrainNear - 5000.0, terrainFar + 5000.0, 0.0, false });
   ASSERT_TRUE(c.visible);
   EXPECT_FALSE(c.clipped);
   EXPECT_EQ(c.first, c.last);
@@ -197,6 +203,32 @@ TEST(DepthPartitions, BoundariesMoveOffClouds)
   EXPECT_TRUE(assignDepthItem(computeDepthPartitions({}, hugeItems), huge).clipped);
 }
 
+// A box's depth item: a terrain tile 2 km square seen edge-on along a diagonal reaches
+// sqrt(2) km each way of its centre depth (1e-9 m); a cloud box turned 30 degrees, the sum of
+// its projected half extents; translucent kept.
+TEST(DepthPartitions, DepthItemOfABox)
+{
+  OrientedBox tile;
+  tile.centre = glm::dvec3(0.0, 100000.0, 0.0);
+  tile.halfExtentsM = glm::dvec3(1000.0, 1000.0, 0.0);
+  const glm::dvec3 eye(0.0, 0.0, 1500.0);
+  const glm::dvec3 f = glm::normalize(glm::dvec3(1.0, 1.0, 0.0));
+  const DepthItem t = depthItemForBox(tile, eye, f, false);
+  EXPECT_NEAR(t.referenceM, 100000.0 / std::sqrt(2.0), 1e-9);
+  EXPECT_NEAR(t.farM - t.referenceM, std::sqrt(2.0) * 1000.0, 1e-9);
+  EXPECT_NEAR(t.referenceM - t.nearM, std::sqrt(2.0) * 1000.0, 1e-9);
+  EXPECT_FALSE(t.translucent);
+  OrientedBox cloud;
+  cloud.centre = glm::dvec3(0.0, 5000.0, 1500.0);
+  cloud.halfExtentsM = glm::dvec3(600.0, 300.0, 400.0);
+  const double a = 30.0 * M_PI / 180.0;
+  cloud.axes[0] = glm::dvec3(std::cos(a), std::sin(a), 0.0);
+  cloud.axes[1] = glm::dvec3(-std::sin(a), std::cos(a), 0.0);
+  const DepthItem c = depthItemForBox(cloud, eye, glm::dvec3(0.0, 1.0, 0.0), true);
+  EXPECT_NEAR(c.farM - c.referenceM, 600.0 * 0.5 + 300.0 * std::cos(a), 1e-9);
+  EXPECT_TRUE(c.translucent);
+}
+
 TEST(DepthPartitions, BadSettingsThrowOneClearLine)
 {
   DepthPartitionSettings s;
@@ -208,7 +240,8 @@ TEST(DepthPartitions, BadSettingsThrowOneClearLine)
   }
   catch (const InputError& e)
   {
-    EXPECT_STREQ(e.what(), "error: depth partitions: nearM: expected a finite number of metres > 0, found 0");
+    EXPECT_STREQ(
+      e.what(), "error: depth partitions: nearM: expected a finite number of metres > 0, found 0");
   }
   s = {};
   s.farM = 0.5;

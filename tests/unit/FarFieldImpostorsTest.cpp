@@ -80,7 +80,9 @@ TEST(FarFieldImpostors, LayoutPartitionsTheClouds)
     const double r = rng.uniform(0.0, 80000.0);
     const double a = rng.uniform(0.0, 2.0 * M_PI);
     clouds.push_back({ { r * std::sin(a), r * std::cos(a), rng.uniform(1000.0, 9000.0) },
-      rng.uniform(100.0, 900.0), std::uint64_t(i), std::uint32_t(i % 2) });
+      rng.uniform(100.0, 900.0),
+      std::uint64_t(i),
+      std::uint32_t(i % 2) });
   }
   const glm::dvec3 anchor(300.0, -200.0, 1500.0);
   const FarFieldSettings s;
@@ -101,7 +103,8 @@ TEST(FarFieldImpostors, LayoutPartitionsTheClouds)
     if (k > 0)
     {
       const FarFieldSector& p = layout.sectors[k - 1];
-      EXPECT_LT(std::make_tuple(p.group, p.ring, p.azimuth), std::make_tuple(sector.group, sector.ring, sector.azimuth));
+      EXPECT_LT(std::make_tuple(p.group, p.ring, p.azimuth),
+        std::make_tuple(sector.group, sector.ring, sector.azimuth));
     }
     for (std::size_t i : sector.members)
     {
@@ -115,7 +118,8 @@ TEST(FarFieldImpostors, LayoutPartitionsTheClouds)
       az += az < 0.0 ? 360.0 : 0.0;
       EXPECT_GE(az, sector.azimuth * 22.5 - 1e-9);
       EXPECT_LT(az, (sector.azimuth + 1) * 22.5 + 1e-9);
-      EXPECT_LE(glm::length(clouds[i].centreM - sector.centreM) + clouds[i].radiusM, sector.radiusM + 1e-9);
+      EXPECT_LE(
+        glm::length(clouds[i].centreM - sector.centreM) + clouds[i].radiusM, sector.radiusM + 1e-9);
     }
   }
   EXPECT_TRUE(std::all_of(count.begin(), count.end(), [](int c) { return c == 1; }));
@@ -145,24 +149,29 @@ TEST(FarFieldImpostors, FourOktasCumulusToFiftyKmIsBounded)
     {
       const auto t0 = std::chrono::steady_clock::now();
       layout = layoutFarField(f.clouds, eye, s);
-      ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+      ms.push_back(
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
     }
     std::sort(ms.begin(), ms.end());
     const int rings = int(std::ceil(std::log(50000.0 / d) / std::log(s.ringRatio)));
-    std::cout << f.clouds.size() << " clouds, far field from " << d / 1000.0 << " km: "
-              << layout.nearClouds.size() << " near clouds + " << layout.sectors.size()
-              << " sector impostors (bound " << rings * s.azimuthSectors << ") = "
-              << layout.drawItems() << " draw items; layout " << ms[2] << " ms (median of 5)\n";
+    std::cout << f.clouds.size() << " clouds, far field from " << d / 1000.0
+              << " km: " << layout.nearClouds.size() << " near clouds + " << layout.sectors.size()
+              << " sector impostors (bound " << rings * s.azimuthSectors
+              << ") = " << layout.drawItems() << " draw items; layout " << ms[2]
+              << " ms (median of 5)\n";
     EXPECT_LE(layout.sectors.size(), std::size_t(rings * s.azimuthSectors));
-    EXPECT_EQ(layout.nearClouds.size() + [&]
-      {
-        std::size_t m = 0;
-        for (const FarFieldSector& sec : layout.sectors)
+    EXPECT_EQ(
+      layout.nearClouds.size() +
+        [&]
         {
-          m += sec.members.size();
-        }
-        return m;
-      }(), f.clouds.size());
+          std::size_t m = 0;
+          for (const FarFieldSector& sec : layout.sectors)
+          {
+            m += sec.members.size();
+          }
+          return m;
+        }(),
+      f.clouds.size());
     if (d == DEFAULT_FAR_FIELD_DISTANCE_M)
     {
       EXPECT_LT(layout.drawItems(), 1000u);
@@ -182,14 +191,15 @@ TEST(FarFieldImpostors, ReanchorBeyondTheFraction)
 // it; a lateral move just under x = tol / (1/near - 1/far) keeps it and one 10 % over
 // regenerates for the angular error (the small-angle estimate holds to 2 % here, the margins
 // are 5 %); a move straight toward the sector never raises the angular error but beyond the
-// rule-4 limit (nearest member distance tol / halfWidth = 222 m) regenerates; a member gone (or a new one)
-// regenerates for membership.
+// rule-4 limit (nearest member distance tol / halfWidth = 222 m) regenerates; a member gone (or a
+// new one) regenerates for membership.
 TEST(FarFieldImpostors, SectorStaleness)
 {
   std::vector<FarFieldCloud> clouds;
   for (int i = 0; i < 20; ++i)
   {
-    clouds.push_back({ { 100.0 + 150.0 * i, 20500.0 + 450.0 * i, 1700.0 }, 500.0, std::uint64_t(100 + i), 0 });
+    clouds.push_back(
+      { { 100.0 + 150.0 * i, 20500.0 + 450.0 * i, 1700.0 }, 500.0, std::uint64_t(100 + i), 0 });
   }
   const FarFieldSettings s;
   const FarFieldLayout layout = layoutFarField(clouds, glm::dvec3(0.0), s);
@@ -206,7 +216,8 @@ TEST(FarFieldImpostors, SectorStaleness)
   const double lateral = s.toleranceDeg * DEG / (1.0 / nearD - 1.0 / farD);
   const glm::dvec3 view = glm::normalize(cap.farPointM - eye);
   const glm::dvec3 side = glm::normalize(glm::cross(view, glm::dvec3(0, 0, 1)));
-  EXPECT_EQ(decideSectorImpostor(cap, sector, eye + side * (0.95 * lateral), s).verdict, SectorVerdict::Keep)
+  EXPECT_EQ(decideSectorImpostor(cap, sector, eye + side * (0.95 * lateral), s).verdict,
+    SectorVerdict::Keep)
     << lateral;
   const SectorDecision over = decideSectorImpostor(cap, sector, eye + side * (1.1 * lateral), s);
   EXPECT_EQ(over.verdict, SectorVerdict::AngularError);
@@ -217,15 +228,18 @@ TEST(FarFieldImpostors, SectorStaleness)
 
   const SectorDecision toward = decideSectorImpostor(cap, sector, eye + view * 200.0, s);
   EXPECT_EQ(toward.verdict, SectorVerdict::Keep);
-  EXPECT_NEAR(toward.maxMoveM, sector.nearestDistanceM * s.toleranceDeg * DEG / (M_PI / 16.0), 1e-9);
+  EXPECT_NEAR(
+    toward.maxMoveM, sector.nearestDistanceM * s.toleranceDeg * DEG / (M_PI / 16.0), 1e-9);
   EXPECT_NEAR(toward.maxMoveM, 222.0, 1.0);
   EXPECT_LT(decideSectorImpostor(cap, sector, eye + view * 2000.0, s).angularErrorDeg, 1e-6);
-  EXPECT_EQ(decideSectorImpostor(cap, sector, eye + view * 230.0, s).verdict, SectorVerdict::EyeMoved);
+  EXPECT_EQ(
+    decideSectorImpostor(cap, sector, eye + view * 230.0, s).verdict, SectorVerdict::EyeMoved);
 
   std::vector<FarFieldCloud> fewer(clouds.begin() + 1, clouds.end());
   const FarFieldLayout changed = layoutFarField(fewer, glm::dvec3(0.0), s);
   ASSERT_EQ(changed.sectors.size(), 1u);
-  EXPECT_EQ(decideSectorImpostor(cap, changed.sectors[0], eye, s).verdict, SectorVerdict::MembershipChanged);
+  EXPECT_EQ(decideSectorImpostor(cap, changed.sectors[0], eye, s).verdict,
+    SectorVerdict::MembershipChanged);
   EXPECT_EQ(sectorVerdictName(SectorVerdict::MembershipChanged), "membership_changed");
 }
 
@@ -244,7 +258,8 @@ TEST(FarFieldImpostors, ReanchorKeepsMembershipWithHysteresis)
     int n = 0;
     for (std::size_t i = 0; i < f.clouds.size(); ++i)
     {
-      n += (a.places[i].ring != b.places[i].ring || a.places[i].azimuth != b.places[i].azimuth) ? 1 : 0;
+      n += (a.places[i].ring != b.places[i].ring || a.places[i].azimuth != b.places[i].azimuth) ? 1
+                                                                                                : 0;
     }
     return n;
   };
@@ -292,7 +307,9 @@ struct FlightStats
 };
 } // namespace
 
-static FlightStats flyThroughField(const FieldFixture& f, const FarFieldSettings& s, const char* label)
+static FlightStats flyThroughField(const FieldFixture& f,
+  const FarFieldSettings& s,
+  const char* label)
 {
   const double dt = 1.0 / 30.0;
   const int budget = 2;
@@ -303,7 +320,8 @@ static FlightStats flyThroughField(const FieldFixture& f, const FarFieldSettings
   std::map<Key, SectorCapture> captures;
   for (const FarFieldSector& sector : layout.sectors)
   {
-    captures[std::make_tuple(sector.group, sector.ring, sector.azimuth)] = captureSector(sector, f.clouds, eye);
+    captures[std::make_tuple(sector.group, sector.ring, sector.azimuth)] =
+      captureSector(sector, f.clouds, eye);
   }
   std::map<Key, int> lastFrame;
   int reanchors = 0;
@@ -322,7 +340,8 @@ static FlightStats flyThroughField(const FieldFixture& f, const FarFieldSettings
     {
       const auto t0 = std::chrono::steady_clock::now();
       layout = layoutFarField(f.clouds, eye, s, &layout);
-      layoutMs.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+      layoutMs.push_back(
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
       ++reanchors;
     }
     std::vector<std::pair<double, std::size_t>> stale; // (urgency, sector)
@@ -349,7 +368,8 @@ static FlightStats flyThroughField(const FieldFixture& f, const FarFieldSettings
       }
     }
     mostStale = std::max(mostStale, int(stale.size()));
-    std::sort(stale.begin(), stale.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+    std::sort(
+      stale.begin(), stale.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
     for (int j = 0; j < std::min(budget, int(stale.size())); ++j)
     {
       const FarFieldSector& sector = layout.sectors[stale[std::size_t(j)].second];
@@ -369,11 +389,12 @@ static FlightStats flyThroughField(const FieldFixture& f, const FarFieldSettings
     }
   }
   std::sort(layoutMs.begin(), layoutMs.end());
-  std::cout << label << ": 60 s at 80 m/s over " << f.clouds.size() << " clouds (" << layout.sectors.size()
-            << " sectors), budget " << budget << " per frame: " << reanchors
-            << " re-anchors (layout median " << (layoutMs.empty() ? 0.0 : layoutMs[layoutMs.size() / 2])
-            << " ms), " << regenerated << " regenerations (" << regenerated / 60.0 << " per s; "
-            << membership << " for membership), at most " << mostStale
+  std::cout << label << ": 60 s at 80 m/s over " << f.clouds.size() << " clouds ("
+            << layout.sectors.size() << " sectors), budget " << budget
+            << " per frame: " << reanchors << " re-anchors (layout median "
+            << (layoutMs.empty() ? 0.0 : layoutMs[layoutMs.size() / 2]) << " ms), " << regenerated
+            << " regenerations (" << regenerated / 60.0 << " per s; " << membership
+            << " for membership), at most " << mostStale
             << " stale at once, worst urgency before regeneration " << worstUrgency
             << " (stale sector-frames: angular " << staleFrames[SectorVerdict::AngularError]
             << ", eye moved " << staleFrames[SectorVerdict::EyeMoved] << ", membership "
@@ -415,7 +436,8 @@ TEST(FarFieldImpostors, BadInputThrowsOneClearLine)
   }
   catch (const InputError& e)
   {
-    EXPECT_STREQ(e.what(), "error: far field: ringRatio: expected a number in [1.05, 100], found 1");
+    EXPECT_STREQ(
+      e.what(), "error: far field: ringRatio: expected a number in [1.05, 100], found 1");
   }
   s = {};
   s.azimuthSectors = 0;

@@ -80,7 +80,10 @@ TEST(NearSplatFade, WeightIsContinuouslyDifferentiable)
   const double length = end - start;
   const double delta = 1e-3;
   auto slope = [&](double d)
-  { return (nearSplatFadeWeight(d + delta, h, tanHalf, s) - nearSplatFadeWeight(d, h, tanHalf, s)) / delta; };
+  {
+    return (nearSplatFadeWeight(d + delta, h, tanHalf, s) - nearSplatFadeWeight(d, h, tanHalf, s)) /
+           delta;
+  };
   const double allowance = 6.0 * delta / (length * length) + 1e-9 / delta;
   EXPECT_NEAR(slope(start), 0.0, allowance + 3.0 * delta / (length * length));
   EXPECT_NEAR(slope(end - delta), 0.0, allowance + 3.0 * delta / (length * length));
@@ -102,7 +105,8 @@ TEST(NearSplatFade, BoundsTheScreenCoverageOfDrawnSplats)
 {
   Random rng(7);
   for (const NearSplatFadeSettings s : { NearSplatFadeSettings{},
-         NearSplatFadeSettings{ 0.0, 0.25, 0.2 }, NearSplatFadeSettings{ 500.0, 2.0, 0.0 } })
+         NearSplatFadeSettings{ 0.0, 0.25, 0.2 },
+         NearSplatFadeSettings{ 500.0, 2.0, 0.0 } })
   {
     int full = 0;
     int partial = 0;
@@ -197,15 +201,21 @@ TEST(NearSplatFade, FillCostOfSimpleSplatsIsExact)
   EXPECT_EQ(c.fullScreenSplats, 0u);
   EXPECT_NEAR(c.screenFills, side * side / (1280.0 * 720.0), 1e-12);
 
-  EXPECT_EQ(estimateSplatFillCost(oneParticle({ 0.0f, 0.5f, 0.0f }, 20.0f, 5.0f), cam, 1.0).drawnSplats, 0u);
-  EXPECT_EQ(estimateSplatFillCost(oneParticle({ 0.0f, -50.0f, 0.0f }, 20.0f, 5.0f), cam, 1.0).pixels, 0.0);
+  EXPECT_EQ(
+    estimateSplatFillCost(oneParticle({ 0.0f, 0.5f, 0.0f }, 20.0f, 5.0f), cam, 1.0).drawnSplats,
+    0u);
+  EXPECT_EQ(
+    estimateSplatFillCost(oneParticle({ 0.0f, -50.0f, 0.0f }, 20.0f, 5.0f), cam, 1.0).pixels, 0.0);
 
-  const SplatFillCost near = estimateSplatFillCost(oneParticle({ 0.0f, 30.0f, 0.0f }, 20.0f, 5.0f), cam, 1.0);
+  const SplatFillCost near =
+    estimateSplatFillCost(oneParticle({ 0.0f, 30.0f, 0.0f }, 20.0f, 5.0f), cam, 1.0);
   EXPECT_DOUBLE_EQ(near.pixels, 1280.0 * 720.0);
   EXPECT_EQ(near.fullScreenSplats, 1u);
   // The default fade drops it: 30 m is less than half its fade end max(100, h / tan 15deg).
-  EXPECT_EQ(estimateSplatFillCost(oneParticle({ 0.0f, 30.0f, 0.0f }, 20.0f, 5.0f), cam, 1.0,
-              NearSplatFadeSettings{}).drawnSplats, 0u);
+  EXPECT_EQ(estimateSplatFillCost(
+              oneParticle({ 0.0f, 30.0f, 0.0f }, 20.0f, 5.0f), cam, 1.0, NearSplatFadeSettings{})
+              .drawnSplats,
+    0u);
   // A splat off to the side is clipped to its visible part: centre on the right edge, half of it.
   const double x = 1000.0 * (640.0 / b.focalPx);
   const SplatFillCost edge =
@@ -251,7 +261,8 @@ TEST(NearSplatFade, BadSettingsThrowOneClearLine)
   }
   catch (const InputError& e)
   {
-    EXPECT_STREQ(e.what(), "error: near splat fade: nearDistanceM: expected a number in [0, 1e6], found -1");
+    EXPECT_STREQ(
+      e.what(), "error: near splat fade: nearDistanceM: expected a number in [0, 1e6], found -1");
   }
   s = {};
   s.maxScreenFraction = 0.0;

@@ -50,8 +50,8 @@ inline constexpr double KOSCHMIEDER_CONTRAST_THRESHOLD = 0.02;
 
 struct SheetTile
 {
-  int ix = 0; ///< grid column
-  int iy = 0; ///< grid row
+  int ix = 0;                           ///< grid column
+  int iy = 0;                           ///< grid row
   std::vector<std::uint32_t> particles; ///< indices into the sheet's particles, increasing
   OrientedBox bounds; ///< axis-aligned in the particles' frame, holding every member's sphere
 };
@@ -70,7 +70,7 @@ Particles tileParticles(const Particles& particles, const SheetTile& tile);
 struct SheetLayerBand
 {
   double baseM = 0.0;
-  double topM = 0.0;               ///< > baseM
+  double topM = 0.0;                 ///< > baseM
   double inCloudVisibilityM = 100.0; ///< > 0
 };
 
@@ -79,16 +79,18 @@ void validateSheetLayerBand(const SheetLayerBand& band);
 
 /// Extinction (per metre) for visibility V (metres, > 0): -ln(contrast) / V. Throws InputError
 /// for V not > 0 or a contrast not in (0, 1).
-double extinctionForVisibility(
-  double visibilityM, double contrastThreshold = MOR_CONTRAST_THRESHOLD);
+double extinctionForVisibility(double visibilityM,
+  double contrastThreshold = MOR_CONTRAST_THRESHOLD);
 
 /// True when the camera height is in [base, top].
 bool cameraInsideLayer(double cameraZM, const SheetLayerBand& band);
 
 /// Length (metres) of the part of the segment from height `cameraZM`, along a unit direction
 /// whose z component is `directionZ`, over `distanceM` (>= 0), that lies in [base, top].
-double inLayerPathLengthM(
-  double cameraZM, double directionZ, double distanceM, const SheetLayerBand& band);
+double inLayerPathLengthM(double cameraZM,
+  double directionZ,
+  double distanceM,
+  const SheetLayerBand& band);
 
 /// The fog the pass applies this frame.
 struct SheetFog

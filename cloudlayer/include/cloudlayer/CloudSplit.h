@@ -55,8 +55,8 @@ enum class ObjectInCloud
 ObjectInCloud objectInCloud(const OrientedBox& object, const OrientedBox& cloud);
 
 /// Indices of the clouds whose boxes hold the object (Overlaps or Inside), increasing.
-std::vector<std::size_t> cloudsHoldingObject(
-  const OrientedBox& object, std::span<const OrientedBox> clouds);
+std::vector<std::size_t> cloudsHoldingObject(const OrientedBox& object,
+  std::span<const OrientedBox> clouds);
 
 /// A box's extent along a view: planar depths (metres) from the eye along a unit forward.
 struct DepthExtent

@@ -47,6 +47,10 @@
 #include <span>
 #include <vector>
 
+#include <glm/vec3.hpp>
+
+#include "cloudlayer/Cloud.h"
+
 namespace cloudlayer
 {
 
@@ -73,11 +77,11 @@ double maxPartitionRatio(double relativeTolerance, int bits = DEFAULT_DEPTH_BITS
 
 struct DepthPartitionSettings
 {
-  double nearM = DEFAULT_DEPTH_NEAR_M; ///< metres, > 0, finite
-  double farM = DEFAULT_DEPTH_FAR_M;   ///< metres, > nearM, finite
+  double nearM = DEFAULT_DEPTH_NEAR_M;                         ///< metres, > 0, finite
+  double farM = DEFAULT_DEPTH_FAR_M;                           ///< metres, > nearM, finite
   double relativeTolerance = DEFAULT_DEPTH_RELATIVE_TOLERANCE; ///< in [1e-7, 1]
-  int bits = DEFAULT_DEPTH_BITS;       ///< in [8, 32]
-  std::size_t maxPartitions = 8;       ///< in [1, 64]; more needed -> InputError
+  int bits = DEFAULT_DEPTH_BITS;                               ///< in [8, 32]
+  std::size_t maxPartitions = 8; ///< in [1, 64]; more needed -> InputError
 };
 
 /// Throws InputError naming the bad field (`error: depth partitions: nearM: expected ...`).
@@ -92,6 +96,14 @@ struct DepthItem
   bool translucent = false;
 };
 
+/// The depth item of a box (a cloud's bounds, a terrain tile's) seen from `eye` along unit
+/// `forward`: its extent centre +- sum_i |axis_i . forward| h_i; the reference depth is the
+/// centre's (where a cloud's impostor quad goes). A box around the eye has nearM < 0.
+DepthItem depthItemForBox(const OrientedBox& box,
+  const glm::dvec3& eye,
+  const glm::dvec3& forward,
+  bool translucent);
+
 /// One partition: its clipping range.
 struct DepthPartition
 {
@@ -103,8 +115,8 @@ struct DepthPartition
 /// each within (3), boundaries moved off the translucent items' extents where (3) allows (see
 /// above). Items are those of the frame (others are ignored for the boundaries). Throws
 /// InputError for bad settings or when more than maxPartitions would be needed.
-std::vector<DepthPartition> computeDepthPartitions(
-  const DepthPartitionSettings& settings, std::span<const DepthItem> items = {});
+std::vector<DepthPartition> computeDepthPartitions(const DepthPartitionSettings& settings,
+  std::span<const DepthItem> items = {});
 
 /// Where an item goes: partitions first..last (inclusive; first == last for a translucent
 /// item), `clipped` when its extent is not wholly inside them (a translucent item crossing a

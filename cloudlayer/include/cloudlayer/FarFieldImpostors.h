@@ -83,7 +83,7 @@ struct FarFieldSettings
   double ringRatio = DEFAULT_FAR_FIELD_RING_RATIO;         ///< in [1.05, 100]
   int maxRings = 32;                                       ///< in [1, 1000]; farther -> last ring
   double toleranceDeg = DEFAULT_FAR_FIELD_TOLERANCE_DEG;   ///< in (0, 10]
-  double reanchorFraction = DEFAULT_FAR_FIELD_REANCHOR_FRACTION; ///< in (0, 0.5]
+  double reanchorFraction = DEFAULT_FAR_FIELD_REANCHOR_FRACTION;     ///< in (0, 0.5]
   double hysteresisFraction = DEFAULT_FAR_FIELD_HYSTERESIS_FRACTION; ///< in [0, 0.5]
 };
 
@@ -102,8 +102,8 @@ struct FarFieldCloud
 struct FarFieldSector
 {
   std::uint32_t group = 0;
-  int ring = 0;    ///< 0 nearest
-  int azimuth = 0; ///< azimuth bin, 0 from north clockwise
+  int ring = 0;                         ///< 0 nearest
+  int azimuth = 0;                      ///< azimuth bin, 0 from north clockwise
   std::vector<std::size_t> members;     ///< indices into the clouds, increasing
   std::vector<std::uint64_t> memberIds; ///< their ids, sorted
   glm::dvec3 centreM{ 0.0 };            ///< mean of the member centres
@@ -126,10 +126,10 @@ struct FarFieldPlace
 struct FarFieldLayout
 {
   glm::dvec3 anchorM{ 0.0 };
-  std::vector<std::size_t> nearClouds;  ///< drawn alone, increasing
-  std::vector<FarFieldSector> sectors;  ///< non-empty ones, by (group, ring, azimuth)
-  std::vector<int> sectorOf;            ///< per cloud: index into sectors, -1 for near clouds
-  std::vector<FarFieldPlace> places;    ///< per cloud: its place (what hysteresis reads)
+  std::vector<std::size_t> nearClouds; ///< drawn alone, increasing
+  std::vector<FarFieldSector> sectors; ///< non-empty ones, by (group, ring, azimuth)
+  std::vector<int> sectorOf;           ///< per cloud: index into sectors, -1 for near clouds
+  std::vector<FarFieldPlace> places;   ///< per cloud: its place (what hysteresis reads)
   /// Draw items: near clouds plus sectors.
   std::size_t drawItems() const { return nearClouds.size() + sectors.size(); }
 };
@@ -145,8 +145,9 @@ FarFieldLayout layoutFarField(std::span<const FarFieldCloud> clouds,
 
 /// True when the eye is horizontally further than reanchorFraction * farFieldDistanceM from the
 /// anchor (then lay the field out again around the eye).
-bool needsFarFieldReanchor(
-  const glm::dvec3& anchorM, const glm::dvec3& eyeM, const FarFieldSettings& settings = {});
+bool needsFarFieldReanchor(const glm::dvec3& anchorM,
+  const glm::dvec3& eyeM,
+  const FarFieldSettings& settings = {});
 
 /// What a sector impostor was captured with.
 struct SectorCapture
@@ -160,8 +161,9 @@ struct SectorCapture
 /// The capture of `sector` from `eyeM` (`clouds` as given to layoutFarField). The view is from
 /// the eye to the sector's centre; near and far are the extremes of the members' spheres along
 /// it.
-SectorCapture captureSector(
-  const FarFieldSector& sector, std::span<const FarFieldCloud> clouds, const glm::dvec3& eyeM);
+SectorCapture captureSector(const FarFieldSector& sector,
+  std::span<const FarFieldCloud> clouds,
+  const glm::dvec3& eyeM);
 
 enum class SectorVerdict
 {

@@ -58,7 +58,7 @@ inline constexpr double DEFAULT_NEAR_FADE_START_FRACTION = 0.5;
 
 struct NearSplatFadeSettings
 {
-  double nearDistanceM = DEFAULT_NEAR_FADE_DISTANCE_M; ///< metres, in [0, 1e6], finite
+  double nearDistanceM = DEFAULT_NEAR_FADE_DISTANCE_M;              ///< metres, in [0, 1e6], finite
   double maxScreenFraction = DEFAULT_NEAR_FADE_MAX_SCREEN_FRACTION; ///< in (0, 100]
   double startFraction = DEFAULT_NEAR_FADE_START_FRACTION;          ///< in [0, 1)
 };
@@ -70,8 +70,9 @@ void validateNearSplatFadeSettings(const NearSplatFadeSettings& settings);
 /// The fade end D_k (metres) of a particle whose quad half-size is `quadHalfSizeM` (metres,
 /// >= 0), for a camera whose tan(fovy / 2) is `tanHalfFovY` (> 0). Does not validate (per
 /// frame); settings as validateNearSplatFadeSettings accepts.
-double nearFadeEndM(
-  double quadHalfSizeM, double tanHalfFovY, const NearSplatFadeSettings& settings);
+double nearFadeEndM(double quadHalfSizeM,
+  double tanHalfFovY,
+  const NearSplatFadeSettings& settings);
 
 /// The weight w in [0, 1] of a particle at `distanceM` (metres, >= 0; NaN gives 0) from the
 /// camera with quad half-size `quadHalfSizeM`. Pure, per frame, does not throw.
@@ -93,10 +94,10 @@ std::vector<float> nearSplatFadeWeights(const Particles& particles,
 /// The fill cost of a set of splats for a camera.
 struct SplatFillCost
 {
-  double pixels = 0.0;          ///< sum over drawn splats of their quads' on-screen area (px)
-  std::size_t drawnSplats = 0;  ///< splats with some area on screen (and weight > 0)
+  double pixels = 0.0;              ///< sum over drawn splats of their quads' on-screen area (px)
+  std::size_t drawnSplats = 0;      ///< splats with some area on screen (and weight > 0)
   std::size_t fullScreenSplats = 0; ///< of them, quads that cover the whole viewport
-  double screenFills = 0.0;     ///< pixels / (width * height): full-screen fills per frame
+  double screenFills = 0.0;         ///< pixels / (width * height): full-screen fills per frame
 };
 
 /// Estimates the pixels the GPU fills drawing `particles` as splats with `camera`: each quad
