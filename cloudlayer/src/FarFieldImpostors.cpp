@@ -98,14 +98,32 @@ FarFieldLayout layoutFarField(std::span<const FarFieldCloud> clouds,
   const double logRatio = std::log(s.ringRatio);
   const double binDeg = 360.0 / s.azimuthSectors;
   std::map<std::tuple<std::uint32_t, int, int>, std::size_t> index;
+  // The previous place of a cloud: at the same index when the cloud list is the same (the usual
+  // case: a fast path), else looked up by (group, id) in a map built on first need.
   std::map<std::pair<std::uint32_t, std::uint64_t>, const FarFieldPlace*> before;
-  if (previous)
+  bool beforeBuilt = false;
+  auto previousPlace = [&](std::size_t i, const FarFieldCloud& c) -> const FarFieldPlace*
   {
-    for (const FarFieldPlace& place : previous->places)
+    if (!previous)
     {
-      before.emplace(std::make_pair(place.group, place.id), &place);
+      return nullptr;
     }
-  }
+    if (i < previous->places.size() && previous->places[i].group == c.group &&
+        previous->places[i].id == c.id)
+    {
+      return &previous->places[i];
+    }
+    if (!beforeBuilt)
+    {
+      for (const FarFieldPlace& place : previous->places)
+      {
+        before.emplace(std::make_pair(place.group, place.id), &place);
+      }
+      beforeBuilt = true;
+    }
+    const auto found = before.find({ c.group, c.id });
+    return found == before.end() ? nullptr : found->second;
+  };
   const double margin = s.hysteresisFraction * s.farFieldDistanceM;
   const double marginDeg = std::asin(std::min(1.0, margin / s.farFieldDistanceM)) / DEG;
   auto ringInner = [&](int ring) { return s.farFieldDistanceM * std::pow(s.ringRatio, ring); };
@@ -138,9 +156,9 @@ FarFieldLayout layoutFarField(std::span<const FarFieldCloud> clouds,
         ? -1
         : std::min(s.maxRings - 1, int(std::floor(std::log(d / s.farFieldDistanceM) / logRatio)));
     place.azimuth = std::min(s.azimuthSectors - 1, int(az / binDeg));
-    if (const auto found = before.find({ c.group, c.id }); found != before.end())
+    if (const FarFieldPlace* oldPlace = previousPlace(i, c))
     {
-      const FarFieldPlace& old = *found->second;
+      const FarFieldPlace& old = *oldPlace;
       if (old.ring < 0)
       {
         if (d < s.farFieldDistanceM + margin)

@@ -278,6 +278,19 @@ TEST(FarFieldImpostors, ReanchorKeepsMembershipWithHysteresis)
                 << " clouds change place without hysteresis, 0 with it\n";
     }
   }
+  // The same with the cloud list reversed (clouds matched by id, not index).
+  std::vector<FarFieldCloud> reversed(f.clouds.rbegin(), f.clouds.rend());
+  const FarFieldLayout keptReversed =
+    layoutFarField(reversed, glm::dvec3(0.0, 1050.0, 0.0), s, &first);
+  int changedReversed = 0;
+  for (std::size_t i = 0; i < f.clouds.size(); ++i)
+  {
+    const FarFieldPlace& a = first.places[i];
+    const FarFieldPlace& b = keptReversed.places[f.clouds.size() - 1 - i];
+    ASSERT_EQ(a.id, b.id);
+    changedReversed += (a.ring != b.ring || a.azimuth != b.azimuth) ? 1 : 0;
+  }
+  EXPECT_EQ(changedReversed, 0);
   const FarFieldLayout far = layoutFarField(f.clouds, glm::dvec3(0.0, 10000.0, 0.0), s, &first);
   EXPECT_GT(changedPlaces(first, far), 100);
 }
