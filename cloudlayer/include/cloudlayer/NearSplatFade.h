@@ -18,7 +18,10 @@
 // so w is 0 within startFraction * D_k, 1 beyond D_k, and C1 in d (its derivative is 0 at both
 // ends: no visible kink as the camera flies through). By (1), a particle drawn at full weight
 // never covers more than maxScreenFraction of the screen height, whatever its size, and one
-// drawn at all covers at most maxScreenFraction / startFraction.
+// drawn at all covers at most maxScreenFraction / startFraction. d is the distance, not the
+// view depth, so that a weight does not change when the camera only turns (no shimmer while
+// looking around); off the view axis, at angle a, the view depth is d cos a and a quad covers
+// up to 1 / cos a times more (14 % at the corner of a 1280x720 view at fovy 30 degrees).
 //
 // How the pass applies it: multiply the splat's premultiplied source and its alpha by w
 // (E = w S alpha + (1 - w alpha) E), i.e. blend between no particle and the full particle; a
