@@ -91,6 +91,17 @@ std::vector<SheetTile> tileSheet(const Particles& particles,
   return ordered;
 }
 
+OrientedBox rigidlyMoved(const OrientedBox& box,
+  const glm::dmat3& rotation,
+  const glm::dvec3& translationM)
+{
+  OrientedBox out;
+  out.centre = rotation * box.centre + translationM;
+  out.axes = rotation * box.axes;
+  out.halfExtentsM = box.halfExtentsM;
+  return out;
+}
+
 Particles tileParticles(const Particles& particles, const SheetTile& tile)
 {
   Particles out;

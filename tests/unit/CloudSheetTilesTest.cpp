@@ -87,6 +87,31 @@ TEST(CloudSheetTiles, TilesPartitionAndBoundTheParticles)
   EXPECT_GT(fine.size(), 8 * tileSheet(p).size());
 }
 
+// A tile's bounds carried by a rigid motion (30 degrees about z and a shift, as a
+// CloudRenderTransform does) still hold the moved particles' spheres (1e-3 m: float centres),
+// and the signed distance of a moved point to the moved box is the original's (1e-9 m).
+TEST(CloudSheetTiles, BoundsMoveWithTheCloud)
+{
+  const Particles p = stratus(2, 5000);
+  const std::vector<SheetTile> tiles = tileSheet(p);
+  const double a = 30.0 * M_PI / 180.0;
+  glm::dmat3 r(1.0);
+  r[0] = glm::dvec3(std::cos(a), std::sin(a), 0.0);
+  r[1] = glm::dvec3(-std::sin(a), std::cos(a), 0.0);
+  const glm::dvec3 t(12000.0, -3000.0, 1500.0);
+  for (const SheetTile& tile : tiles)
+  {
+    const OrientedBox moved = rigidlyMoved(tile.bounds, r, t);
+    for (std::uint32_t i : tile.particles)
+    {
+      const glm::dvec3 c = r * glm::dvec3(p.centre[i]) + t;
+      EXPECT_LE(moved.signedDistance(c), -double(p.radiusM[i]) + 1e-3);
+    }
+    const glm::dvec3 q(100.0, 200.0, 300.0);
+    EXPECT_NEAR(moved.signedDistance(r * q + t), tile.bounds.signedDistance(q), 1e-9);
+  }
+}
+
 // The fog: T(d) = exp(-beta d) strictly decreasing in d (the fog factor increasing), T(0) = 1;
 // at d = V the contrast left is the threshold: 5 % with the MOR default (beta = 2.996 / V) and
 // 2 % with Koschmieder's (3.912 / V), to 1e-12.

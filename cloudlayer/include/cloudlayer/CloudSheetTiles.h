@@ -33,6 +33,7 @@
 #include <span>
 #include <vector>
 
+#include <glm/mat3x3.hpp>
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
@@ -62,6 +63,14 @@ struct SheetTile
 std::vector<SheetTile> tileSheet(const Particles& particles,
   double tileSizeM = DEFAULT_SHEET_TILE_SIZE_M,
   const glm::dvec2& gridOriginM = glm::dvec2(0.0));
+
+/// `box` after the rigid motion x -> rotation x + translationM (rotation orthonormal): the
+/// centre moved, the axes turned, the half extents kept. Tile the sheet in its own frame (the
+/// grid then stays fixed when the floating origin re-centres) and carry each tile's bounds into
+/// the render frame with the cloud's CloudRenderTransform (CloudInstance.h).
+OrientedBox rigidlyMoved(const OrientedBox& box,
+  const glm::dmat3& rotation,
+  const glm::dvec3& translationM);
 
 /// The particles of one tile, in index order (for the pass, which takes a cloud's Particles).
 Particles tileParticles(const Particles& particles, const SheetTile& tile);
