@@ -44,10 +44,15 @@
 //      ring [20, 30] km at 0.125 degrees;
 //   4. eye moved: the eye moved more than nearest * tol / halfWidth from the capture (nearest
 //      the sector's nearest member distance, tol the tolerance and halfWidth half the sector's
-//      azimuth width, radians). Rule 3 does
-//      not see a move straight toward the sector, which scales it: moving x toward content at
-//      distance r scales it by x / r, so the sector's edge (halfWidth from its centre) moves by
-//      (x / r) halfWidth; this keeps that within the tolerance (222 m for 16 sectors at 20 km).
+//      azimuth width, radians). Rule 3 does not see a move straight toward the sector, which
+//      scales it: moving x toward content at distance r scales it by x / r, so the sector's
+//      edge (halfWidth from its centre) moves by (x / r) halfWidth; this keeps that within the
+//      tolerance (222 m for 16 sectors at 20 km).
+//
+// So a far-field cloud is at least D - m - reanchorFraction D from the eye (17 km by default).
+// Capturing a sector (rendering its members into one texture, as the pass renders one cloud's
+// impostor) and its resolution (ImpostorRule's requiredImpostorResolution of the sector's
+// bounding sphere) are the pass's.
 #include <cstddef>
 #include <cstdint>
 #include <optional>
