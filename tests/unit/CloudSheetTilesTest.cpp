@@ -87,6 +87,36 @@ TEST(CloudSheetTiles, TilesPartitionAndBoundTheParticles)
   EXPECT_GT(fine.size(), 8 * tileSheet(p).size());
 }
 
+// The header's claim for the default tile size: a camera anywhere over or in the sheet (a 50 m
+// grid of places at three heights across the layer) is within the switch distance plus
+// hysteresis (250 m) of at most 4 tiles' bounds, so at most 2 x 2 tiles are splats.
+TEST(CloudSheetTiles, AtMostFourTilesNearTheCamera)
+{
+  const Particles p = stratus(4, 20000);
+  const std::vector<SheetTile> tiles = tileSheet(p);
+  const OrientedBox sheet = fitBounds(p);
+  int most = 0;
+  for (double x = -4500.0; x <= 4500.0; x += 50.0)
+  {
+    for (double y = -4500.0; y <= 4500.0; y += 50.0)
+    {
+      for (double z : { sheet.centre.z - sheet.halfExtentsM.z,
+             sheet.centre.z,
+             sheet.centre.z + sheet.halfExtentsM.z })
+      {
+        int near = 0;
+        for (const SheetTile& tile : tiles)
+        {
+          near += tile.bounds.signedDistance({ x, y, z }) <= 250.0 ? 1 : 0;
+        }
+        most = std::max(most, near);
+      }
+    }
+  }
+  EXPECT_LE(most, 4);
+  EXPECT_GE(most, 4); // at a tile corner inside the sheet all four are near
+}
+
 // A tile's bounds carried by a rigid motion (30 degrees about z and a shift, as a
 // CloudRenderTransform does) still hold the moved particles' spheres (1e-3 m: float centres),
 // and the signed distance of a moved point to the moved box is the original's (1e-9 m).

@@ -9,9 +9,11 @@
 // centre (T the tile size, (x0, y0) the grid origin, both in the frame of the particles; the
 // grid is fixed in that frame, so a tile's membership never changes as the camera moves). Each
 // tile's bounds are the axis-aligned box (in that frame) holding every member's sphere of radius
-// r_k, so it reaches a little past its ground cell. Default T = 1 km: at least twice the
-// fly-through switch distance (200 m, FlightSegments.h), so a camera anywhere is within the
-// switch distance of at most 2 x 2 tiles (about 4 km^2 of sheet splatted, not the whole 56).
+// r_k, so it reaches a little past its ground cell. Default T = 1 km: a camera is within the
+// fly-through switch distance (200 m, FlightSegments.h, plus CloudDrawMode's 50 m hysteresis) of
+// at most 2 x 2 tiles as long as T / 2 exceeds that plus the largest particle radius (a
+// stratus's is at most half its thickness, about 190 m: 440 m < 500 m), so about 4 km^2 of
+// sheet is splatted, not the whole 56 (CloudBuilder's 8 x 7 km stratus: 65 to 68 tiles).
 //
 // In-cloud fog: while the camera is inside the layer (between its base and top) the view is
 // fog at the layer's in-cloud visibility V. With the contrast threshold C (the smallest contrast
