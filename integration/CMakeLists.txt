@@ -4,6 +4,7 @@ add_library(cloudlayer_vtk STATIC
   src/GpuForwardScattering.cxx
   src/ImageIO.cxx
   src/RenderContext.cxx
+  src/SkyBackground.cxx
   src/XDisplayProbe.cxx
   src/vtkCloudlayerHeadlessRenderWindow.cxx
   src/vtkCloudSplatPass.cxx

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
 
 #include <glm/geometric.hpp>
@@ -10,6 +11,8 @@
 #include <vtkLight.h>
 #include <vtkNew.h>
 #include <vtkPlaneSource.h>
+#include <vtkPointData.h>
+#include <vtkUnsignedCharArray.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
 #include <vtkRenderWindow.h>
@@ -18,10 +21,13 @@
 #include "cloudlayer/CloudLight.h"
 #include "cloudlayer/Ephemeris.h"
 #include "cloudlayer/FlightPathFile.h"
+#include "cloudlayer/FrameExposure.h"
+#include "cloudlayer/FrameMetering.h"
 #include "cloudlayer/RenderCamera.h"
 #include "cloudlayer/SkyModel.h"
 #include "cloudlayer/SrgbTransfer.h"
 #include "cloudlayer/ToneMapping.h"
+#include "cloudlayer/vtk/ImageIO.h"
 
 namespace sim_demo
 {
@@ -33,6 +39,10 @@ const glm::dvec3 GROUND_ALBEDO{ 0.10, 0.14, 0.07 };
 const glm::dvec3 OBJECT_ALBEDO{ 0.45, 0.45, 0.45 };
 // Path scenes: where the camera track is sampled for the cloud query (seconds apart).
 constexpr double TRACK_SAMPLE_S = 5.0;
+// The ground grid (vertices a side) that carries the haze, and how far the eye moves before the
+// ground is hazed again (a path flies about 100 m/s).
+constexpr int GROUND_GRID = 96;
+constexpr double GROUND_REHAZE_M = 500.0;
 
 glm::dvec3 clamp01(const glm::dvec3& c)
 {
@@ -40,14 +50,17 @@ glm::dvec3 clamp01(const glm::dvec3& c)
 }
 
 // A Lambertian surface lit by `light`: ambient from the sky above, diffuse from the direct beam
-// (VTK multiplies the diffuse colour by n.l with a light of intensity 1 along the beam).
+// (VTK multiplies the diffuse colour by n.l with a light of intensity 1 along the beam), seen
+// through `air`: T (ambient + diffuse n.l) + L_air, exact since VTK adds the two.
 void lightSurface(vtkProperty* property,
   const glm::dvec3& albedo,
   const cloudlayer::CloudLight& light,
-  double exposure)
+  double exposure,
+  const cloudlayer::AerialPerspective& air = {})
 {
-  const glm::dvec3 ambient = clamp01(albedo * light.sky.fromAbove / M_PI * exposure);
-  const glm::dvec3 diffuse = clamp01(albedo * light.direct / M_PI * exposure);
+  const glm::dvec3 ambient = clamp01(
+    (albedo * light.sky.fromAbove / M_PI * air.transmittance + air.inScattered) * exposure);
+  const glm::dvec3 diffuse = clamp01(albedo * light.direct / M_PI * air.transmittance * exposure);
   property->SetAmbient(1.0);
   property->SetAmbientColor(ambient.x, ambient.y, ambient.z);
   property->SetDiffuse(1.0);
@@ -74,6 +87,8 @@ FlownScene::FlownScene(const cloudlayer::Scene& scene,
   vtkRenderWindow* window,
   const FlownSceneOptions& options)
   : mScene(scene)
+  , mCloudGain(options.cloudGain)
+  , mExposureScale(options.exposureScale)
 {
   using namespace cloudlayer;
   validateSceneCloudBudget(options.budget);
@@ -133,8 +148,11 @@ FlownScene::FlownScene(const cloudlayer::Scene& scene,
   mLightSource = atCamera.source == LightSource::Sun    ? "sun"
                  : atCamera.source == LightSource::Moon ? "moon"
                                                         : "none";
-  mExposure = autoExposure(atCamera.direct, atCamera.directionToLight.z, atCamera.sky.fromAbove) *
-              options.exposureScale;
+  mLightExposure =
+    autoExposure(atCamera.direct, atCamera.directionToLight.z, atCamera.sky.fromAbove) *
+    options.exposureScale;
+  mExposure = mLightExposure;
+  mLightAtCamera = atCamera;
 
   mRenderer = vtkSmartPointer<vtkRenderer>::New();
   mRenderer->AutomaticLightCreationOff();
@@ -149,39 +167,42 @@ FlownScene::FlownScene(const cloudlayer::Scene& scene,
   mRenderer->SetAmbient(1.0, 1.0, 1.0);
   window->AddRenderer(mRenderer);
 
-  // Sky gradient: SkyModel's radiance at the zenith and just above the horizon in the view's
-  // azimuth, under the same exposure, plus the night-sky floor.
+  // The sky behind everything, per pixel (SkyDome.h), for the eye's altitude at the start.
   const Pose start = poseAt(0.0);
-  glm::dvec3 horizontal(start.forward.x, start.forward.y, 0.0);
-  horizontal =
-    glm::length(horizontal) > 1e-6 ? glm::normalize(horizontal) : glm::dvec3(0.0, 1.0, 0.0);
-  const glm::dvec3 horizonDir = glm::normalize(horizontal + glm::dvec3(0.0, 0.0, 0.035));
-  const SkyModel& skyModel = SkyModel::earth();
-  const glm::dvec3 floor(NIGHT_SKY_RADIANCE);
-  // The moon's sky: the same scattering with the moon as the source, scaled by its light.
-  const double moonRatio = moonIrradianceRatio(sun.moonIlluminatedFraction);
-  const auto skyAt = [&](const glm::dvec3& dir)
+  mLights = SkyDomeLights{ sun.sunDir, sun.moonDir, sun.moonIlluminatedFraction,
+    elevation + std::max(0.0, start.position.z) };
   {
-    return skyModel.skyRadiance(dir, sun.sunDir, cameraAltitude) +
-           skyModel.skyRadiance(dir, sun.moonDir, cameraAltitude) * moonRatio + floor;
-  };
-  const glm::dvec3 zenith = clamp01(skyAt({ 0.0, 0.0, 1.0 }) * mExposure);
-  const glm::dvec3 horizon = clamp01(skyAt(horizonDir) * mExposure);
-  mRenderer->GradientBackgroundOn();
-  mRenderer->SetBackground(horizon.x, horizon.y, horizon.z);
-  mRenderer->SetBackground2(zenith.x, zenith.y, zenith.z);
+    const auto t0 = std::chrono::steady_clock::now();
+    mDome = std::make_unique<SkyDome>(mLights);
+    mSkyTableMs =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  }
+  mSky = std::make_unique<cloudlayer::vtk::SkyBackground>(mRenderer);
 
   // Ground: flat at the scene's elevation (z = 0 of the render frame), out past the draw radius.
   const double groundHalf = options.budget.drawRadiusM + 10000.0;
+  // A grid whose vertices carry the lit, hazed ground colour (no VTK lighting: it is flat).
   vtkNew<vtkPlaneSource> plane;
   plane->SetOrigin(-groundHalf, -groundHalf, 0.0);
   plane->SetPoint1(groundHalf, -groundHalf, 0.0);
   plane->SetPoint2(-groundHalf, groundHalf, 0.0);
+  plane->SetResolution(GROUND_GRID - 1, GROUND_GRID - 1);
+  plane->Update();
+  mGround = plane->GetOutput();
+  vtkNew<vtkUnsignedCharArray> groundColours;
+  groundColours->SetNumberOfComponents(3);
+  groundColours->SetNumberOfTuples(mGround->GetNumberOfPoints());
+  groundColours->SetName("haze");
+  mGround->GetPointData()->SetScalars(groundColours);
+  mGroundHaze = std::make_unique<GroundHaze>(
+    mLights, std::max(0.0, start.position.z), std::sqrt(2.0) * 2.0 * groundHalf);
   vtkNew<vtkPolyDataMapper> planeMapper;
-  planeMapper->SetInputConnection(plane->GetOutputPort());
+  planeMapper->SetInputData(mGround);
+  planeMapper->SetColorModeToDirectScalars();
+  planeMapper->ScalarVisibilityOn();
   vtkNew<vtkActor> ground;
   ground->SetMapper(planeMapper);
-  lightSurface(ground->GetProperty(), GROUND_ALBEDO, atCamera, mExposure);
+  ground->GetProperty()->LightingOff();
   mRenderer->AddActor(ground);
 
   // Objects, placed from the scene's ENU frame into the render frame.
@@ -209,13 +230,17 @@ FlownScene::FlownScene(const cloudlayer::Scene& scene,
     vtkNew<vtkActor> actor;
     actor->SetMapper(mapper);
     actor->SetPosition(centre.x, centre.y, centre.z);
-    lightSurface(actor->GetProperty(), OBJECT_ALBEDO, atCamera, mExposure);
     mRenderer->AddActor(actor);
+    const glm::dvec3 toObject = centre - start.position;
+    const double distance = glm::length(toObject);
+    mObjects.push_back({ actor->GetProperty(), OBJECT_ALBEDO, centre,
+      distance > 0.0 ? aerialPerspectiveSunAndMoon(distance, toObject / distance, mLights.sunDir,
+                         mLights.moonDir, mLights.moonIlluminatedFraction, mLights.observerAltitudeM)
+                     : AerialPerspective{} });
   }
 
   // Clouds, in the render frame.
   mClouds = vtkSmartPointer<vtkCloudSplatPass>::New();
-  mClouds->SetExposure(mExposure * options.cloudGain);
   double farthest = groundHalf;
   const glm::dvec3 eye0 = start.position;
   for (const ShadedCloud& cloud : shaded)
@@ -227,6 +252,7 @@ FlownScene::FlownScene(const cloudlayer::Scene& scene,
       glm::dvec3(0.0));
     // Octaves and sky ambient (SceneClouds.h's sceneEyeSettings).
     mClouds->SetCloudEyeSettings(index, cloud.eye);
+    mCloudEyes.push_back(cloud.eye);
     const OrientedBox box = fitBounds(cloud.particles);
     mBounds.push_back(box);
     farthest = std::max(farthest,
@@ -236,7 +262,12 @@ FlownScene::FlownScene(const cloudlayer::Scene& scene,
   mClouds->InstallInto(mRenderer);
   // The far plane: past the farthest cloud and the ground's corner.
   mFarM = std::max(farthest, std::sqrt(2.0) * groundHalf + std::abs(eye0.z)) * 1.05;
+  applyExposure(mExposure);
   update(0.0);
+  if (options.meterExposure)
+  {
+    meterExposure(window);
+  }
 }
 
 FlownScene::~FlownScene() = default;
@@ -265,9 +296,96 @@ glm::dvec3 FlownScene::cameraPosition(double simTimeS) const
   return poseAt(simTimeS).position;
 }
 
+void FlownScene::applyExposure(double exposure)
+{
+  mExposure = exposure;
+  mSkyFacesMs = mSky->Update(*mDome, exposure);
+  for (const HazedObject& object : mObjects)
+  {
+    lightSurface(object.property, object.albedo, mLightAtCamera, exposure, object.air);
+  }
+  mClouds->SetExposure(exposure * mCloudGain);
+  mHazedFrom = glm::dvec3(std::nan(""), 0.0, 0.0); // the ground's colours hold the exposure
+}
+
+double FlownScene::meterExposure(vtkRenderWindow* window)
+{
+  for (int pass = 0; pass < 2; ++pass)
+  {
+    window->Render();
+    const cloudlayer::vtk::RgbImage frame = cloudlayer::vtk::readFrame(window);
+    const cloudlayer::FrameLuminance f = cloudlayer::measureFrameLuminance(frame.rgb);
+    const double metered =
+      cloudlayer::meteredExposure(f.logAverage / (mExposure / mExposureScale)) * mExposureScale;
+    applyExposure(metered);
+    hazeGround(mEye);
+  }
+  return mExposure;
+}
+
+// The air in front of each cloud, from the eye to the cloud's centre (the same air for all its
+// particles: EyeScatteringSettings' airTransmittance and airLight).
+void FlownScene::hazeClouds(const glm::dvec3& eye)
+{
+  const double altitude = mScene.origin.heightM + std::max(0.0, eye.z);
+  for (std::size_t k = 0; k < mCloudEyes.size(); ++k)
+  {
+    const glm::dvec3 toCloud = mBounds[k].centre - eye;
+    const double distance = glm::length(toCloud);
+    cloudlayer::EyeScatteringSettings settings = mCloudEyes[k];
+    if (distance > 0.0)
+    {
+      const cloudlayer::AerialPerspective air = cloudlayer::aerialPerspectiveSunAndMoon(distance,
+        toCloud / distance, mLights.sunDir, mLights.moonDir, mLights.moonIlluminatedFraction,
+        altitude);
+      settings.airTransmittance = glm::vec3(air.transmittance);
+      settings.airLight = glm::vec3(air.inScattered);
+    }
+    mClouds->SetCloudEyeSettings(int(k), settings);
+  }
+}
+
+// The ground's vertex colours: the lit ground (a Lambertian of GROUND_ALBEDO under the light at
+// the camera) seen through the air to each vertex (GroundHaze.h), exposed.
+void FlownScene::hazeGround(const glm::dvec3& eye)
+{
+  if (glm::length(eye - mHazedFrom) < GROUND_REHAZE_M)
+  {
+    return;
+  }
+  if (std::abs(std::max(0.0, eye.z) - mGroundHaze->eyeHeightAboveGroundM()) > GROUND_REHAZE_M)
+  {
+    cloudlayer::SkyDomeLights lights = mLights;
+    lights.observerAltitudeM = mScene.origin.heightM + std::max(0.0, eye.z);
+    mGroundHaze = std::make_unique<cloudlayer::GroundHaze>(lights, std::max(0.0, eye.z),
+      mGroundHaze->maxDistanceM());
+  }
+  mHazedFrom = eye;
+  const double mu = std::max(0.0, mLightAtCamera.directionToLight.z);
+  const glm::dvec3 lit =
+    GROUND_ALBEDO * (mLightAtCamera.direct * mu + mLightAtCamera.sky.fromAbove) / M_PI;
+  auto* colours = vtkUnsignedCharArray::SafeDownCast(mGround->GetPointData()->GetScalars());
+  for (vtkIdType p = 0; p < mGround->GetNumberOfPoints(); ++p)
+  {
+    double x[3];
+    mGround->GetPoint(p, x);
+    const glm::dvec3 seen =
+      cloudlayer::applyAerialPerspective(lit, mGroundHaze->at(x[0] - eye.x, x[1] - eye.y));
+    for (int c = 0; c < 3; ++c)
+    {
+      colours->SetComponent(p, c, cloudlayer::exposeTo8Bit(seen[c], mExposure));
+    }
+  }
+  colours->Modified();
+  mGround->Modified();
+}
+
 void FlownScene::update(double simTimeS)
 {
   const Pose pose = poseAt(simTimeS);
+  mEye = pose.position;
+  hazeClouds(pose.position);
+  hazeGround(pose.position);
   vtkCamera* camera = mRenderer->GetActiveCamera();
   camera->SetPosition(pose.position.x, pose.position.y, pose.position.z);
   const glm::dvec3 focus = pose.position + pose.forward * 100.0;

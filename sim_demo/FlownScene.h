@@ -1,13 +1,18 @@
 #pragma once
 // A scene file (cloudlayer/SceneFile.h) made into a VTK scene for `sim_demo run SCENE`: its
 // weather's clouds around the camera track (cloudlayer/SceneClouds.h) drawn by vtkCloudSplatPass,
-// a flat ground at the scene's elevation, its objects as boxes and spheres, a sky gradient from
-// SkyModel at the zenith and the horizon, the camera fixed or flying the scene's path, and one
-// exposure for everything (ToneMapping.h's autoExposure for the light at the camera).
+// a flat ground at the scene's elevation, its objects as boxes and spheres, the sky behind them
+// per pixel from SkyModel with the sun's and moon's discs (SkyDome.h, drawn by
+// cloudlayer::vtk::SkyBackground), aerial perspective on the clouds (EyeScatteringSettings'
+// air, per cloud, for the current eye), the ground (GroundHaze.h, per vertex) and the objects,
+// the camera fixed or flying the scene's path, and one exposure for everything: metered from a
+// rendered frame (FrameMetering.h), starting from ToneMapping.h's autoExposure for the light at
+// the camera.
 //
 // Lighting is computed once, at the scene's UTC start (the sun moves 0.25 degrees a minute of
 // simulated time; the default runs fly 10 s), and the clouds are placed at the field's time 0
 // (they do not drift during a run).
+#include <cmath>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -16,15 +21,22 @@
 
 #include <glm/vec3.hpp>
 #include <vtkActor.h>
+#include <vtkPolyData.h>
+#include <vtkProperty.h>
 #include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
 
+#include "cloudlayer/AerialPerspective.h"
 #include "cloudlayer/Cloud.h"
+#include "cloudlayer/CloudLight.h"
 #include "cloudlayer/FlightPath.h"
 #include "cloudlayer/FlightSegments.h"
 #include "cloudlayer/FloatingOrigin.h"
 #include "cloudlayer/SceneClouds.h"
 #include "cloudlayer/SceneFile.h"
+#include "cloudlayer/GroundHaze.h"
+#include "cloudlayer/SkyDome.h"
+#include "cloudlayer/vtk/SkyBackground.h"
 #include "cloudlayer/vtk/vtkCloudSplatPass.h"
 
 class vtkRenderWindow;
@@ -46,6 +58,9 @@ struct FlownSceneOptions
   /// Seconds of the scene that are flown (a run of fewer frames than the scene's duration): the
   /// clouds are chosen along that part of the path only. Unset: the scene's duration.
   std::optional<double> flownSpanS;
+  /// Meter the exposure from rendered frames (FrameMetering.h; two renders at construction).
+  /// Off: autoExposure alone (the light at the camera), as before the sky work.
+  bool meterExposure = true;
 };
 
 /// The frame is linear (exposure x radiance, clamped, as vtkCloudSplatPass composites it); the
@@ -60,8 +75,12 @@ public:
     const FlownSceneOptions& options);
   ~FlownScene();
 
-  /// Places the camera for simulation time `simTimeS` (seconds from the scene's start).
+  /// Places the camera for simulation time `simTimeS` (seconds from the scene's start), and
+  /// hazes the clouds (and, when the eye has moved far enough, the ground) for it.
   void update(double simTimeS);
+  /// Renders `window` and sets the exposure from the frame (FrameMetering.h): twice, the second
+  /// at the first's result (a clipped pixel reads as 1). Returns the exposure.
+  double meterExposure(vtkRenderWindow* window);
   /// The camera position (render frame, metres) at `simTimeS`.
   glm::dvec3 cameraPosition(double simTimeS) const;
   cloudlayer::FlightSegment segmentAt(double simTimeS) const;
@@ -71,6 +90,11 @@ public:
   std::size_t cloudCount() const { return mShaded; }
   std::size_t particleCount() const;
   double exposure() const { return mExposure; }
+  /// autoExposure for the light at the camera (times exposureScale): the metering's start.
+  double lightExposure() const { return mLightExposure; }
+  /// CPU time of the last sky update (ms): the dome's table, and the six cube faces.
+  double skyTableMs() const { return mSkyTableMs; }
+  double skyFacesMs() const { return mSkyFacesMs; }
   double sunElevationDeg() const { return mSunElevationDeg; }
   const std::string& lightSource() const { return mLightSource; }
   bool fliesPath() const { return mPath != nullptr; }
@@ -83,6 +107,18 @@ private:
     glm::dvec3 up;
   };
   Pose poseAt(double simTimeS) const;
+  /// Everything that depends on the exposure: the sky texture, the ground, objects, clouds.
+  void applyExposure(double exposure);
+  void hazeClouds(const glm::dvec3& eye);
+  void hazeGround(const glm::dvec3& eye);
+
+  struct HazedObject
+  {
+    vtkSmartPointer<vtkProperty> property;
+    glm::dvec3 albedo;
+    glm::dvec3 centre;
+    cloudlayer::AerialPerspective air;
+  };
 
   cloudlayer::Scene mScene;
   std::unique_ptr<cloudlayer::FlightPath> mPath;
@@ -90,6 +126,21 @@ private:
   vtkSmartPointer<vtkRenderer> mRenderer;
   vtkSmartPointer<vtkCloudSplatPass> mClouds;
   std::vector<cloudlayer::OrientedBox> mBounds;
+  std::vector<cloudlayer::EyeScatteringSettings> mCloudEyes; // as shaded, before the air
+  cloudlayer::SkyDomeLights mLights;
+  cloudlayer::CloudLight mLightAtCamera;
+  std::unique_ptr<cloudlayer::SkyDome> mDome;
+  std::unique_ptr<cloudlayer::vtk::SkyBackground> mSky;
+  vtkSmartPointer<vtkPolyData> mGround;
+  std::unique_ptr<cloudlayer::GroundHaze> mGroundHaze;
+  std::vector<HazedObject> mObjects;
+  glm::dvec3 mEye{ 0.0 };
+  glm::dvec3 mHazedFrom{ std::nan(""), 0.0, 0.0 }; // eye position the ground was hazed for
+  double mCloudGain = 1.0;
+  double mExposureScale = 1.0;
+  double mLightExposure = 1.0;
+  double mSkyTableMs = 0.0;
+  double mSkyFacesMs = 0.0;
   std::size_t mShaded = 0;
   double mExposure = 1.0;
   double mSunElevationDeg = 0.0;

@@ -34,6 +34,14 @@ void checkSettings(const EyeScatteringSettings& settings)
     {
       throw InputError("eye scattering: ambient radiance: expected finite components >= 0");
     }
+    if (!(settings.airTransmittance[c] >= 0.0f && settings.airTransmittance[c] <= 1.0f))
+    {
+      throw InputError("eye scattering: air transmittance: expected components in [0, 1]");
+    }
+    if (!(std::isfinite(settings.airLight[c]) && settings.airLight[c] >= 0.0f))
+    {
+      throw InputError("eye scattering: air light: expected finite components >= 0");
+    }
   }
   if (!settings.multipleScattering)
   {
@@ -145,7 +153,12 @@ std::vector<glm::vec3> shade(const Particles& particles, std::span<const glm::ve
       }
       // Paper mode: clamped at PAPER_MODE_LIMIT, as pass 1's raster is, so that it never
       // overflows float to inf (and inf * 0 to NaN in the splats).
-      colours[k] = paper ? glm::vec3(glm::min(c, glm::dvec3(PAPER_MODE_LIMIT))) : glm::vec3(c);
+      if (paper)
+      {
+        c = glm::min(c, glm::dvec3(PAPER_MODE_LIMIT));
+      }
+      // The air in front of the cloud (see the header); T = 1, L = 0 leaves c as it is.
+      colours[k] = glm::vec3(c * glm::dvec3(settings.airTransmittance) + glm::dvec3(settings.airLight));
     }
   });
   return colours;

@@ -1,10 +1,17 @@
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <numbers>
+
+#include <glm/geometric.hpp>
 
 #include <gtest/gtest.h>
 
 #include "cloudlayer/AerialPerspective.h"
+#include "cloudlayer/CloudLight.h"
+#include "cloudlayer/Errors.h"
+#include "cloudlayer/GroundHaze.h"
 
 namespace
 {
@@ -91,4 +98,106 @@ TEST(AerialPerspective, FarLimitIsTheSky)
   const AerialPerspective air = { glm::dvec3(0.5), glm::dvec3(0.1, 0.2, 0.3) };
   const glm::dvec3 seen = cloudlayer::applyAerialPerspective(glm::dvec3(1.0, 2.0, 3.0), air);
   EXPECT_EQ(seen, glm::dvec3(0.6, 1.2, 1.8));
+}
+
+// The moon's air light adds to the sun's; with no moon (fraction 0) it is the sun's alone, and
+// the transmittance never depends on the light.
+TEST(AerialPerspective, SunAndMoonAddTheMoonsAirLight)
+{
+  const glm::dvec3 v = direction(1.0, 40.0);
+  const glm::dvec3 sun = direction(-30.0, 200.0);
+  const glm::dvec3 moon = direction(35.0, 60.0);
+  const AerialPerspective sunOnly = aerialPerspective(20000.0, v, sun, 800.0);
+  const AerialPerspective noMoon =
+    cloudlayer::aerialPerspectiveSunAndMoon(20000.0, v, sun, moon, 0.0, 800.0);
+  EXPECT_EQ(noMoon.transmittance, sunOnly.transmittance);
+  EXPECT_EQ(noMoon.inScattered, sunOnly.inScattered);
+  const AerialPerspective full =
+    cloudlayer::aerialPerspectiveSunAndMoon(20000.0, v, sun, moon, 1.0, 800.0);
+  EXPECT_EQ(full.transmittance, sunOnly.transmittance);
+  const glm::dvec3 moonAir = aerialPerspective(20000.0, v, moon, 800.0).inScattered;
+  for (int c = 0; c < 3; ++c)
+    EXPECT_NEAR(full.inScattered[c],
+      sunOnly.inScattered[c] + cloudlayer::moonIrradianceRatio(1.0) * moonAir[c],
+      1e-15 + 1e-12 * full.inScattered[c]);
+  EXPECT_GT(full.inScattered.y, 0.0);
+  EXPECT_THROW(cloudlayer::aerialPerspectiveSunAndMoon(1.0, v, sun, moon, 1.5, 800.0),
+    cloudlayer::InputError);
+}
+
+// The air light of any segment is at most the sky's radiance along the whole ray (the segment is
+// part of that ray; skyRadiance also adds the lit ground where it ends on it), so hazing a far
+// object never makes it brighter than the sky behind it; the transmittance falls toward 0 with
+// distance along the horizon (green below 10 % at 200 km from 1 km up).
+TEST(AerialPerspective, AirLightNeverExceedsTheSky)
+{
+  const cloudlayer::SkyModel& sky = cloudlayer::SkyModel::earth();
+  const glm::dvec3 s = direction(25.0, 150.0);
+  for (double ve : { 30.0, 3.0, 0.0, -1.0 })
+  {
+    const glm::dvec3 v = direction(ve, 10.0);
+    const glm::dvec3 whole = sky.skyRadiance(v, s, 1000.0, 64);
+    for (double d : { 100.0, 3000.0, 30000.0, 200000.0 })
+    {
+      const AerialPerspective air = aerialPerspective(d, v, s, 1000.0, sky, 64);
+      for (int c = 0; c < 3; ++c)
+        EXPECT_LE(air.inScattered[c], whole[c] * (1.0 + 5e-3)) << ve << " " << d; // as above: 0.5 %
+    }
+  }
+  const AerialPerspective far = aerialPerspective(200000.0, direction(0.0, 10.0), s, 1000.0, sky, 64);
+  EXPECT_LT(far.transmittance.y, 0.1);
+  RecordProperty("transmittance_200km_green", std::to_string(far.transmittance.y));
+}
+
+// Ground haze: the table agrees with aerialPerspectiveSunAndMoon along the slant ray to the
+// ground point — exactly at a node, within 3 % between nodes (measured 2.2 %, with 72 x 24 nodes;
+// the haze is smooth in azimuth and distance) — nothing at zero height and distance, more haze
+// farther.
+TEST(GroundHaze, MatchesTheSlantRay)
+{
+  cloudlayer::SkyDomeLights l;
+  l.sunDir = direction(20.0, 135.0);
+  l.moonDir = direction(-10.0, 0.0);
+  l.observerAltitudeM = 1500.0;
+  const double h = 900.0;
+  const cloudlayer::GroundHaze haze(l, h, 40000.0);
+  const auto slant = [&](double e, double n)
+  {
+    const glm::dvec3 p(e, n, -h);
+    return cloudlayer::aerialPerspectiveSunAndMoon(
+      glm::length(p), glm::normalize(p), l.sunDir, l.moonDir, 0.0, l.observerAltitudeM);
+  };
+  // Node: azimuth 0 (east), distance node 23 of 24 (40 km).
+  {
+    const AerialPerspective got = haze.at(40000.0, 0.0);
+    const AerialPerspective want = slant(40000.0, 0.0);
+    for (int c = 0; c < 3; ++c)
+    {
+      EXPECT_NEAR(got.transmittance[c], want.transmittance[c], 1e-9);
+      EXPECT_NEAR(got.inScattered[c], want.inScattered[c], 1e-9 * want.inScattered[c]);
+    }
+  }
+  double worst = 0.0;
+  for (double d : { 700.0, 3100.0, 9000.0, 27000.0 })
+    for (double a : { 10.0, 100.0, 200.0, 333.0 })
+    {
+      const double e = d * std::cos(a * DEG);
+      const double n = d * std::sin(a * DEG);
+      const AerialPerspective got = haze.at(e, n);
+      const AerialPerspective want = slant(e, n);
+      for (int c = 0; c < 3; ++c)
+      {
+        EXPECT_NEAR(got.transmittance[c], want.transmittance[c], 0.03 * want.transmittance[c]) << d << " " << a;
+        EXPECT_NEAR(got.inScattered[c], want.inScattered[c], 0.03 * want.inScattered[c]) << d << " " << a;
+        worst = std::max(worst, std::abs(got.inScattered[c] / want.inScattered[c] - 1.0));
+      }
+    }
+  RecordProperty("worst_air_light_error", std::to_string(worst));
+  std::printf("ground haze: worst air-light error between nodes %.4f\n", worst);
+  EXPECT_GT(haze.at(20000.0, 0.0).inScattered.y, haze.at(2000.0, 0.0).inScattered.y);
+  const cloudlayer::GroundHaze flat(l, 0.0, 1000.0);
+  EXPECT_EQ(flat.at(0.0, 0.0).transmittance, glm::dvec3(1.0));
+  EXPECT_EQ(flat.at(0.0, 0.0).inScattered, glm::dvec3(0.0));
+  EXPECT_THROW(cloudlayer::GroundHaze(l, -1.0, 1000.0), cloudlayer::InputError);
+  EXPECT_THROW(cloudlayer::GroundHaze(l, 10.0, 0.0), cloudlayer::InputError);
 }

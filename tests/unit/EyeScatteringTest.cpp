@@ -340,3 +340,76 @@ TEST(EyeScattering, AmbientRejectsBadRadiance)
                  withAmbient(glm::vec3(INFINITY))),
     InputError);
 }
+
+// Aerial perspective on the splats (airTransmittance, airLight): S' = T S + L per particle.
+TEST(EyeScattering, AirAtZeroDistanceChangesNothing)
+{
+  const Particles ps = oneParticle();
+  const std::vector<glm::vec3> incident{ glm::vec3(0.7f) };
+  EyeScatteringSettings s;
+  const auto plain = computeEyeScatteringForDirection(ps, incident, { 0, 0, 1 }, { 1, 0, 0 }, s);
+  s.airTransmittance = glm::vec3(1.0f); // what aerialPerspective gives at 0 m (AerialPerspectiveTest)
+  s.airLight = glm::vec3(0.0f);
+  EXPECT_EQ(computeEyeScatteringForDirection(ps, incident, { 0, 0, 1 }, { 1, 0, 0 }, s)[0], plain[0]);
+}
+
+// Composited back to front with premultiplied alpha, E = S a + (1 - a) E, splats whose colours
+// went through the air give exactly what the air does to the composited cloud: T C + A L, C the
+// cloud's composite and A its opacity. Over a sky seen through the same air (B = T B_far + L)
+// that is the cloud and what lies behind it seen through the air: no light is added beyond L,
+// and as T goes to 0 an opaque cloud becomes the air light. Tolerance: float rounding.
+TEST(EyeScattering, AirIsExactForPremultipliedCompositing)
+{
+  Particles ps;
+  const float alphas[4] = { 0.3f, 0.8f, 0.05f, 0.6f };
+  for (int k = 0; k < 4; ++k)
+    ps.push_back({ glm::vec3(float(k), 0.0f, 0.0f), 10.0f, 1.0f, 0.9f, glm::vec3(1.0f, 0.8f, 0.6f) });
+  const std::vector<glm::vec3> incident(4, glm::vec3(0.9f, 0.6f, 0.3f));
+  EyeScatteringSettings s;
+  const glm::dvec3 toEye(1, 0, 0);
+  const auto plain = computeEyeScatteringForDirection(ps, incident, { 0, 0, 1 }, toEye, s);
+  const glm::vec3 t(0.7f, 0.5f, 0.3f);
+  const glm::vec3 l(0.02f, 0.03f, 0.05f);
+  s.airTransmittance = t;
+  s.airLight = l;
+  const auto hazed = computeEyeScatteringForDirection(ps, incident, { 0, 0, 1 }, toEye, s);
+  const glm::dvec3 farSky(0.04, 0.06, 0.1);
+  const glm::dvec3 sky = glm::dvec3(t) * farSky + glm::dvec3(l); // the sky behind, from the eye
+  glm::dvec3 c(0.0);           // the cloud alone (premultiplied), then over the sky
+  glm::dvec3 e = sky;          // hazed splats over the sky as seen from the eye
+  double transparency = 1.0;
+  for (int k = 0; k < 4; ++k)  // back to front
+  {
+    const double a = alphas[k];
+    c = glm::dvec3(plain[std::size_t(k)]) * a + (1.0 - a) * c;
+    e = glm::dvec3(hazed[std::size_t(k)]) * a + (1.0 - a) * e;
+    transparency *= 1.0 - a;
+  }
+  // The truth: the cloud over the far sky, all of it seen through the air.
+  const glm::dvec3 truth = glm::dvec3(t) * (c + transparency * farSky) + glm::dvec3(l);
+  for (int ch = 0; ch < 3; ++ch)
+  {
+    EXPECT_NEAR(e[ch], truth[ch], 1e-6) << ch;
+    EXPECT_NEAR(hazed[0][ch], t[ch] * plain[0][ch] + l[ch], 1e-7) << ch;
+  }
+  // No transmittance left: every splat is the air light.
+  s.airTransmittance = glm::vec3(0.0f);
+  for (const glm::vec3& v : computeEyeScatteringForDirection(ps, incident, { 0, 0, 1 }, toEye, s))
+    EXPECT_EQ(v, l);
+}
+
+TEST(EyeScattering, AirRejectsBadValues)
+{
+  const Particles ps = oneParticle();
+  const std::vector<glm::vec3> incident{ glm::vec3(1.0f) };
+  EyeScatteringSettings s;
+  s.airTransmittance = glm::vec3(1.0f, 1.5f, 1.0f);
+  EXPECT_THROW(computeEyeScattering(ps, incident, { 0, 0, 1 }, { 5, 0, 0 }, s), InputError);
+  s.airTransmittance = glm::vec3(1.0f, std::nanf(""), 1.0f);
+  EXPECT_THROW(computeEyeScattering(ps, incident, { 0, 0, 1 }, { 5, 0, 0 }, s), InputError);
+  s.airTransmittance = glm::vec3(1.0f);
+  s.airLight = glm::vec3(-0.1f, 0.0f, 0.0f);
+  EXPECT_THROW(computeEyeScattering(ps, incident, { 0, 0, 1 }, { 5, 0, 0 }, s), InputError);
+  s.airLight = glm::vec3(INFINITY, 0.0f, 0.0f);
+  EXPECT_THROW(computeEyeScattering(ps, incident, { 0, 0, 1 }, { 5, 0, 0 }, s), InputError);
+}

@@ -3,7 +3,8 @@
 // between the eye and an object at a distance does to the object's light. The object's radiance
 // L arrives as L * transmittance + inScattered, both from the single-scattering integral of
 // SkyModel.h along the segment (the same atmosphere as the sky behind it, so a far mountain fades
-// into the horizon sky's colour). Sunlight only: the moon's contribution at night is left out.
+// into the horizon sky's colour). aerialPerspective is sunlight only; aerialPerspectiveSunAndMoon
+// adds the moon's. For splats with premultiplied alpha see EyeScatteringSettings::airLight.
 #include <glm/vec3.hpp>
 
 #include "cloudlayer/SkyModel.h"
@@ -25,6 +26,20 @@ struct AerialPerspective
 AerialPerspective aerialPerspective(double distanceM,
   const glm::dvec3& viewDir,
   const glm::dvec3& sunDir,
+  double observerAltitudeM,
+  const SkyModel& sky = SkyModel::earth(),
+  int steps = 16);
+
+/// The same for an object lit by the sun and the moon, as the sky behind it is (SkyDome.h) and
+/// as the clouds are (CloudLight.h): the transmittance (the same whatever the light) and the
+/// sun's in-scattered light plus moonIrradianceRatio(moonIlluminatedFraction) times the moon's.
+/// The moon's part is skipped when its ratio is 0. Throws InputError for a fraction outside
+/// [0, 1].
+AerialPerspective aerialPerspectiveSunAndMoon(double distanceM,
+  const glm::dvec3& viewDir,
+  const glm::dvec3& sunDir,
+  const glm::dvec3& moonDir,
+  double moonIlluminatedFraction,
   double observerAltitudeM,
   const SkyModel& sky = SkyModel::earth(),
   int steps = 16);

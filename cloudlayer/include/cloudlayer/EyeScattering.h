@@ -44,6 +44,17 @@
 // stands in for how much the particle's own direct light is shadowed: the sky fills the cloud's
 // dark side, and adds little where the sun already reaches a particle unattenuated. An
 // approximation, not fitted against the Monte Carlo reference (which has no sky light).
+// Optionally (`airTransmittance`, `airLight`; 1 and 0 by default, nothing) the air between the
+// eye and the cloud (AerialPerspective.h), applied last, per particle and channel:
+//
+//   S_k' = T_air S_k + L_air
+//
+// This is exact for the premultiplied compositing of the splats: with per-splat opacities
+// alpha_k and the cloud's total opacity A = 1 - prod (1 - alpha_k), the composite of the S_k' is
+// T_air C + A L_air (C the composite of the S_k), which is the cloud seen through the air,
+// T_air (C + (1 - A) B_far) + L_air, over the sky behind it seen from the eye,
+// B = T_air B_far + L_air. A distant cloud tends to the air light where it is opaque and lets the
+// sky through where it is not; no light beyond L_air is added.
 #include <optional>
 #include <span>
 #include <vector>
@@ -75,6 +86,10 @@ struct EyeScatteringSettings
   /// The sky's mean radiance for the ambient term above; zero (the default) adds nothing.
   /// Finite, >= 0 per component. Same units as sunlight.
   glm::vec3 ambientRadiance{ 0.0f };
+  /// The air between the eye and the cloud (above): its transmittance, in [0, 1] per component,
+  /// and its in-scattered light (same units as sunlight), finite and >= 0.
+  glm::vec3 airTransmittance{ 1.0f };
+  glm::vec3 airLight{ 0.0f };
 };
 
 /// Per-particle splat colours for an eye at `eyePosition` (metres, cloud frame): each particle
@@ -82,7 +97,7 @@ struct EyeScatteringSettings
 /// particles); `directionToSun` as for computeForwardScattering. An eye exactly at a particle's
 /// centre uses the sun's direction for that particle (theta = 0 is as good as any: the particle
 /// surrounds the eye). Throws InputError on mismatched sizes, a non-finite input or invalid
-/// octaves / sunlight.
+/// octaves / sunlight / air.
 std::vector<glm::vec3> computeEyeScattering(const Particles& particles,
   std::span<const glm::vec3> incident, const glm::dvec3& directionToSun,
   const glm::dvec3& eyePosition, const EyeScatteringSettings& settings = {});
