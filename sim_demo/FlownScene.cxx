@@ -316,7 +316,7 @@ double FlownScene::meterExposure(vtkRenderWindow* window)
     const cloudlayer::vtk::RgbImage frame = cloudlayer::vtk::readFrame(window);
     const cloudlayer::FrameLuminance f = cloudlayer::measureFrameLuminance(frame.rgb);
     const double metered =
-      cloudlayer::meteredExposure(f.logAverage / (mExposure / mExposureScale)) * mExposureScale;
+      cloudlayer::meteredExposure(f.logAverage / mExposure) * mExposureScale;
     applyExposure(metered);
     hazeGround(mEye);
   }
