@@ -178,9 +178,14 @@ FlownScene::FlownScene(const cloudlayer::Scene& scene,
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   }
   mSky = std::make_unique<cloudlayer::vtk::SkyBackground>(mRenderer);
+  mSkyFacesMs = mSky->SetDome(*mDome);
 
   // Ground: flat at the scene's elevation (z = 0 of the render frame), out past the draw radius.
-  const double groundHalf = options.budget.drawRadiusM + 10000.0;
+  // It reaches the eye's geometric horizon, sqrt(2 R h) (107 km from 900 m), so that it meets the
+  // sky near the horizon (a flat plane cannot follow the curvature: its edge sits 0.5 degrees
+  // higher than the true horizon from 900 m).
+  const double groundHalf = std::max(options.budget.drawRadiusM + 10000.0,
+    std::sqrt(2.0 * EARTH_MEAN_RADIUS_M * std::max(0.0, start.position.z)));
   // A grid whose vertices carry the lit, hazed ground colour (no VTK lighting: it is flat).
   vtkNew<vtkPlaneSource> plane;
   plane->SetOrigin(-groundHalf, -groundHalf, 0.0);
@@ -299,7 +304,7 @@ glm::dvec3 FlownScene::cameraPosition(double simTimeS) const
 void FlownScene::applyExposure(double exposure)
 {
   mExposure = exposure;
-  mSkyFacesMs = mSky->Update(*mDome, exposure);
+  mSky->SetExposure(exposure);
   for (const HazedObject& object : mObjects)
   {
     lightSurface(object.property, object.albedo, mLightAtCamera, exposure, object.air);

@@ -92,7 +92,7 @@ public:
   double exposure() const { return mExposure; }
   /// autoExposure for the light at the camera (times exposureScale): the metering's start.
   double lightExposure() const { return mLightExposure; }
-  /// CPU time of the last sky update (ms): the dome's table, and the six cube faces.
+  /// CPU time of the sky update (ms): the dome's table, and the six cube faces' radiance.
   double skyTableMs() const { return mSkyTableMs; }
   double skyFacesMs() const { return mSkyFacesMs; }
   double sunElevationDeg() const { return mSunElevationDeg; }

@@ -183,7 +183,9 @@ int runCommand(const Args& args)
   FlownScene scene(sceneFile, context->renderWindow(), sceneOptions);
   std::cerr << "sim_demo run: " << scene.cloudCount() << " clouds, " << scene.particleCount()
             << " particles; sun " << scene.sunElevationDeg() << " deg, light " << scene.lightSource()
-            << ", exposure " << scene.exposure() << "\n";
+            << ", exposure " << scene.exposure() << " (light alone " << scene.lightExposure()
+            << "); sky update " << scene.skyTableMs() << " ms table + " << scene.skyFacesMs()
+            << " ms faces\n";
   std::ostringstream csv;
   csv << "frame,sim_time_s,frame_ms,segment,camera_x_m,camera_y_m,camera_z_m,png,"
          "particles_splatted,sorts,cloud_pass_ms\n";

@@ -9,7 +9,7 @@
 
 #include "cloudlayer/CloudLight.h"
 #include "cloudlayer/Errors.h"
-#include "cloudlayer/FrameExposure.h"
+#include "cloudlayer/Parallel.h"
 
 namespace cloudlayer
 {
@@ -147,6 +147,8 @@ SkyDome::SkyDome(const SkyDomeLights& lights, const SkyDomeSettings& settings, c
     tabulate(mLights.moonDir, mMoonSky);
   }
 
+  mSunAzimuth = std::atan2(mLights.sunDir.y, mLights.sunDir.x);
+  mMoonAzimuth = std::atan2(mLights.moonDir.y, mLights.moonDir.x);
   const Atmosphere& air = sky.atmosphere();
   const double sunRadius = sunRadiusRad();
   const double moonRadius = moonRadiusRad();
@@ -157,8 +159,9 @@ SkyDome::SkyDome(const SkyDomeLights& lights, const SkyDomeSettings& settings, c
 }
 
 glm::dvec3 SkyDome::tableLookup(const std::vector<glm::dvec3>& table,
-  const glm::dvec3& lightDir,
-  const glm::dvec3& viewDir) const
+  double lightAzimuth,
+  double viewElevationX,
+  double viewAzimuth) const
 {
   if (table.empty())
   {
@@ -166,10 +169,8 @@ glm::dvec3 SkyDome::tableLookup(const std::vector<glm::dvec3>& table,
   }
   const int ne = mSettings.elevationNodes;
   const int na = mSettings.azimuthNodes;
-  const double e = std::asin(std::clamp(viewDir.z, -1.0, 1.0));
-  double a = std::atan2(viewDir.y, viewDir.x) - std::atan2(lightDir.y, lightDir.x);
-  a = std::abs(std::remainder(a, 2.0 * PI)); // [0, pi]
-  const double fe = std::clamp((xOfElevation(e) + 1.0) * 0.5 * (ne - 1), 0.0, double(ne - 1));
+  const double a = std::abs(std::remainder(viewAzimuth - lightAzimuth, 2.0 * PI)); // [0, pi]
+  const double fe = std::clamp((viewElevationX + 1.0) * 0.5 * (ne - 1), 0.0, double(ne - 1));
   const double fa = std::clamp(a / PI * (na - 1), 0.0, double(na - 1));
   const int k0 = std::min(int(fe), ne - 2);
   const int m0 = std::min(int(fa), na - 2);
@@ -189,10 +190,12 @@ glm::dvec3 SkyDome::radiance(const glm::dvec3& viewDir) const
     return l;
   }
   const glm::dvec3 v = viewDir / length;
-  l += tableLookup(mSunSky, mLights.sunDir, v);
+  const double x = xOfElevation(std::asin(std::clamp(v.z, -1.0, 1.0)));
+  const double azimuth = std::atan2(v.y, v.x);
+  l += tableLookup(mSunSky, mSunAzimuth, x, azimuth);
   if (mMoonRatio > 0.0)
   {
-    l += tableLookup(mMoonSky, mLights.moonDir, v) * mMoonRatio;
+    l += tableLookup(mMoonSky, mMoonAzimuth, x, azimuth) * mMoonRatio;
   }
   return l;
 }
@@ -241,27 +244,56 @@ glm::dvec3 cubeTexelRadiance(const SkyDome& dome, int face, int i, int j, int si
   return l;
 }
 
-std::vector<std::uint8_t> skyCubeFace(const SkyDome& dome, int face, int size, double exposure)
+std::vector<glm::vec3> skyCubeFaceRadiance(const SkyDome& dome, int face, int size)
+{
+  checkTexel(face, 0, 0, size);
+  std::vector<glm::vec3> radiance(std::size_t(size) * std::size_t(size));
+  parallelFor(radiance.size(),
+    [&](std::size_t begin, std::size_t end)
+    {
+      for (std::size_t t = begin; t < end; ++t)
+      {
+        radiance[t] = glm::vec3(cubeTexelRadiance(
+          dome, face, int(t % std::size_t(size)), int(t / std::size_t(size)), size));
+      }
+    });
+  return radiance;
+}
+
+std::vector<std::uint8_t> exposeCubeFace(std::span<const glm::vec3> radiance,
+  int size,
+  double exposure)
 {
   if (!(exposure >= 0.0 && std::isfinite(exposure)))
   {
     throw InputError("sky dome: exposure: expected a finite number >= 0");
   }
-  checkTexel(face, 0, 0, size);
-  std::vector<std::uint8_t> rgb(std::size_t(size) * std::size_t(size) * 3);
-  for (int j = 0; j < size; ++j)
+  if (size < 1 || radiance.size() != std::size_t(size) * std::size_t(size))
   {
-    for (int i = 0; i < size; ++i)
+    throw InputError("sky dome: face radiance: expected size x size texels");
+  }
+  // Bayer's 4 x 4 threshold matrix: thresholds (b + 0.5) / 16 - 0.5, mean 0.
+  static constexpr int BAYER[4][4] = { { 0, 8, 2, 10 }, { 12, 4, 14, 6 }, { 3, 11, 1, 9 },
+    { 15, 7, 13, 5 } };
+  std::vector<std::uint8_t> rgb(radiance.size() * 3);
+  for (std::size_t t = 0; t < radiance.size(); ++t)
+  {
+    const int i = int(t % std::size_t(size));
+    const int j = int(t / std::size_t(size));
+    const double dither = (BAYER[j % 4][i % 4] + 0.5) / 16.0 - 0.5;
+    for (int c = 0; c < 3; ++c)
     {
-      const glm::dvec3 l = cubeTexelRadiance(dome, face, i, j, size);
-      for (int c = 0; c < 3; ++c)
-      {
-        rgb[(std::size_t(j) * std::size_t(size) + std::size_t(i)) * 3 + std::size_t(c)] =
-          exposeTo8Bit(l[c], exposure);
-      }
+      const double v = std::clamp(double(radiance[t][c]) * exposure, 0.0, 1.0) * 255.0;
+      rgb[t * 3 + std::size_t(c)] =
+        static_cast<std::uint8_t>(std::clamp(std::floor(v + 0.5 + dither), 0.0, 255.0));
     }
   }
   return rgb;
+}
+
+std::vector<std::uint8_t> skyCubeFace(const SkyDome& dome, int face, int size, double exposure)
+{
+  return exposeCubeFace(skyCubeFaceRadiance(dome, face, size), size, exposure);
 }
 
 } // namespace cloudlayer

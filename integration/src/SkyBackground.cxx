@@ -50,14 +50,33 @@ vtkSkybox* SkyBackground::GetSkybox() const
   return mSkybox;
 }
 
-double SkyBackground::Update(const cloudlayer::SkyDome& dome, double exposure)
+double SkyBackground::SetDome(const cloudlayer::SkyDome& dome)
 {
   const auto t0 = std::chrono::steady_clock::now();
   for (int face = 0; face < 6; ++face)
   {
-    const std::vector<std::uint8_t> rgb = cloudlayer::skyCubeFace(dome, face, mFaceSize, exposure);
+    mRadiance[face] = cloudlayer::skyCubeFaceRadiance(dome, face, mFaceSize);
+  }
+  const double ms =
+    std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  SetExposure(mExposure);
+  return ms;
+}
+
+double SkyBackground::SetExposure(double exposure)
+{
+  const auto t0 = std::chrono::steady_clock::now();
+  mExposure = exposure;
+  for (int face = 0; face < 6; ++face)
+  {
+    if (mRadiance[face].empty())
+    {
+      continue; // no dome yet: the faces stay black
+    }
+    const std::vector<std::uint8_t> rgb =
+      cloudlayer::exposeCubeFace(mRadiance[face], mFaceSize, exposure);
     vtkImageData* image = vtkImageData::SafeDownCast(mTexture->GetInputDataObject(face, 0));
-    // vtkImageData's first row is y = 0, uploaded first: t = 0, as skyCubeFace lays it out.
+    // vtkImageData's first row is y = 0, uploaded first: t = 0, as the faces are laid out.
     std::memcpy(image->GetScalarPointer(), rgb.data(), rgb.size());
     image->Modified();
   }

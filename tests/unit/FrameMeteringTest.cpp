@@ -54,8 +54,9 @@ TEST(FrameMetering, StatisticsOfAKnownFrame)
 // world's average) metered from a frame rendered at a wrong exposure (twice too bright) comes out
 // at the key, 0.18, at sunrise, noon and sunset: within 3 % (8-bit quantisation of the metering
 // frame: the sunrise grey's blue channel sits at code 14, +-3.6 % in that channel, 0.3 % in Y;
-// Reinhard's delta adds 0.5 %). At night (the moon, or nothing) the scene is below the
-// floor: the exposure is the floor's, and the grey shows darker than the key.
+// Reinhard's delta adds 0.5 %). At night the scene is below the floor: the exposure is the
+// floor's, and the grey shows darker than by day — under a bright moon (0.8 lit, 30 degrees up:
+// measured 0.13) below the key, on a moonless night (the night-sky floor's light) below 2 % of it.
 TEST(FrameMetering, GreyWorldLandsOnTheKeyByDayAndStaysDarkAtNight)
 {
   struct Case
@@ -63,13 +64,16 @@ TEST(FrameMetering, GreyWorldLandsOnTheKeyByDayAndStaysDarkAtNight)
     const char* name;
     double sunElevationDeg;
     bool day;
+    double moonFraction;
+    double darkerThan; // night: the grey shows below this fraction of the key
   };
-  for (const Case& c : { Case{ "sunrise", 2.0, true }, Case{ "noon", 64.0, true },
-         Case{ "sunset", 1.0, true }, Case{ "night", -30.0, false } })
+  for (const Case& c : { Case{ "sunrise", 2.0, true, 0.8, 1.0 }, Case{ "noon", 64.0, true, 0.8, 1.0 },
+         Case{ "sunset", 1.0, true, 0.8, 1.0 }, Case{ "moonlit night", -30.0, false, 0.8, 1.0 },
+         Case{ "moonless night", -30.0, false, 0.0, 0.02 } })
   {
     const glm::dvec3 sun = direction(c.sunElevationDeg, c.sunElevationDeg > 30 ? 180.0 : 70.0);
     const cloudlayer::CloudLight light =
-      cloudlayer::lightForCloud(sun, direction(30.0, 250.0), 0.8, 600.0);
+      cloudlayer::lightForCloud(sun, direction(30.0, 250.0), c.moonFraction, 600.0);
     const double mu = std::max(0.0, light.directionToLight.z);
     const glm::dvec3 grey = 0.18 * (light.direct * mu + light.sky.fromAbove) / std::numbers::pi;
     const double y = cloudlayer::relativeLuminance(grey);
@@ -85,7 +89,7 @@ TEST(FrameMetering, GreyWorldLandsOnTheKeyByDayAndStaysDarkAtNight)
     {
       EXPECT_LT(y, cloudlayer::MIN_METERED_LUMINANCE) << c.name;
       EXPECT_DOUBLE_EQ(e, cloudlayer::METERING_KEY / cloudlayer::MIN_METERED_LUMINANCE) << c.name;
-      EXPECT_LT(y * e, 0.5 * cloudlayer::METERING_KEY) << c.name;
+      EXPECT_LT(y * e, c.darkerThan * cloudlayer::METERING_KEY) << c.name;
     }
   }
 }

@@ -177,8 +177,10 @@ TEST(SkyDome, CubeFacesFollowOpenGL)
   EXPECT_GT(cloudlayer::cubeFaceDirection(2, 32, 63, size).z, 0.0); // +Y: t toward +z
 }
 
-// The face holds the exposed, clamped radiance, 8-bit: a face looking at the noon sun is white
-// at the sun and darker elsewhere; exposure 0 gives black.
+// The face holds the exposed, clamped radiance, 8-bit, dithered: a face looking at the noon sun
+// is white at the sun and darker elsewhere; each texel within half a code of its exact value
+// (the dither), the mean of a 4 x 4 block within 1/16 code of the block's (Bayer thresholds have
+// mean 0) for a flat patch; exposure 0 gives black.
 TEST(SkyDome, FaceIsExposedAndClamped)
 {
   const SkyDome dome(lights(89.0, 0.0));
@@ -188,7 +190,15 @@ TEST(SkyDome, FaceIsExposedAndClamped)
   const std::uint8_t brightest = *std::max_element(up.begin(), up.end());
   EXPECT_EQ(brightest, 255);
   const glm::dvec3 corner = dome.radiance(cloudlayer::cubeFaceDirection(4, 0, 0, size)) * 3.0;
-  EXPECT_EQ(up[0], std::uint8_t(std::lround(255.0 * std::min(1.0, corner.x))));
+  EXPECT_LE(std::abs(up[0] - 255.0 * std::min(1.0, corner.x)), 0.5 + 1e-9);
+  // A flat patch: every texel of one radiance.
+  const std::vector<glm::vec3> flat(16, glm::vec3(0.3f / 255.0f * 10.0f));
+  const std::vector<std::uint8_t> block = cloudlayer::exposeCubeFace(flat, 4, 1.0);
+  double sum = 0.0;
+  for (std::size_t k = 0; k < block.size(); k += 3)
+    sum += block[k];
+  EXPECT_NEAR(sum / 16.0, 3.0, 1.0 / 16.0 + 1e-6);
+  EXPECT_THROW(cloudlayer::exposeCubeFace(flat, 5, 1.0), cloudlayer::InputError);
   const std::vector<std::uint8_t> black = cloudlayer::skyCubeFace(dome, 4, size, 0.0);
   EXPECT_EQ(*std::max_element(black.begin(), black.end()), 0);
 }

@@ -33,6 +33,7 @@
 // observer's altitude: rebuild it when the sun moves (ReshadeRule.h's threshold), not per frame.
 #include <array>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include <glm/vec3.hpp>
@@ -90,14 +91,17 @@ public:
 
 private:
   glm::dvec3 tableLookup(const std::vector<glm::dvec3>& table,
-    const glm::dvec3& lightDir,
-    const glm::dvec3& viewDir) const;
+    double lightAzimuth,
+    double viewElevationX,
+    double viewAzimuth) const;
 
   SkyDomeLights mLights;
   SkyDomeSettings mSettings;
   double mMoonRatio = 0.0;
   std::vector<glm::dvec3> mSunSky;  // [elevation node][azimuth node]
   std::vector<glm::dvec3> mMoonSky; // same, per unit moon ratio
+  double mSunAzimuth = 0.0;  // atan2(y, x) of the light directions
+  double mMoonAzimuth = 0.0;
   glm::dvec3 mSunDisc{ 0.0 };
   glm::dvec3 mMoonDisc{ 0.0 };
 };
@@ -113,9 +117,21 @@ glm::dvec3 cubeFaceDirection(int face, int i, int j, int size);
 /// cubeFaceDirection.
 glm::dvec3 cubeTexelRadiance(const SkyDome& dome, int face, int i, int j, int size);
 
-/// One face of the sky cube map: `size` x `size` RGB texels, rows bottom to top, each
-/// round(255 clamp(exposure * cubeTexelRadiance)) — linear, exposed like the rest of the frame
-/// (FrameExposure.h). `exposure` >= 0 and finite (else InputError).
+/// The radiance (relative, cubeTexelRadiance) of every texel of cube face `face`, `size` x
+/// `size`, rows bottom to top. The expensive part of an update (it depends on the dome only).
+std::vector<glm::vec3> skyCubeFaceRadiance(const SkyDome& dome, int face, int size);
+
+/// A face's radiance exposed and quantised to 8-bit RGB, linear like the rest of the frame
+/// (FrameExposure.h): 255 clamp(exposure L) plus a 4 x 4 ordered (Bayer) dither in (-0.5, 0.5)
+/// of a code, then rounded, so that the sky's smooth gradients keep their mean instead of
+/// banding in 8-bit linear steps (a step is several sRGB codes in a dark sky). Cheap: re-run it
+/// when only the exposure changes. Throws InputError for a size that does not match or an
+/// exposure that is negative or not finite.
+std::vector<std::uint8_t> exposeCubeFace(std::span<const glm::vec3> radiance,
+  int size,
+  double exposure);
+
+/// exposeCubeFace(skyCubeFaceRadiance(dome, face, size), size, exposure).
 std::vector<std::uint8_t> skyCubeFace(const SkyDome& dome, int face, int size, double exposure);
 
 } // namespace cloudlayer

@@ -6,11 +6,15 @@
 // everything; the clouds composite over it.
 //
 // The texture holds exposure x radiance, linear, clamped to [0, 1] in 8 bits, like the rest of
-// the frame (FrameExposure.h). Update() rebuilds it: call it when the sun moves (the dome) or the
-// exposure changes, not per frame.
+// the frame (FrameExposure.h). SetDome() computes the faces' radiance (when the sun moves: the
+// expensive part), SetExposure() re-quantises them (cheap); neither is needed per frame.
 //
 //   cloudlayer::vtk::SkyBackground sky(renderer);
-//   sky.Update(cloudlayer::SkyDome(lights), exposure);
+//   sky.SetDome(cloudlayer::SkyDome(lights));
+//   sky.SetExposure(exposure);
+#include <vector>
+
+#include <glm/vec3.hpp>
 #include <vtkSmartPointer.h>
 
 #include "cloudlayer/SkyDome.h"
@@ -35,14 +39,18 @@ public:
   SkyBackground(const SkyBackground&) = delete;
   SkyBackground& operator=(const SkyBackground&) = delete;
 
-  /// Fills the six faces from `dome` at `exposure` (cloudlayer::skyCubeFace). Returns the CPU
-  /// time it took (ms: the faces; the dome is built by the caller).
-  double Update(const cloudlayer::SkyDome& dome, double exposure);
+  /// Computes the six faces' radiance from `dome` (cloudlayer::skyCubeFaceRadiance) and
+  /// re-exposes them at the current exposure. Returns the CPU time (ms) of the radiance.
+  double SetDome(const cloudlayer::SkyDome& dome);
+  /// Exposes and uploads the faces (cloudlayer::exposeCubeFace). Returns the CPU time (ms).
+  double SetExposure(double exposure);
 
   vtkSkybox* GetSkybox() const;
 
 private:
   int mFaceSize;
+  double mExposure = 1.0;
+  std::vector<glm::vec3> mRadiance[6];
   vtkSmartPointer<vtkSkybox> mSkybox;
   vtkSmartPointer<vtkTexture> mTexture;
 };
