@@ -152,7 +152,6 @@ FlownScene::FlownScene(const cloudlayer::Scene& scene,
     autoExposure(atCamera.direct, atCamera.directionToLight.z, atCamera.sky.fromAbove) *
     options.exposureScale;
   mExposure = mLightExposure;
-  mLightAtCamera = atCamera;
 
   mRenderer = vtkSmartPointer<vtkRenderer>::New();
   mRenderer->AutomaticLightCreationOff();
@@ -169,16 +168,7 @@ FlownScene::FlownScene(const cloudlayer::Scene& scene,
 
   // The sky behind everything, per pixel (SkyDome.h), for the eye's altitude at the start.
   const Pose start = poseAt(0.0);
-  mLights = SkyDomeLights{ sun.sunDir, sun.moonDir, sun.moonIlluminatedFraction,
-    elevation + std::max(0.0, start.position.z) };
-  {
-    const auto t0 = std::chrono::steady_clock::now();
-    mDome = std::make_unique<SkyDome>(mLights);
-    mSkyTableMs =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  }
   mSky = std::make_unique<cloudlayer::vtk::SkyBackground>(mRenderer);
-  mSkyFacesMs = mSky->SetDome(*mDome);
 
   // Ground: flat at the scene's elevation (z = 0 of the render frame), out past the draw radius.
   // It reaches the eye's geometric horizon, sqrt(2 R h) (107 km from 900 m), so that it meets the
@@ -199,8 +189,7 @@ FlownScene::FlownScene(const cloudlayer::Scene& scene,
   groundColours->SetNumberOfTuples(mGround->GetNumberOfPoints());
   groundColours->SetName("haze");
   mGround->GetPointData()->SetScalars(groundColours);
-  mGroundHaze = std::make_unique<GroundHaze>(
-    mLights, std::max(0.0, start.position.z), std::sqrt(2.0) * 2.0 * groundHalf);
+  mGroundHazeRangeM = std::sqrt(2.0) * 2.0 * groundHalf;
   vtkNew<vtkPolyDataMapper> planeMapper;
   planeMapper->SetInputData(mGround);
   planeMapper->SetColorModeToDirectScalars();
@@ -236,12 +225,7 @@ FlownScene::FlownScene(const cloudlayer::Scene& scene,
     actor->SetMapper(mapper);
     actor->SetPosition(centre.x, centre.y, centre.z);
     mRenderer->AddActor(actor);
-    const glm::dvec3 toObject = centre - start.position;
-    const double distance = glm::length(toObject);
-    mObjects.push_back({ actor->GetProperty(), OBJECT_ALBEDO, centre,
-      distance > 0.0 ? aerialPerspectiveSunAndMoon(distance, toObject / distance, mLights.sunDir,
-                         mLights.moonDir, mLights.moonIlluminatedFraction, mLights.observerAltitudeM)
-                     : AerialPerspective{} });
+    mObjects.push_back({ actor->GetProperty(), OBJECT_ALBEDO, centre, AerialPerspective{} });
   }
 
   // Clouds, in the render frame.
@@ -267,6 +251,10 @@ FlownScene::FlownScene(const cloudlayer::Scene& scene,
   mClouds->InstallInto(mRenderer);
   // The far plane: past the farthest cloud and the ground's corner.
   mFarM = std::max(farthest, std::sqrt(2.0) * groundHalf + std::abs(eye0.z)) * 1.05;
+  mEye = start.position;
+  setSkyLights(SkyDomeLights{ sun.sunDir, sun.moonDir, sun.moonIlluminatedFraction,
+                 elevation + std::max(0.0, start.position.z) },
+    atCamera);
   applyExposure(mExposure);
   update(0.0);
   if (options.meterExposure)
@@ -299,6 +287,33 @@ FlownScene::Pose FlownScene::poseAt(double simTimeS) const
 glm::dvec3 FlownScene::cameraPosition(double simTimeS) const
 {
   return poseAt(simTimeS).position;
+}
+
+void FlownScene::setSkyLights(const cloudlayer::SkyDomeLights& lights,
+  const cloudlayer::CloudLight& atCamera)
+{
+  using namespace cloudlayer;
+  mLights = lights;
+  mLightAtCamera = atCamera;
+  const auto t0 = std::chrono::steady_clock::now();
+  mDome = std::make_unique<SkyDome>(mLights);
+  mSkyTableMs =
+    std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  mSkyFacesMs = mSky->SetDome(*mDome);
+  const double height = std::max(0.0, mEye.z);
+  SkyDomeLights atEye = mLights;
+  atEye.observerAltitudeM = mScene.origin.heightM + height;
+  mGroundHaze = std::make_unique<GroundHaze>(atEye, height, mGroundHazeRangeM);
+  mHazedFrom = glm::dvec3(std::nan(""), 0.0, 0.0);
+  for (HazedObject& object : mObjects)
+  {
+    const glm::dvec3 toObject = object.centre - mEye;
+    const double distance = glm::length(toObject);
+    object.air = distance > 0.0
+                   ? aerialPerspectiveSunAndMoon(distance, toObject / distance, mLights.sunDir,
+                       mLights.moonDir, mLights.moonIlluminatedFraction, atEye.observerAltitudeM)
+                   : AerialPerspective{};
+  }
 }
 
 void FlownScene::applyExposure(double exposure)

@@ -81,6 +81,13 @@ public:
   /// Renders `window` and sets the exposure from the frame (FrameMetering.h): twice, the second
   /// at the first's result (a clipped pixel reads as 1). Returns the exposure.
   double meterExposure(vtkRenderWindow* window);
+  /// New sun and moon for the sky and the haze (a re-light): rebuilds the sky dome and its
+  /// texture, the ground's haze table and the objects' air for the current eye, with `atCamera`
+  /// the light on the ground and objects. Keeps the exposure: call applyExposure or
+  /// meterExposure after, which also re-colours the ground and objects.
+  void setSkyLights(const cloudlayer::SkyDomeLights& lights, const cloudlayer::CloudLight& atCamera);
+  /// Everything that depends on the exposure: the sky texture, the ground, objects, clouds.
+  void applyExposure(double exposure);
   /// The camera position (render frame, metres) at `simTimeS`.
   glm::dvec3 cameraPosition(double simTimeS) const;
   cloudlayer::FlightSegment segmentAt(double simTimeS) const;
@@ -107,8 +114,6 @@ private:
     glm::dvec3 up;
   };
   Pose poseAt(double simTimeS) const;
-  /// Everything that depends on the exposure: the sky texture, the ground, objects, clouds.
-  void applyExposure(double exposure);
   void hazeClouds(const glm::dvec3& eye);
   void hazeGround(const glm::dvec3& eye);
 
@@ -136,6 +141,7 @@ private:
   std::vector<HazedObject> mObjects;
   glm::dvec3 mEye{ 0.0 };
   glm::dvec3 mHazedFrom{ std::nan(""), 0.0, 0.0 }; // eye position the ground was hazed for
+  double mGroundHazeRangeM = 0.0;
   double mCloudGain = 1.0;
   double mExposureScale = 1.0;
   double mLightExposure = 1.0;

@@ -228,26 +228,35 @@ TEST(SkyDome, RejectsBadInput)
   EXPECT_THROW(cloudlayer::skyCubeFace(dome, 0, 8, std::nan("")), cloudlayer::InputError);
 }
 
-// The cost of one update (the table, then six faces of 128 texels), median of 5 (printed):
+// The cost of one update, median of 5 (printed): the table, the six faces' radiance at 256
+// texels (SkyBackground's default), and their exposure (all a new exposure costs):
 //   cloudlayer_unit_tests --gtest_filter='SkyDome.DISABLED_*' --gtest_also_run_disabled_tests
 TEST(SkyDome, DISABLED_UpdateCost)
 {
   std::vector<double> tableMs;
   std::vector<double> facesMs;
+  std::vector<double> exposeMs;
   std::size_t sink = 0;
   for (int run = 0; run < 5; ++run)
   {
     const auto t0 = std::chrono::steady_clock::now();
     const SkyDome dome(lights(20.0 + run, 120.0, 900.0));
     const auto t1 = std::chrono::steady_clock::now();
+    std::vector<std::vector<glm::vec3>> faces;
     for (int face = 0; face < 6; ++face)
-      sink += cloudlayer::skyCubeFace(dome, face, 128, 3.0)[100];
+      faces.push_back(cloudlayer::skyCubeFaceRadiance(dome, face, 256));
     const auto t2 = std::chrono::steady_clock::now();
+    for (int face = 0; face < 6; ++face)
+      sink += cloudlayer::exposeCubeFace(faces[std::size_t(face)], 256, 3.0)[100];
+    const auto t3 = std::chrono::steady_clock::now();
     tableMs.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
     facesMs.push_back(std::chrono::duration<double, std::milli>(t2 - t1).count());
+    exposeMs.push_back(std::chrono::duration<double, std::milli>(t3 - t2).count());
   }
   std::sort(tableMs.begin(), tableMs.end());
   std::sort(facesMs.begin(), facesMs.end());
-  std::printf("sky dome update, median of 5: table %.1f ms, 6 faces of 128^2 %.1f ms (sink %zu)\n",
-    tableMs[2], facesMs[2], sink);
+  std::sort(exposeMs.begin(), exposeMs.end());
+  std::printf("sky dome update, median of 5: table %.1f ms, 6 faces of 256^2: radiance %.1f ms, "
+              "exposure %.1f ms (sink %zu)\n",
+    tableMs[2], facesMs[2], exposeMs[2], sink);
 }
