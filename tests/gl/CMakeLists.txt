@@ -48,3 +48,14 @@ foreach(backend egl osmesa)
     COMMAND gl_cloud_splat_test --backend ${backend} --out ${GL_OUT}/cloud_splat_${backend})
   set_tests_properties(gl_cloud_splat_${backend} PROPERTIES LABELS gl ENVIRONMENT "CLOUDLAYER_BACKEND=")
 endforeach()
+
+# The sky behind the scene (SkyBackground: SkyDome's cube map through vtkSkybox).
+add_executable(gl_sky_background_test GLSkyBackgroundTest.cxx)
+target_link_libraries(gl_sky_background_test PRIVATE cloudlayer::vtk GTest::gtest
+  VTK::RenderingCore VTK::RenderingOpenGL2 cloudlayer_warnings)
+vtk_module_autoinit(TARGETS gl_sky_background_test MODULES VTK::RenderingOpenGL2)
+foreach(backend egl osmesa)
+  add_test(NAME gl_sky_background_${backend}
+    COMMAND gl_sky_background_test --backend ${backend})
+  set_tests_properties(gl_sky_background_${backend} PROPERTIES LABELS gl ENVIRONMENT "CLOUDLAYER_BACKEND=")
+endforeach()
