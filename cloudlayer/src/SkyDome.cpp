@@ -272,17 +272,21 @@ std::vector<std::uint8_t> exposeCubeFace(std::span<const glm::vec3> radiance,
   {
     throw InputError("sky dome: face radiance: expected size x size texels");
   }
-  // Bayer's 4 x 4 threshold matrix: thresholds (b + 0.5) / 16 - 0.5, mean 0.
-  static constexpr int BAYER[4][4] = { { 0, 8, 2, 10 }, { 12, 4, 14, 6 }, { 3, 11, 1, 9 },
-    { 15, 7, 13, 5 } };
   std::vector<std::uint8_t> rgb(radiance.size() * 3);
   for (std::size_t t = 0; t < radiance.size(); ++t)
   {
-    const int i = int(t % std::size_t(size));
-    const int j = int(t / std::size_t(size));
-    const double dither = (BAYER[j % 4][i % 4] + 0.5) / 16.0 - 0.5;
+    // A fixed pseudo-random threshold per texel and channel (a 32-bit integer hash, Wang's), in
+    // (-0.5, 0.5): white noise, which shows as fine grain where a regular (Bayer) pattern showed
+    // as a mesh once the texels are magnified on screen.
     for (int c = 0; c < 3; ++c)
     {
+      std::uint32_t h = std::uint32_t(t) * 3u + std::uint32_t(c);
+      h = (h ^ 61u) ^ (h >> 16);
+      h *= 9u;
+      h ^= h >> 4;
+      h *= 0x27d4eb2du;
+      h ^= h >> 15;
+      const double dither = (double(h >> 8) + 0.5) / double(1u << 24) - 0.5;
       const double v = std::clamp(double(radiance[t][c]) * exposure, 0.0, 1.0) * 255.0;
       rgb[t * 3 + std::size_t(c)] =
         static_cast<std::uint8_t>(std::clamp(std::floor(v + 0.5 + dither), 0.0, 255.0));

@@ -56,7 +56,8 @@ TEST(FrameMetering, StatisticsOfAKnownFrame)
 // frame: the sunrise grey's blue channel sits at code 14, +-3.6 % in that channel, 0.3 % in Y;
 // Reinhard's delta adds 0.5 %). At night the scene is below the floor: the exposure is the
 // floor's, and the grey shows darker than by day — under a bright moon (0.8 lit, 30 degrees up:
-// measured 0.13) below the key, on a moonless night (the night-sky floor's light) below 2 % of it.
+// measured 0.013) below 10 % of the key, on a moonless night (the night-sky floor's light) below
+// 0.2 % of it.
 TEST(FrameMetering, GreyWorldLandsOnTheKeyByDayAndStaysDarkAtNight)
 {
   struct Case
@@ -68,8 +69,8 @@ TEST(FrameMetering, GreyWorldLandsOnTheKeyByDayAndStaysDarkAtNight)
     double darkerThan; // night: the grey shows below this fraction of the key
   };
   for (const Case& c : { Case{ "sunrise", 2.0, true, 0.8, 1.0 }, Case{ "noon", 64.0, true, 0.8, 1.0 },
-         Case{ "sunset", 1.0, true, 0.8, 1.0 }, Case{ "moonlit night", -30.0, false, 0.8, 1.0 },
-         Case{ "moonless night", -30.0, false, 0.0, 0.02 } })
+         Case{ "sunset", 1.0, true, 0.8, 1.0 }, Case{ "moonlit night", -30.0, false, 0.8, 0.1 },
+         Case{ "moonless night", -30.0, false, 0.0, 0.002 } })
   {
     const glm::dvec3 sun = direction(c.sunElevationDeg, c.sunElevationDeg > 30 ? 180.0 : 70.0);
     const cloudlayer::CloudLight light =

@@ -179,8 +179,9 @@ TEST(SkyDome, CubeFacesFollowOpenGL)
 
 // The face holds the exposed, clamped radiance, 8-bit, dithered: a face looking at the noon sun
 // is white at the sun and darker elsewhere; each texel within half a code of its exact value
-// (the dither), the mean of a 4 x 4 block within 1/16 code of the block's (Bayer thresholds have
-// mean 0) for a flat patch; exposure 0 gives black.
+// (the dither); over a flat 64 x 64 patch at 3.25 codes the mean is 3.25 within 0.03 code (the
+// dither's mean is 0; its standard error over 4096 texels is 0.007) and only the neighbours 3 and
+// 4 (a quarter of the texels), occur; exposure 0 gives black.
 TEST(SkyDome, FaceIsExposedAndClamped)
 {
   const SkyDome dome(lights(89.0, 0.0));
@@ -192,12 +193,21 @@ TEST(SkyDome, FaceIsExposedAndClamped)
   const glm::dvec3 corner = dome.radiance(cloudlayer::cubeFaceDirection(4, 0, 0, size)) * 3.0;
   EXPECT_LE(std::abs(up[0] - 255.0 * std::min(1.0, corner.x)), 0.5 + 1e-9);
   // A flat patch: every texel of one radiance.
-  const std::vector<glm::vec3> flat(16, glm::vec3(0.3f / 255.0f * 10.0f));
-  const std::vector<std::uint8_t> block = cloudlayer::exposeCubeFace(flat, 4, 1.0);
+  const std::vector<glm::vec3> flat(64 * 64, glm::vec3(3.25f / 255.0f));
+  const std::vector<std::uint8_t> block = cloudlayer::exposeCubeFace(flat, 64, 1.0);
   double sum = 0.0;
+  int threes = 0;
+  int fours = 0;
   for (std::size_t k = 0; k < block.size(); k += 3)
+  {
     sum += block[k];
-  EXPECT_NEAR(sum / 16.0, 3.0, 1.0 / 16.0 + 1e-6);
+    threes += block[k] == 3;
+    fours += block[k] == 4;
+  }
+  EXPECT_NEAR(sum / 4096.0, 3.25, 0.03);
+  EXPECT_EQ(threes + fours, 4096);
+  EXPECT_GT(fours, 700); // a quarter of them: 1024 expected
+  EXPECT_LT(fours, 1350);
   EXPECT_THROW(cloudlayer::exposeCubeFace(flat, 5, 1.0), cloudlayer::InputError);
   const std::vector<std::uint8_t> black = cloudlayer::skyCubeFace(dome, 4, size, 0.0);
   EXPECT_EQ(*std::max_element(black.begin(), black.end()), 0);

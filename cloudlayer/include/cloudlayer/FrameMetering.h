@@ -15,13 +15,12 @@
 // clipped a quarter of the sunrise frame.
 //
 // Night: the metered luminance is taken as no less than MIN_METERED_LUMINANCE, so that a dark
-// scene is shown dark instead of being brightened to day. 2.25e-8 of the sun's illuminance
-// (0.0029 cd/m^2, below the mesopic range 0.005-5 cd/m^2 of CIE 191:2010: rod vision) caps the
-// exposure at 0.18 / 2.25e-8 = 8e6, ten times autoExposure's night cap (0.8 / 1e-6): chosen by
-// looking at the frames, a moonlit night then shows a dark blue sky with the clouds as dark
-// shapes (frame log-average about 0.02) where the old cap left it almost black (0.003, mostly
-// codes 0-2 of the 8-bit linear frame, banded); a moonless night shows black clouds and ground
-// against the night-sky floor (NIGHT_SKY_RADIANCE, code 3).
+// scene is shown dark instead of being brightened to day. 2.25e-7 of the sun's illuminance
+// (0.029 cd/m^2, in the mesopic range 0.005-5 cd/m^2 of CIE 191:2010, where vision is shifting to
+// the rods) caps the exposure at 0.18 / 2.25e-7 = 8e5, where autoExposure's night cap sat
+// (0.8 / 1e-6), so night frames keep their level. Chosen by looking: ten times lower (8e6) made
+// a full-moon flight (night_flight) look like day — blue sky, green ground; at 8e5 it shows a
+// dark blue sky with grey clouds, and a fainter night (half moon, sun -14 degrees) nearly black.
 //
 // Frames here are what the splat pass and VTK write (FrameExposure.h): 8-bit linear codes,
 // exposure x radiance clamped to [0, 1], RGB. A clipped pixel counts as 1 (an underestimate):
@@ -35,7 +34,7 @@ namespace cloudlayer
 /// Reinhard's key: the log-average luminance is shown at this linear value.
 inline constexpr double METERING_KEY = 0.18;
 /// Floor of the metered scene luminance, relative (SOLAR_ILLUMINANCE_TOA_LUX x it is cd/m^2).
-inline constexpr double MIN_METERED_LUMINANCE = 2.25e-8;
+inline constexpr double MIN_METERED_LUMINANCE = 2.25e-7;
 /// Reinhard's delta in frame units: half an 8-bit code, so black pixels have a finite log.
 inline constexpr double METERING_DELTA = 0.5 / 255.0;
 

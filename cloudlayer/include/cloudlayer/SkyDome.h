@@ -122,9 +122,9 @@ glm::dvec3 cubeTexelRadiance(const SkyDome& dome, int face, int i, int j, int si
 std::vector<glm::vec3> skyCubeFaceRadiance(const SkyDome& dome, int face, int size);
 
 /// A face's radiance exposed and quantised to 8-bit RGB, linear like the rest of the frame
-/// (FrameExposure.h): 255 clamp(exposure L) plus a 4 x 4 ordered (Bayer) dither in (-0.5, 0.5)
-/// of a code, then rounded, so that the sky's smooth gradients keep their mean instead of
-/// banding in 8-bit linear steps (a step is several sRGB codes in a dark sky). Cheap: re-run it
+/// (FrameExposure.h): 255 clamp(exposure L) plus a fixed pseudo-random dither in (-0.5, 0.5) of
+/// a code per texel and channel, then rounded, so that the sky's smooth gradients keep their
+/// mean instead of banding in 8-bit linear steps (a step is several sRGB codes in a dark sky). Cheap: re-run it
 /// when only the exposure changes. Throws InputError for a size that does not match or an
 /// exposure that is negative or not finite.
 std::vector<std::uint8_t> exposeCubeFace(std::span<const glm::vec3> radiance,
