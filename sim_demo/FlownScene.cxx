@@ -43,6 +43,7 @@ constexpr double TRACK_SAMPLE_S = 5.0;
 // ground is hazed again (a path flies about 100 m/s).
 constexpr int GROUND_GRID = 96;
 constexpr double GROUND_REHAZE_M = 500.0;
+constexpr double GROUND_MAX_HALF_M = 200000.0;
 
 glm::dvec3 clamp01(const glm::dvec3& c)
 {
@@ -173,9 +174,10 @@ FlownScene::FlownScene(const cloudlayer::Scene& scene,
   // Ground: flat at the scene's elevation (z = 0 of the render frame), out past the draw radius.
   // It reaches the eye's geometric horizon, sqrt(2 R h) (107 km from 900 m), so that it meets the
   // sky near the horizon (a flat plane cannot follow the curvature: its edge sits 0.5 degrees
-  // higher than the true horizon from 900 m).
+  // higher than the true horizon from 900 m), up to GROUND_MAX_HALF_M (the far plane, and with it
+  // the depth buffer's precision, follows the ground).
   const double groundHalf = std::max(options.budget.drawRadiusM + 10000.0,
-    std::sqrt(2.0 * EARTH_MEAN_RADIUS_M * std::max(0.0, start.position.z)));
+    std::min(GROUND_MAX_HALF_M, std::sqrt(2.0 * EARTH_MEAN_RADIUS_M * std::max(0.0, start.position.z))));
   // A grid whose vertices carry the lit, hazed ground colour (no VTK lighting: it is flat).
   vtkNew<vtkPlaneSource> plane;
   plane->SetOrigin(-groundHalf, -groundHalf, 0.0);
