@@ -14,8 +14,9 @@ FrameLuminance measureFrameLuminance(std::span<const std::uint8_t> rgb)
 {
   if (rgb.empty() || rgb.size() % 3 != 0)
   {
-    throw InputError("frame metering: expected RGB pixels (a non-zero multiple of 3 bytes), found " +
-                     std::to_string(rgb.size()) + " bytes");
+    throw InputError(
+      "frame metering: expected RGB pixels (a non-zero multiple of 3 bytes), found " +
+      std::to_string(rgb.size()) + " bytes");
   }
   FrameLuminance out;
   out.pixels = rgb.size() / 3;
@@ -41,7 +42,8 @@ FrameLuminance measureFrameLuminance(std::span<const std::uint8_t> rgb)
   out.clippedFraction = double(clipped) / n;
   const auto rank = [&](double q)
   {
-    const std::size_t k = std::min(out.pixels - 1, std::size_t(std::ceil(q * n)) - (q > 0.0 ? 1 : 0));
+    const std::size_t k =
+      std::min(out.pixels - 1, std::size_t(std::ceil(q * n)) - (q > 0.0 ? 1 : 0));
     std::nth_element(ys.begin(), ys.begin() + std::ptrdiff_t(k), ys.end());
     return ys[k];
   };

@@ -65,8 +65,13 @@ GroundHaze::GroundHaze(const SkyDomeLights& lights,
       const double slant = glm::length(toPoint);
       const glm::dvec3 dir = slant > 0.0 ? toPoint / slant : glm::dvec3(0.0, 0.0, -1.0);
       mTable[std::size_t(i) * std::size_t(nd) + std::size_t(k)] = aerialPerspectiveSunAndMoon(slant,
-        dir, lights.sunDir, lights.moonDir, lights.moonIlluminatedFraction, lights.observerAltitudeM,
-        sky, settings.steps);
+        dir,
+        lights.sunDir,
+        lights.moonDir,
+        lights.moonIlluminatedFraction,
+        lights.observerAltitudeM,
+        sky,
+        settings.steps);
     }
   }
 }
@@ -85,7 +90,8 @@ AerialPerspective GroundHaze::at(double eastM, double northM) const
   const int i0 = std::min(int(fa), na - 1);
   const int i1 = (i0 + 1) % na;
   const double wa = std::clamp(fa - i0, 0.0, 1.0);
-  const double fd = std::clamp(std::sqrt(std::isfinite(d) ? d / mMaxDistance : 1.0), 0.0, 1.0) * (nd - 1);
+  const double fd =
+    std::clamp(std::sqrt(std::isfinite(d) ? d / mMaxDistance : 1.0), 0.0, 1.0) * (nd - 1);
   const int k0 = std::min(int(fd), nd - 2);
   const double wd = fd - k0;
   const auto node = [&](int i, int k) -> const AerialPerspective&

@@ -135,9 +135,8 @@ SkyDome::SkyDome(const SkyDomeLights& lights, const SkyDomeSettings& settings, c
       {
         const double a = PI * m / (na - 1);
         const glm::dvec3 view(std::cos(e) * std::cos(a), std::cos(e) * std::sin(a), std::sin(e));
-        table[std::size_t(k) * std::size_t(na) + std::size_t(m)] =
-          glm::max(sky.skyRadiance(view, light, lights.observerAltitudeM, settings.steps),
-            glm::dvec3(0.0));
+        table[std::size_t(k) * std::size_t(na) + std::size_t(m)] = glm::max(
+          sky.skyRadiance(view, light, lights.observerAltitudeM, settings.steps), glm::dvec3(0.0));
       }
     }
   };
@@ -176,7 +175,8 @@ glm::dvec3 SkyDome::tableLookup(const std::vector<glm::dvec3>& table,
   const int m0 = std::min(int(fa), na - 2);
   const double we = fe - k0;
   const double wa = fa - m0;
-  const auto at = [&](int k, int m) { return table[std::size_t(k) * std::size_t(na) + std::size_t(m)]; };
+  const auto at = [&](int k, int m)
+  { return table[std::size_t(k) * std::size_t(na) + std::size_t(m)]; };
   return (at(k0, m0) * (1.0 - wa) + at(k0, m0 + 1) * wa) * (1.0 - we) +
          (at(k0 + 1, m0) * (1.0 - wa) + at(k0 + 1, m0 + 1) * wa) * we;
 }

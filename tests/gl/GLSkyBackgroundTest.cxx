@@ -115,7 +115,8 @@ TEST(GLSkyBackground, SunDiscWhereTheCameraSeesTheSun)
     for (int y = 0; y < frame.height; ++y)
       for (int x = 0; x < frame.width; ++x)
       {
-        const double v = frame.rgb[(std::size_t(y) * std::size_t(frame.width) + std::size_t(x)) * 3 + 1];
+        const double v =
+          frame.rgb[(std::size_t(y) * std::size_t(frame.width) + std::size_t(x)) * 3 + 1];
         if (v >= 64.0) // the disc; the aureole's faint pixels lean toward the brighter horizon
         {
           sx += v * (x + 0.5);
@@ -129,8 +130,8 @@ TEST(GLSkyBackground, SunDiscWhereTheCameraSeesTheSun)
     EXPECT_NEAR(sx / sw, expected.x, 0.5) << eye.x;
     EXPECT_NEAR(sy / sw, expected.y, 0.5) << eye.x;
     EXPECT_LT(lit, 30) << eye.x;
-    std::cout << "sun disc: centroid off by (" << sx / sw - expected.x << ", " << sy / sw - expected.y
-              << ") pixels, " << lit << " pixels lit\n";
+    std::cout << "sun disc: centroid off by (" << sx / sw - expected.x << ", "
+              << sy / sw - expected.y << ") pixels, " << lit << " pixels lit\n";
   }
 }
 
@@ -161,7 +162,9 @@ TEST(GLSkyBackground, PixelsAreTheDomesRadiance)
       for (int c = 0; c < 3; ++c)
       {
         const int want = cloudlayer::exposeTo8Bit(l[c], exposure);
-        const int got = frame.rgb[(std::size_t(y) * std::size_t(frame.width) + std::size_t(x)) * 3 + std::size_t(c)];
+        const int got =
+          frame
+            .rgb[(std::size_t(y) * std::size_t(frame.width) + std::size_t(x)) * 3 + std::size_t(c)];
         EXPECT_NEAR(got, want, 3) << x << " " << y << " " << c;
         worst = std::max(worst, std::abs(got - want));
       }

@@ -46,8 +46,10 @@ TEST(FrameMetering, StatisticsOfAKnownFrame)
   EXPECT_NEAR(f.clippedFraction, 0.5, 1e-12);
   EXPECT_NEAR(f.p95, 1.0, 1e-12);
   EXPECT_EQ(f.pixels, 100u);
-  EXPECT_THROW(cloudlayer::measureFrameLuminance(std::vector<std::uint8_t>{}), cloudlayer::InputError);
-  EXPECT_THROW(cloudlayer::measureFrameLuminance(std::vector<std::uint8_t>{ 1, 2 }), cloudlayer::InputError);
+  EXPECT_THROW(
+    cloudlayer::measureFrameLuminance(std::vector<std::uint8_t>{}), cloudlayer::InputError);
+  EXPECT_THROW(
+    cloudlayer::measureFrameLuminance(std::vector<std::uint8_t>{ 1, 2 }), cloudlayer::InputError);
 }
 
 // A grey world (an 18 % Lambertian surface under the sun's direct light and the sky's, the
@@ -68,8 +70,10 @@ TEST(FrameMetering, GreyWorldLandsOnTheKeyByDayAndStaysDarkAtNight)
     double moonFraction;
     double darkerThan; // night: the grey shows below this fraction of the key
   };
-  for (const Case& c : { Case{ "sunrise", 2.0, true, 0.8, 1.0 }, Case{ "noon", 64.0, true, 0.8, 1.0 },
-         Case{ "sunset", 1.0, true, 0.8, 1.0 }, Case{ "moonlit night", -30.0, false, 0.8, 0.1 },
+  for (const Case& c : { Case{ "sunrise", 2.0, true, 0.8, 1.0 },
+         Case{ "noon", 64.0, true, 0.8, 1.0 },
+         Case{ "sunset", 1.0, true, 0.8, 1.0 },
+         Case{ "moonlit night", -30.0, false, 0.8, 0.1 },
          Case{ "moonless night", -30.0, false, 0.0, 0.002 } })
   {
     const glm::dvec3 sun = direction(c.sunElevationDeg, c.sunElevationDeg > 30 ? 180.0 : 70.0);
@@ -80,7 +84,8 @@ TEST(FrameMetering, GreyWorldLandsOnTheKeyByDayAndStaysDarkAtNight)
     const double y = cloudlayer::relativeLuminance(grey);
     // The metering frame: exposed to show the grey at 0.36.
     const double e0 = 0.36 / y;
-    const cloudlayer::FrameLuminance f = cloudlayer::measureFrameLuminance(uniformFrame(grey, e0, 64));
+    const cloudlayer::FrameLuminance f =
+      cloudlayer::measureFrameLuminance(uniformFrame(grey, e0, 64));
     const double e = cloudlayer::meteredExposure(f.logAverage / e0);
     if (c.day)
     {
@@ -101,5 +106,6 @@ TEST(FrameMetering, RejectsBadInput)
   EXPECT_THROW(cloudlayer::meteredExposure(std::nan("")), cloudlayer::InputError);
   EXPECT_THROW(cloudlayer::meteredExposure(0.1, 0.0), cloudlayer::InputError);
   EXPECT_THROW(cloudlayer::meteredExposure(0.1, 0.18, 0.0), cloudlayer::InputError);
-  EXPECT_DOUBLE_EQ(cloudlayer::meteredExposure(0.0), cloudlayer::METERING_KEY / cloudlayer::MIN_METERED_LUMINANCE);
+  EXPECT_DOUBLE_EQ(
+    cloudlayer::meteredExposure(0.0), cloudlayer::METERING_KEY / cloudlayer::MIN_METERED_LUMINANCE);
 }

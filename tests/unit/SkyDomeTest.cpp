@@ -43,7 +43,8 @@ SkyDomeLights lights(double sunElevationDeg, double sunAzimuthDeg, double altitu
 // atan(u v / sqrt(1 + u^2 + v^2)) at the corners.
 double texelSolidAngle(int i, int j, int size)
 {
-  const auto corner = [](double u, double v) { return std::atan2(u * v, std::sqrt(1.0 + u * u + v * v)); };
+  const auto corner = [](double u, double v)
+  { return std::atan2(u * v, std::sqrt(1.0 + u * u + v * v)); };
   const double u0 = 2.0 * i / size - 1.0;
   const double u1 = 2.0 * (i + 1) / size - 1.0;
   const double v0 = 2.0 * j / size - 1.0;
@@ -66,7 +67,8 @@ TEST(SkyDome, MatchesSkyModelOnAndBetweenNodes)
   // A node: elevation x = 0.5 -> 22.5 degrees; azimuth 45 degrees from the sun (node 6 of 25).
   {
     const glm::dvec3 v = direction(22.5, 135.0 + 45.0);
-    const glm::dvec3 expected = sky.skyRadiance(v, l.sunDir, l.observerAltitudeM, settings.steps) + floor;
+    const glm::dvec3 expected =
+      sky.skyRadiance(v, l.sunDir, l.observerAltitudeM, settings.steps) + floor;
     const glm::dvec3 got = dome.radiance(v);
     for (int c = 0; c < 3; ++c)
       EXPECT_NEAR(got[c], expected[c], 1e-9 * expected[c]) << c;
@@ -79,7 +81,8 @@ TEST(SkyDome, MatchesSkyModelOnAndBetweenNodes)
       const glm::dvec3 v = direction(e, a);
       if (std::acos(glm::dot(v, l.sunDir)) < 10.0 * DEG)
         continue;
-      const glm::dvec3 expected = sky.skyRadiance(v, l.sunDir, l.observerAltitudeM, settings.steps) + floor;
+      const glm::dvec3 expected =
+        sky.skyRadiance(v, l.sunDir, l.observerAltitudeM, settings.steps) + floor;
       const glm::dvec3 got = dome.radiance(v);
       for (int c = 0; c < 3; ++c)
       {
@@ -143,8 +146,10 @@ TEST(SkyDome, SunDiscCarriesTheSunsIrradiance)
         disc += (cloudlayer::cubeTexelRadiance(dome, face, i, j, size) - dome.radiance(d)).y * w;
       }
   EXPECT_NEAR(sphere, 4.0 * PI, 1e-9);
-  const double expected =
-    cloudlayer::SkyModel::earth().atmosphere().transmittanceToTop(l.observerAltitudeM, l.sunDir.z).y;
+  const double expected = cloudlayer::SkyModel::earth()
+                            .atmosphere()
+                            .transmittanceToTop(l.observerAltitudeM, l.sunDir.z)
+                            .y;
   EXPECT_NEAR(disc, expected, 0.03 * expected);
   RecordProperty("disc_irradiance_ratio", std::to_string(disc / expected));
 }
@@ -153,12 +158,14 @@ TEST(SkyDome, SunDiscCarriesTheSunsIrradiance)
 // its face (its largest coordinate is the face's axis), and the corners of adjacent faces meet.
 TEST(SkyDome, CubeFacesFollowOpenGL)
 {
-  const glm::dvec3 axes[6] = { { 1, 0, 0 }, { -1, 0, 0 }, { 0, 1, 0 }, { 0, -1, 0 }, { 0, 0, 1 }, { 0, 0, -1 } };
+  const glm::dvec3 axes[6] = {
+    { 1, 0, 0 }, { -1, 0, 0 }, { 0, 1, 0 }, { 0, -1, 0 }, { 0, 0, 1 }, { 0, 0, -1 }
+  };
   const int size = 64;
   for (int face = 0; face < 6; ++face)
   {
     const glm::dvec3 centre = glm::normalize(cloudlayer::cubeFaceDirection(face, 31, 31, size) +
-      cloudlayer::cubeFaceDirection(face, 32, 32, size));
+                                             cloudlayer::cubeFaceDirection(face, 32, 32, size));
     EXPECT_NEAR(glm::dot(centre, axes[face]), 1.0, 1e-12) << face;
     for (int j = 0; j < size; j += 9)
       for (int i = 0; i < size; i += 7)
@@ -268,5 +275,8 @@ TEST(SkyDome, DISABLED_UpdateCost)
   std::sort(exposeMs.begin(), exposeMs.end());
   std::printf("sky dome update, median of 5: table %.1f ms, 6 faces of 256^2: radiance %.1f ms, "
               "exposure %.1f ms (sink %zu)\n",
-    tableMs[2], facesMs[2], exposeMs[2], sink);
+    tableMs[2],
+    facesMs[2],
+    exposeMs[2],
+    sink);
 }

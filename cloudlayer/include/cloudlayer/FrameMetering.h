@@ -40,11 +40,11 @@ inline constexpr double METERING_DELTA = 0.5 / 255.0;
 
 struct FrameLuminance
 {
-  double logAverage = 0.0;       ///< exp(mean log(delta + Y)), frame units ([0, 1])
-  double mean = 0.0;             ///< arithmetic mean of Y
-  double p50 = 0.0;              ///< median Y
-  double p95 = 0.0;              ///< 95th percentile of Y (nearest rank)
-  double clippedFraction = 0.0;  ///< pixels with a channel at 255
+  double logAverage = 0.0;      ///< exp(mean log(delta + Y)), frame units ([0, 1])
+  double mean = 0.0;            ///< arithmetic mean of Y
+  double p50 = 0.0;             ///< median Y
+  double p95 = 0.0;             ///< 95th percentile of Y (nearest rank)
+  double clippedFraction = 0.0; ///< pixels with a channel at 255
   std::size_t pixels = 0;
 };
 

@@ -100,7 +100,7 @@ private:
   double mMoonRatio = 0.0;
   std::vector<glm::dvec3> mSunSky;  // [elevation node][azimuth node]
   std::vector<glm::dvec3> mMoonSky; // same, per unit moon ratio
-  double mSunAzimuth = 0.0;  // atan2(y, x) of the light directions
+  double mSunAzimuth = 0.0;         // atan2(y, x) of the light directions
   double mMoonAzimuth = 0.0;
   glm::dvec3 mSunDisc{ 0.0 };
   glm::dvec3 mMoonDisc{ 0.0 };
@@ -124,9 +124,9 @@ std::vector<glm::vec3> skyCubeFaceRadiance(const SkyDome& dome, int face, int si
 /// A face's radiance exposed and quantised to 8-bit RGB, linear like the rest of the frame
 /// (FrameExposure.h): 255 clamp(exposure L) plus a fixed pseudo-random dither in (-0.5, 0.5) of
 /// a code per texel and channel, then rounded, so that the sky's smooth gradients keep their
-/// mean instead of banding in 8-bit linear steps (a step is several sRGB codes in a dark sky). Cheap: re-run it
-/// when only the exposure changes. Throws InputError for a size that does not match or an
-/// exposure that is negative or not finite.
+/// mean instead of banding in 8-bit linear steps (a step is several sRGB codes in a dark sky).
+/// Cheap: re-run it when only the exposure changes. Throws InputError for a size that does not
+/// match or an exposure that is negative or not finite.
 std::vector<std::uint8_t> exposeCubeFace(std::span<const glm::vec3> radiance,
   int size,
   double exposure);
