@@ -217,8 +217,8 @@ glm::dvec3 cubeTexelRadiance(const SkyDome& dome, int face, int i, int j, int si
   const double reach = std::sqrt(2.0) / size;
   const auto disc = [&](const glm::dvec3& toBody, double radius, const glm::dvec3& discRadiance)
   {
-    if (discRadiance == glm::dvec3(0.0) ||
-        std::acos(std::clamp(glm::dot(centre, toBody), -1.0, 1.0)) > radius + reach)
+    // Out of reach when the angle to the body exceeds radius + reach (compared as cosines).
+    if (discRadiance == glm::dvec3(0.0) || glm::dot(centre, toBody) < std::cos(radius + reach))
     {
       return;
     }
