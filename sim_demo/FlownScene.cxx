@@ -166,6 +166,7 @@ FlownScene::FlownScene(const cloudlayer::Scene& scene,
   mRenderer->AddLight(light);
   mRenderer->SetAmbient(1.0, 1.0, 1.0);
   window->AddRenderer(mRenderer);
+  mWindow = window;
 
   // The sky behind everything, per pixel (SkyDome.h), for the eye's altitude at the start.
   const Pose start = poseAt(0.0);
@@ -265,7 +266,15 @@ FlownScene::FlownScene(const cloudlayer::Scene& scene,
   }
 }
 
-FlownScene::~FlownScene() = default;
+FlownScene::~FlownScene()
+{
+  // Leave the window as found: a montage builds one scene after another in the same window, and
+  // every renderer left in it would be drawn again under the next (its metering renders too).
+  if (mWindow)
+  {
+    mWindow->RemoveRenderer(mRenderer);
+  }
+}
 
 FlownScene::Pose FlownScene::poseAt(double simTimeS) const
 {

@@ -24,7 +24,9 @@
 #include <vtkPolyData.h>
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
+#include <vtkRenderWindow.h>
 #include <vtkSmartPointer.h>
+#include <vtkWeakPointer.h>
 
 #include "cloudlayer/AerialPerspective.h"
 #include "cloudlayer/Cloud.h"
@@ -39,7 +41,6 @@
 #include "cloudlayer/vtk/SkyBackground.h"
 #include "cloudlayer/vtk/vtkCloudSplatPass.h"
 
-class vtkRenderWindow;
 
 namespace sim_demo
 {
@@ -128,6 +129,7 @@ private:
   cloudlayer::Scene mScene;
   std::unique_ptr<cloudlayer::FlightPath> mPath;
   mutable std::unique_ptr<cloudlayer::FloatingOrigin> mOrigin;
+  vtkWeakPointer<vtkRenderWindow> mWindow;
   vtkSmartPointer<vtkRenderer> mRenderer;
   vtkSmartPointer<vtkCloudSplatPass> mClouds;
   std::vector<cloudlayer::OrientedBox> mBounds;
