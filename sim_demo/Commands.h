@@ -20,6 +20,7 @@ int shadeCommand(const Args& args);
 int sunCommand(const Args& args);
 int weatherCommand(const Args& args);
 int explainCommand(const Args& args);
+int accuracyCommand(const Args& args);
 /// Commands whose issue has not landed yet: `--help` works; running them says which issue.
 int pendingCommand(const std::string& name, const Args& args);
 

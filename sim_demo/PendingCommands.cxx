@@ -20,9 +20,7 @@ struct Pending
 
 const std::map<std::string, Pending>& pendingCommands()
 {
-  static const std::map<std::string, Pending> commands{
-    { "accuracy", { "sim_demo accuracy [--out DIR]", "The accuracy-vs-time study.", "#8" } },
-  };
+  static const std::map<std::string, Pending> commands{};
   return commands;
 }
 } // namespace

@@ -13,7 +13,7 @@ struct PlotResult
   std::string problem;            ///< why no plot was made (empty on success)
 };
 
-/// `mode` is "bench" or "run"; `json` the file the plots are made from; PNGs go to `outDir`.
+/// `mode` is "bench", "run" or "accuracy"; `json` the file the plots are made from; PNGs go to `outDir`.
 PlotResult makePlots(const std::string& mode, const std::filesystem::path& json,
   const std::filesystem::path& outDir);
 

@@ -30,7 +30,7 @@ commands:
   sun --lat --lon --alt --utc          sun and moon position as JSON
   weather FILE | --metar "REPORT"      validate weather, print cloud layers as JSON
   explain SCENE [--json]               the effect plan of a scene, with the reason for each effect
-  accuracy [--out DIR]                 the accuracy-vs-time study (issue #8)
+  accuracy [--out DIR] [--quick]       the accuracy-vs-time study: accuracy.json, report, plots
   view [SCENE]                         interactive window (X)
 
   sim_demo COMMAND --help   options of a command
@@ -86,6 +86,10 @@ int dispatch(const std::vector<std::string>& words)
   if (command == "explain")
   {
     return sim_demo::explainCommand(rest);
+  }
+  if (command == "accuracy")
+  {
+    return sim_demo::accuracyCommand(rest);
   }
   if (sim_demo::isPendingCommand(command))
   {

@@ -1,6 +1,6 @@
 # Plots for sim_demo's reports, run by sim_demo as `python3 - MODE JSON OUTDIR` with this text
-# on stdin (embedded at build time). MODE is "bench" (bench.json) or "run" (summary.json with
-# its frames.csv beside it). Writes PNG files into OUTDIR and prints their names, one a line.
+# on stdin (embedded at build time). MODE is "bench" (bench.json), "run" (summary.json with
+# its frames.csv beside it) or "accuracy" (accuracy.json). Writes PNG files into OUTDIR and prints their names, one a line.
 import csv
 import json
 import os
@@ -71,11 +71,74 @@ def run(data, outdir):
     return ["frame_times.png"]
 
 
+def accuracy_axes(ax, setting, rows, default):
+    xs = [r["ms"] for r in rows]
+    ys = [r["rel_rmse"] for r in rows]
+    off = [r for r in rows if not r["pareto"]]
+    on = sorted((r for r in rows if r["pareto"]), key=lambda r: r["ms"])
+    ax.scatter([r["ms"] for r in off], [r["rel_rmse"] for r in off], s=22, color="tab:gray",
+               label="dominated", zorder=2)
+    ax.plot([r["ms"] for r in on], [r["rel_rmse"] for r in on], "-o", color="tab:red", markersize=5,
+            linewidth=1.2, label="Pareto front", zorder=3)
+    for r in rows:
+        if r["default"]:
+            ax.scatter([r["ms"]], [r["rel_rmse"]], s=140, facecolors="none", edgecolors="tab:blue",
+                       linewidths=1.5, zorder=4)
+    ax.scatter([], [], s=140, facecolors="none", edgecolors="tab:blue", label="default")
+    for r in rows:
+        ax.annotate(str(r["value"]), (r["ms"], r["rel_rmse"]), textcoords="offset points", xytext=(4, 4),
+                    fontsize=7)
+    if xs and min(xs) > 0 and max(xs) / min(xs) > 20:
+        ax.set_xscale("log")
+    ax.set_xlabel("ms")
+    ax.set_ylabel("rel_rmse")
+    ax.set_title(setting, fontsize=9)
+    ax.grid(alpha=0.3)
+    if ys and max(ys) > 0:
+        ax.set_ylim(bottom=0)
+
+
+def accuracy(data, outdir):
+    names = []
+    groups = [g["setting"] for g in data["settings"]]
+    rows = {g: [r for r in data["rows"] if r["setting"] == g] for g in groups}
+    defaults = {g["setting"]: g["default"] for g in data["settings"]}
+    for g in groups:
+        fig, ax = plt.subplots(figsize=(6, 4), dpi=100)
+        accuracy_axes(ax, g, rows[g], defaults[g])
+        ax.legend(fontsize=7)
+        fig.tight_layout()
+        name = f"accuracy_{g}.png"
+        fig.savefig(os.path.join(outdir, name))
+        plt.close(fig)
+        names.append(name)
+    cols = 3
+    nrows = (len(groups) + cols - 1) // cols
+    fig, axes = plt.subplots(nrows, cols, figsize=(4.2 * cols, 3.4 * nrows), dpi=100, squeeze=False)
+    for i, g in enumerate(groups):
+        accuracy_axes(axes[i // cols][i % cols], g, rows[g], defaults[g])
+    for i in range(len(groups), nrows * cols):
+        axes[i // cols][i % cols].axis("off")
+    axes[0][0].legend(fontsize=7)
+    renderer = data["gl"]["renderer"] if data.get("gl") else "no GL"
+    fig.suptitle(f"error against time (Pareto front in red, defaults circled; GPU rows: {renderer})", fontsize=10)
+    fig.tight_layout()
+    fig.savefig(os.path.join(outdir, "accuracy.png"))
+    plt.close(fig)
+    names.append("accuracy.png")
+    return names
+
+
 def main():
     mode, path, outdir = sys.argv[1], sys.argv[2], sys.argv[3]
     with open(path) as f:
         data = json.load(f)
-    names = bench(data, outdir) if mode == "bench" else run(data, outdir)
+    if mode == "bench":
+        names = bench(data, outdir)
+    elif mode == "accuracy":
+        names = accuracy(data, outdir)
+    else:
+        names = run(data, outdir)
     for n in names:
         print(n)
 

@@ -1,0 +1,326 @@
+// report.md of `sim_demo accuracy` (AccuracyStudy.h): the headline table, a table per group,
+// where each default sits on its front, and the plots.
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
+#include "cloudlayer/ParetoFront.h"
+
+#include "AccuracyStudy.h"
+
+namespace sim_demo
+{
+
+using nlohmann::ordered_json;
+
+namespace
+{
+// How close to the best error a cheaper setting must come to be "as good" (the pick the report
+// compares each default with): within 0.01 rel_rmse (1% of the image's RMS radiance, below what
+// a viewer tells apart in a cloud) or 10% of the best error, whichever is larger. For the
+// scattering group the references (ray marcher, Monte Carlo) are not candidates: they are the
+// yardstick, not a real-time setting.
+const cloudlayer::ParetoTolerance TOLERANCE{ 0.01, 0.10 };
+
+bool isCandidate(const ordered_json& row)
+{
+  const std::string v = row["value"].is_string() ? row["value"].get<std::string>() : "";
+  return !(row["setting"] == "scattering" && (v == "montecarlo" || v == "forward_model_ray_marched"));
+}
+
+std::string valueText(const ordered_json& v)
+{
+  if (v.is_string())
+  {
+    return v.get<std::string>();
+  }
+  if (v.is_number_integer() || v.is_number_unsigned())
+  {
+    return v.dump();
+  }
+  std::ostringstream s;
+  s << v.get<double>();
+  return s.str();
+}
+
+std::string fixed(double v, int digits)
+{
+  std::ostringstream s;
+  s << std::fixed << std::setprecision(digits) << v;
+  return s.str();
+}
+
+std::vector<const ordered_json*> rowsOf(const ordered_json& study, const std::string& setting)
+{
+  std::vector<const ordered_json*> rows;
+  for (const auto& r : study["rows"])
+  {
+    if (r["setting"] == setting)
+    {
+      rows.push_back(&r);
+    }
+  }
+  return rows;
+}
+
+struct Verdict
+{
+  const ordered_json* primaryDefault = nullptr; ///< the row whose value is the group's "default"
+  const ordered_json* pick = nullptr;           ///< cheapest candidate front point within tolerance
+  const ordered_json* best = nullptr;           ///< smallest error among candidates
+};
+
+Verdict judge(const ordered_json& group, const std::vector<const ordered_json*>& rows)
+{
+  Verdict v;
+  std::vector<const ordered_json*> candidates;
+  for (const ordered_json* r : rows)
+  {
+    if ((*r)["value"] == group["default"])
+    {
+      v.primaryDefault = r;
+    }
+    if (isCandidate(*r))
+    {
+      candidates.push_back(r);
+    }
+  }
+  std::vector<cloudlayer::ParetoPoint> points;
+  for (const ordered_json* r : candidates)
+  {
+    points.push_back({ (*r)["ms"].get<double>(), (*r)["rel_rmse"].get<double>() });
+  }
+  if (const auto i = cloudlayer::cheapestWithinTolerance(points, TOLERANCE))
+  {
+    v.pick = candidates[*i];
+  }
+  for (const ordered_json* r : candidates)
+  {
+    if (!v.best || (*r)["rel_rmse"].get<double>() < (*v.best)["rel_rmse"].get<double>())
+    {
+      v.best = r;
+    }
+  }
+  return v;
+}
+
+std::string plotFor(const std::vector<std::string>& plots, const std::string& name)
+{
+  return std::find(plots.begin(), plots.end(), name) != plots.end() ? name : "";
+}
+
+// Extra columns worth a glance, per group.
+std::vector<std::pair<std::string, std::string>> extraColumns(const std::string& setting)
+{
+  if (setting == "raster")
+  {
+    return { { "pixel_m", "pixel (m)" } };
+  }
+  if (setting == "shading_method")
+  {
+    return { { "readback_us_per_particle", "read-back us/particle" } };
+  }
+  if (setting == "particles")
+  {
+    return { { "rel_rmse_own_reference", "rel_rmse vs own reference" } };
+  }
+  if (setting == "scattering")
+  {
+    return { { "rel_rmse_noise_corrected", "rel_rmse, MC noise taken out" } };
+  }
+  if (setting == "gamma_sr")
+  {
+    return { { "f_gamma", "f_gamma" }, { "rel_rmse_noise_corrected", "rel_rmse, MC noise taken out" },
+      { "rel_rmse_with_octaves", "rel_rmse with octaves" } };
+  }
+  if (setting == "reshade_threshold_deg")
+  {
+    return { { "reshades", "re-shades" }, { "max_stale_angle_deg", "max stale angle (deg)" },
+      { "worst_at_utc_h", "worst at UTC h" } };
+  }
+  return {};
+}
+
+std::string cell(const ordered_json& row, const std::string& key)
+{
+  if (!row.contains(key))
+  {
+    return "—";
+  }
+  const ordered_json& v = row[key];
+  if (v.is_number_float())
+  {
+    return fixed(v.get<double>(), std::abs(v.get<double>()) >= 100.0 ? 1 : 4);
+  }
+  return valueText(v);
+}
+
+std::string verdictText(const ordered_json& group, const Verdict& v)
+{
+  std::ostringstream md;
+  const std::string def = valueText(group["default"]);
+  if (!v.primaryDefault)
+  {
+    md << "The default (" << def << ", " << group["default_of"].get<std::string>()
+       << ") was not measured in this run.";
+    return md.str();
+  }
+  const ordered_json& d = *v.primaryDefault;
+  md << "**Default " << def << "** (" << group["default_of"].get<std::string>() << "): "
+     << fixed(d["ms"].get<double>(), 2) << " ms, rel_rmse " << fixed(d["rel_rmse"].get<double>(), 4) << ", "
+     << (d["pareto"].get<bool>() ? "on the Pareto front" : "**off the Pareto front** (another value is no slower and no less accurate)")
+     << ". ";
+  if (v.pick)
+  {
+    const ordered_json& p = *v.pick;
+    md << "The cheapest front value within the tolerance of the best error ("
+       << fixed((*v.best)["rel_rmse"].get<double>(), 4) << " at " << valueText((*v.best)["value"]) << ") is **"
+       << valueText(p["value"]) << "** (" << fixed(p["ms"].get<double>(), 2) << " ms, rel_rmse "
+       << fixed(p["rel_rmse"].get<double>(), 4) << ")";
+    if (p["value"] == d["value"])
+    {
+      md << ": the default is that value, the point where the front levels off.";
+    }
+    else if (p["ms"].get<double>() < d["ms"].get<double>())
+    {
+      md << ": cheaper than the default and as accurate by that rule; the default was not changed here "
+            "(the integrator decides).";
+    }
+    else
+    {
+      md << ": more accurate than the default by more than the tolerance, at "
+         << fixed(p["ms"].get<double>() / std::max(1e-9, d["ms"].get<double>()), 1)
+         << "x its time; the default trades that accuracy for time and was not changed here.";
+    }
+  }
+  return md.str();
+}
+} // namespace
+
+std::string accuracyReportMarkdown(const ordered_json& study, const std::vector<std::string>& plots,
+  const std::string& plotProblem)
+{
+  std::ostringstream md;
+  md << "# Accuracy against time\n\n";
+  md << "`sim_demo accuracy" << (study["quick"].get<bool>() ? " --quick" : "")
+     << "`: every setting that trades time for accuracy, one row per value (`accuracy.json`). "
+        "Time: wall-clock ms on this machine (median of several runs where a run is cheap); error: "
+        "rel_rmse (CONTRACTS.md §6) against each group's reference. `pareto`: no other value of the "
+        "same setting is both no slower and no less accurate (ParetoFront.h).\n\n";
+  md << "- Run time: " << fixed(study["seconds"].get<double>(), 1) << " s";
+  if (study["quick"].get<bool>())
+  {
+    md << " (**--quick**: a reduced set on a small cloud and tiny images, for the tests; its "
+          "figures are not the study's)";
+  }
+  md << "\n- GPU rows: "
+     << (study["gl"].is_null() ? "not measured (" + study.value("gl_missing", std::string("no GL context")) + ")"
+                               : study["gl"]["renderer"].get<std::string>() + ", " +
+           study["gl"]["version"].get<std::string>() + " (" + study["gl"]["backend"].get<std::string>() + ")")
+     << "\n- The pick each default is compared with: the cheapest value on the front whose rel_rmse is within "
+     << TOLERANCE.absoluteError << " (absolute) or " << 100.0 * TOLERANCE.relativeError
+     << "% (relative) of the group's best, whichever is larger; the references themselves are not candidates.\n\n";
+
+  md << "## Headline\n\n| setting | default | ms | rel_rmse | on the front | cheapest within tolerance | ms | rel_rmse | best rel_rmse (value) |\n"
+        "|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto& group : study["settings"])
+  {
+    const std::string setting = group["setting"].get<std::string>();
+    const Verdict v = judge(group, rowsOf(study, setting));
+    md << "| " << setting << " | " << valueText(group["default"]) << " | ";
+    if (v.primaryDefault)
+    {
+      md << fixed((*v.primaryDefault)["ms"].get<double>(), 2) << " | "
+         << fixed((*v.primaryDefault)["rel_rmse"].get<double>(), 4) << " | "
+         << ((*v.primaryDefault)["pareto"].get<bool>() ? "yes" : "**no**") << " | ";
+    }
+    else
+    {
+      md << "— | — | — | ";
+    }
+    if (v.pick)
+    {
+      md << valueText((*v.pick)["value"]) << " | " << fixed((*v.pick)["ms"].get<double>(), 2) << " | "
+         << fixed((*v.pick)["rel_rmse"].get<double>(), 4) << " | ";
+    }
+    else
+    {
+      md << "— | — | — | ";
+    }
+    md << (v.best ? fixed((*v.best)["rel_rmse"].get<double>(), 4) + " (" + valueText((*v.best)["value"]) + ")" : "—")
+       << " |\n";
+  }
+  md << "\n";
+  if (const std::string all = plotFor(plots, "accuracy.png"); !all.empty())
+  {
+    md << "![error against time, every setting](" << all << ")\n\n";
+  }
+  else if (plots.empty())
+  {
+    md << "Plots: not produced (" << plotProblem << ").\n\n";
+  }
+
+  for (const auto& group : study["settings"])
+  {
+    const std::string setting = group["setting"].get<std::string>();
+    const auto rows = rowsOf(study, setting);
+    md << "## " << group["title"].get<std::string>() << " (`" << setting << "`)\n\n";
+    md << "- Cloud: " << group["cloud"].dump() << "\n- Camera: " << group["camera"]["how"].get<std::string>()
+       << ", " << group["camera"]["size"] << "x" << group["camera"]["size"] << " px, fov "
+       << group["camera"]["fov_deg"] << " deg\n- Sun: " << group["sun"].dump() << "\n- Reference: "
+       << group["reference"].dump() << "\n- ms: " << group["ms_measures"].get<std::string>()
+       << "\n- Error: " << group["error"].get<std::string>() << "\n";
+    if (group.contains("renderer"))
+    {
+      md << "- GPU renderer: " << group["renderer"].get<std::string>() << "\n";
+    }
+    if (group.contains("missing"))
+    {
+      for (const auto& m : group["missing"])
+      {
+        md << "- Not measured: " << m["value"].get<std::string>() << " (" << m["why"].get<std::string>() << ")\n";
+      }
+    }
+    md << "\n| value | ms | rel_rmse |";
+    const auto extras = extraColumns(setting);
+    for (const auto& [key, title] : extras)
+    {
+      md << " " << title << " |";
+    }
+    md << " pareto | default |\n|---|---|---|";
+    for (std::size_t i = 0; i < extras.size(); ++i)
+    {
+      md << "---|";
+    }
+    md << "---|---|\n";
+    for (const ordered_json* r : rows)
+    {
+      md << "| " << valueText((*r)["value"]) << " | " << fixed((*r)["ms"].get<double>(), 2) << " | "
+         << fixed((*r)["rel_rmse"].get<double>(), 4) << " |";
+      for (const auto& [key, title] : extras)
+      {
+        md << " " << cell(*r, key) << " |";
+      }
+      md << " " << ((*r)["pareto"].get<bool>() ? "**yes**" : "no") << " | "
+         << ((*r)["default"].get<bool>() ? (r->contains("default_of") ? (*r)["default_of"].get<std::string>() : "default") : "")
+         << " |\n";
+    }
+    md << "\n" << verdictText(group, judge(group, rows)) << "\n\n";
+    if (const std::string p = plotFor(plots, "accuracy_" + setting + ".png"); !p.empty())
+    {
+      md << "![" << setting << ": error against time](" << p << ")\n\n";
+    }
+  }
+
+  md << "## Not measured yet\n\n";
+  for (const auto& m : study["not_measured"])
+  {
+    md << "- `" << m["setting"].get<std::string>() << "` (" << m["values"].get<std::string>()
+       << "): not measured yet (" << m["why"].get<std::string>() << ")\n";
+  }
+  md << "\n";
+  return md.str();
+}
+
+} // namespace sim_demo

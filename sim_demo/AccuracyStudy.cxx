@@ -1,0 +1,681 @@
+// The measurements of `sim_demo accuracy` (AccuracyStudy.h). Every group runs on a stated cloud,
+// camera and sun; its error is rel_rmse (CONTRACTS.md §6) against the most accurate image that
+// can be had for it:
+//  - light raster, shading method, particles: the reference renderer (the forward model ray
+//    marched, ReferenceRenderer.h), which integrates the very model pass 1 discretises;
+//  - gamma and the scattering model: the Monte Carlo reference (full multiple scattering,
+//    MonteCarloRenderer.h): gamma changes the model itself, so a forward-model reference with
+//    the same gamma would only measure the discretisation;
+//  - the re-shade threshold: the cloud shaded exactly for the sun of the moment (the stale
+//    shading's own error; both splatted the same way).
+// Timings are medians of several runs where a run is cheap, one run where it takes seconds.
+#include "AccuracyStudy.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <iomanip>
+#include <map>
+#include <sstream>
+
+#include <glm/geometric.hpp>
+#include <vtkRenderWindow.h>
+
+#include "cloudlayer/CloudBuilder.h"
+#include "cloudlayer/Ephemeris.h"
+#include "cloudlayer/Errors.h"
+#include "cloudlayer/EyeScattering.h"
+#include "cloudlayer/ForwardScattering.h"
+#include "cloudlayer/FrameStatistics.h"
+#include "cloudlayer/ImageMetrics.h"
+#include "cloudlayer/MonteCarloRenderer.h"
+#include "cloudlayer/MultipleScatteringAmbient.h"
+#include "cloudlayer/ParetoFront.h"
+#include "cloudlayer/ReferenceRenderer.h"
+#include "cloudlayer/ReshadeRule.h"
+#include "cloudlayer/ReshadeSchedule.h"
+#include "cloudlayer/SceneClouds.h"
+#include "cloudlayer/SplatImage.h"
+#include "cloudlayer/vtk/GpuForwardScattering.h"
+#include "cloudlayer/vtk/RenderContext.h"
+
+namespace sim_demo
+{
+
+using nlohmann::ordered_json;
+
+namespace
+{
+using Clock = std::chrono::steady_clock;
+
+double msSince(Clock::time_point start)
+{
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+/// The median wall time (ms) of `runs` calls of `f`.
+template <class F>
+double medianMs(int runs, F&& f)
+{
+  std::vector<double> ms;
+  for (int r = 0; r < runs; ++r)
+  {
+    const auto start = Clock::now();
+    f();
+    ms.push_back(msSince(start));
+  }
+  return cloudlayer::percentile(ms, 50.0);
+}
+
+/// Direction to the sun in the cloud frame (x east, y north, z up) from elevation and azimuth
+/// (degrees, azimuth from north, clockwise), as `sim_demo shade` takes them.
+glm::dvec3 sunDirection(double elevationDeg, double azimuthDeg)
+{
+  const double e = elevationDeg * M_PI / 180.0;
+  const double a = azimuthDeg * M_PI / 180.0;
+  return { std::sin(a) * std::cos(e), std::cos(a) * std::cos(e), std::sin(e) };
+}
+
+constexpr double SUN_ELEVATION_DEG = 35.0; // `sim_demo shade`'s default sun
+constexpr double SUN_AZIMUTH_DEG = 135.0;
+const glm::dvec3 FROM_SOUTH{ 0.0, -1.0, 0.15 }; // `sim_demo shade`'s default framing
+constexpr double FOV_DEG = 40.0;
+
+/// What one run measures; `quick` shrinks it to seconds.
+struct Plan
+{
+  cloudlayer::CloudType cloudA = cloudlayer::CloudType::CumulusMediocris;
+  std::size_t particlesA = 0; ///< 0: the type's default
+  int sizeA = 128;
+  std::vector<int> rasters{ 16, 32, 64, 128, 256 };
+  std::vector<std::size_t> particleCounts{ 250, 600, 1000, 2000, 4000, 6000, 16000 };
+  bool ownReferences = true;
+  std::size_t particlesB = 600;
+  int sizeB = 32;
+  int spp = 512;
+  std::vector<double> gammas{ 0.01, 0.03, 0.09, 0.3, 1.0, 3.0 };
+  int sizeC = 64;
+  double dayStepS = 10.0;
+  std::vector<double> thresholds{ 0.1, 0.25, 0.5, 1.0, 2.0, 5.0 };
+  int evaluatedIntervals = 8;
+  int cheapRuns = 5;
+  int gpuRuns = 3;
+};
+
+Plan makePlan(bool quick)
+{
+  Plan p;
+  if (!quick)
+  {
+    return p;
+  }
+  p.cloudA = cloudlayer::CloudType::CumulusHumilis;
+  p.particlesA = 600;
+  p.sizeA = 32;
+  p.rasters = { 16, 64 };
+  p.particleCounts = { 250, 600 };
+  p.ownReferences = false;
+  p.particlesB = 300;
+  p.sizeB = 16;
+  p.spp = 16;
+  p.gammas = { 0.03, 0.09, 1.0 };
+  p.sizeC = 32;
+  p.dayStepS = 120.0;
+  p.thresholds = { 0.5, 5.0 };
+  p.evaluatedIntervals = 2;
+  p.cheapRuns = 3;
+  p.gpuRuns = 1;
+  return p;
+}
+
+ordered_json cloudJson(cloudlayer::CloudType type, std::size_t particles)
+{
+  return { { "type", std::string(cloudlayer::cloudTypeName(type)) }, { "seed", 1 },
+    { "particles", particles } };
+}
+
+ordered_json cameraJson(const cloudlayer::PinholeCamera& c, const std::string& how)
+{
+  return { { "how", how }, { "eye", { c.eye.x, c.eye.y, c.eye.z } },
+    { "target", { c.target.x, c.target.y, c.target.z } }, { "fov_deg", c.fovYDeg },
+    { "size", c.width } };
+}
+
+ordered_json fixedSunJson(const glm::dvec3& toSun)
+{
+  return { { "elevation_deg", SUN_ELEVATION_DEG }, { "azimuth_deg", SUN_AZIMUTH_DEG },
+    { "direction", { toSun.x, toSun.y, toSun.z } } };
+}
+
+cloudlayer::Particles build(cloudlayer::CloudType type, std::size_t count)
+{
+  cloudlayer::CloudBuildOptions options;
+  options.type = type;
+  options.seed = 1;
+  options.particleCount = count;
+  return cloudlayer::buildCloud(options);
+}
+
+cloudlayer::PinholeCamera frame(const cloudlayer::Particles& p, int size)
+{
+  return cloudlayer::framingCamera(cloudlayer::fitBounds(p), FROM_SOUTH, FOV_DEG, size, size);
+}
+
+/// The eye pass and the CPU compositor: the same for every shading compared.
+cloudlayer::LinearImage splat(const cloudlayer::Particles& p, const std::vector<glm::vec3>& incident,
+  const glm::dvec3& toSun, const cloudlayer::PinholeCamera& camera,
+  const cloudlayer::EyeScatteringSettings& eye = {})
+{
+  const auto colours = cloudlayer::computeEyeScattering(p, incident, toSun, camera.eye, eye);
+  return cloudlayer::compositeSplats(p, colours, camera);
+}
+
+/// Collects rows and group descriptions, and marks the fronts.
+class Study
+{
+public:
+  explicit Study(const AccuracyOptions& options)
+    : mOptions(options)
+  {
+  }
+
+  void group(ordered_json description) { mSettings.push_back(std::move(description)); }
+
+  ordered_json& row(const std::string& setting, ordered_json value, double ms, double relRmse,
+    bool isDefault, const ordered_json& extra = ordered_json::object())
+  {
+    ordered_json r{ { "setting", setting }, { "value", std::move(value) }, { "ms", ms },
+      { "rel_rmse", relRmse }, { "pareto", false }, { "default", isDefault } };
+    for (const auto& [k, v] : extra.items())
+    {
+      r[k] = v;
+    }
+    mRows.push_back(r);
+    if (mOptions.progress)
+    {
+      std::ostringstream line;
+      line << setting << " " << mRows.back()["value"].dump() << ": " << std::fixed << std::setprecision(2)
+           << ms << " ms, rel_rmse " << std::setprecision(4) << relRmse;
+      mOptions.progress(line.str());
+    }
+    return mRows.back();
+  }
+
+  void progress(const std::string& line) const
+  {
+    if (mOptions.progress)
+    {
+      mOptions.progress(line);
+    }
+  }
+
+  /// Marks `pareto` per setting (ParetoFront.h on (ms, rel_rmse)).
+  void markFronts()
+  {
+    std::map<std::string, std::vector<std::size_t>> bySetting;
+    for (std::size_t i = 0; i < mRows.size(); ++i)
+    {
+      bySetting[mRows[i]["setting"].get<std::string>()].push_back(i);
+    }
+    for (const auto& [setting, indices] : bySetting)
+    {
+      std::vector<cloudlayer::ParetoPoint> points;
+      for (std::size_t i : indices)
+      {
+        points.push_back({ mRows[i]["ms"].get<double>(), mRows[i]["rel_rmse"].get<double>() });
+      }
+      const std::vector<bool> front = cloudlayer::paretoFront(points);
+      for (std::size_t k = 0; k < indices.size(); ++k)
+      {
+        mRows[indices[k]]["pareto"] = bool(front[k]);
+      }
+    }
+  }
+
+  ordered_json rows() const { return mRows; }
+  ordered_json settings() const { return mSettings; }
+  const AccuracyOptions& options() const { return mOptions; }
+
+private:
+  const AccuracyOptions& mOptions;
+  ordered_json mRows = ordered_json::array();
+  ordered_json mSettings = ordered_json::array();
+};
+
+// ---------------------------------------------------------------------------------------------
+// Light raster, shading method, particles: against the reference renderer.
+
+void forwardModelGroups(Study& study, const Plan& plan)
+{
+  const cloudlayer::Particles particles = build(plan.cloudA, plan.particlesA);
+  const cloudlayer::PinholeCamera camera = frame(particles, plan.sizeA);
+  const glm::dvec3 toSun = sunDirection(SUN_ELEVATION_DEG, SUN_AZIMUTH_DEG);
+  const cloudlayer::ForwardScatteringSettings defaults;
+  cloudlayer::ReferenceSettings referenceSettings; // the same phase and gamma as the defaults
+  referenceSettings.phase = defaults.phase;
+  referenceSettings.gammaSr = defaults.gammaSr;
+  auto start = Clock::now();
+  const cloudlayer::ReferenceVolume volume(particles, toSun, referenceSettings);
+  const cloudlayer::LinearImage reference = volume.render(camera);
+  const double referenceMs = msSince(start);
+  study.progress("reference renderer, " + std::to_string(particles.size()) + " particles: " +
+    std::to_string(std::lround(referenceMs)) + " ms");
+  const ordered_json cloud = cloudJson(plan.cloudA, particles.size());
+  const ordered_json cam = cameraJson(camera, "framingCamera from the south (0, -1, 0.15)");
+  const ordered_json sun = fixedSunJson(toSun);
+  const ordered_json referenceJson{ { "renderer", "reference (forward model ray marched, ReferenceRenderer.h)" },
+    { "spacing_m", volume.spacingM() }, { "ms", referenceMs } };
+
+  // Light raster.
+  study.group({ { "setting", "raster" }, { "title", "Light-raster resolution (pixels a side)" },
+    { "cloud", cloud }, { "camera", cam }, { "sun", sun }, { "reference", referenceJson },
+    { "ms_measures", "pass 1 on the CPU (computeForwardScattering), median of " +
+        std::to_string(plan.cheapRuns) + " runs" },
+    { "error", "rel_rmse of the splatted cloud (eye pass + CPU compositor) against the reference" },
+    { "default", defaults.rasterSize }, { "default_of", "ForwardScatteringSettings::rasterSize" } });
+  for (int raster : plan.rasters)
+  {
+    cloudlayer::ForwardScatteringSettings settings;
+    settings.rasterSize = raster;
+    cloudlayer::ForwardScatteringResult shading;
+    const double ms = medianMs(plan.cheapRuns,
+      [&] { shading = cloudlayer::computeForwardScattering(particles, toSun, settings); });
+    const double err = cloudlayer::relRmse(splat(particles, shading.incident, toSun, camera).view(), reference.view());
+    study.row("raster", raster, ms, err, raster == defaults.rasterSize,
+      { { "runs", plan.cheapRuns }, { "pixel_m", shading.pixelSizeM } });
+  }
+
+  // Shading method: the CPU path and the paper's GPU read-back in 8 bits and in float.
+  ordered_json methodGroup{ { "setting", "shading_method" },
+    { "title", "Pass 1 on the CPU in float vs the GPU read-back (8-bit, float)" }, { "cloud", cloud },
+    { "camera", cam }, { "sun", sun }, { "reference", referenceJson },
+    { "ms_measures", "pass 1 (CPU path, or computeForwardScatteringGpu with its set-up), median of " +
+        std::to_string(plan.cheapRuns) + " (CPU) and " + std::to_string(plan.gpuRuns) + " (GPU) runs, default raster and gamma" },
+    { "error", "rel_rmse of the splatted cloud (the same eye pass and CPU compositor for every method) against the reference" },
+    { "default", "cpu_float" }, { "default_of", "the scenes' shading (SceneClouds.h: computeForwardScattering)" } };
+  {
+    cloudlayer::ForwardScatteringResult shading;
+    const double ms = medianMs(
+      plan.cheapRuns, [&] { shading = cloudlayer::computeForwardScattering(particles, toSun, defaults); });
+    const double err = cloudlayer::relRmse(splat(particles, shading.incident, toSun, camera).view(), reference.view());
+    study.row("shading_method", "cpu_float", ms, err, true, { { "runs", plan.cheapRuns } });
+  }
+  cloudlayer::vtk::RenderContext* gl = study.options().gl;
+  if (gl)
+  {
+    methodGroup["renderer"] = gl->glInfo().renderer;
+    for (auto format : { cloudlayer::vtk::LightRasterFormat::Rgba8, cloudlayer::vtk::LightRasterFormat::Rgba32F })
+    {
+      gl->renderWindow()->MakeCurrent();
+      cloudlayer::ForwardScatteringResult shading;
+      std::vector<double> readbackUs;
+      const double ms = medianMs(plan.gpuRuns, [&] {
+        cloudlayer::vtk::GpuForwardScatteringStats stats;
+        shading = cloudlayer::vtk::computeForwardScatteringGpu(
+          gl->renderWindow(), particles, toSun, defaults, format, &stats);
+        readbackUs.push_back(stats.readbackUsPerParticle());
+      });
+      const double err = cloudlayer::relRmse(splat(particles, shading.incident, toSun, camera).view(), reference.view());
+      study.row("shading_method", std::string("gl_readback_") + cloudlayer::vtk::lightRasterFormatName(format), ms,
+        err, false,
+        { { "runs", plan.gpuRuns }, { "renderer", gl->glInfo().renderer },
+          { "readback_us_per_particle", cloudlayer::percentile(readbackUs, 50.0) } });
+    }
+  }
+  else
+  {
+    methodGroup["missing"] = { { { "value", "gl_readback_u8" }, { "why", study.options().glMissing } },
+      { { "value", "gl_readback_f32" }, { "why", study.options().glMissing } } };
+  }
+  study.group(methodGroup);
+
+  // Particles per cloud: the same cloud description (type, seed) built with more or fewer
+  // particles, against the reference renderer's image of its finest build.
+  const std::size_t finest = *std::max_element(plan.particleCounts.begin(), plan.particleCounts.end());
+  const cloudlayer::Particles finestCloud = build(plan.cloudA, finest);
+  const cloudlayer::PinholeCamera cameraP = frame(finestCloud, plan.sizeA);
+  start = Clock::now();
+  const cloudlayer::ReferenceVolume finestVolume(finestCloud, toSun, referenceSettings);
+  const cloudlayer::LinearImage finestReference = finestVolume.render(cameraP);
+  const double finestMs = msSince(start);
+  study.progress("reference renderer, " + std::to_string(finest) + " particles: " +
+    std::to_string(std::lround(finestMs)) + " ms");
+  const std::size_t builderDefault = cloudlayer::defaultParticleCount(plan.cloudA);
+  const std::size_t sceneDefault = cloudlayer::SceneCloudBudget{}.particlesPerCloud;
+  study.group({ { "setting", "particles" }, { "title", "Particles per cloud (one cloud description)" },
+    { "cloud", { { "type", std::string(cloudlayer::cloudTypeName(plan.cloudA)) }, { "seed", 1 },
+                 { "particles", plan.particleCounts } } },
+    { "camera", cameraJson(cameraP, "framingCamera from the south (0, -1, 0.15) of the finest build") },
+    { "sun", sun },
+    { "reference", { { "renderer", "reference renderer of the finest build (" + std::to_string(finest) + " particles)" },
+                     { "spacing_m", finestVolume.spacingM() }, { "ms", finestMs } } },
+    { "ms_measures", "pass 1 and the eye pass on the CPU (what a re-shade and a frame's colours cost), median of " +
+        std::to_string(plan.cheapRuns) + " runs; the GL splat fill each particle costs per frame is not in it (needs the cloud pass)" },
+    { "error", "rel_rmse against the finest build's reference image; rel_rmse_own_reference against the reference image of the same particles" },
+    { "default", builderDefault },
+    { "default_of", "CloudBuilder's defaultParticleCount(" + std::string(cloudlayer::cloudTypeName(plan.cloudA)) +
+        "); scenes build " + std::to_string(sceneDefault) + " a cloud (SceneCloudBudget::particlesPerCloud)" } });
+  for (std::size_t count : plan.particleCounts)
+  {
+    const cloudlayer::Particles p = count == finest ? finestCloud : build(plan.cloudA, count);
+    cloudlayer::ForwardScatteringResult shading;
+    std::vector<glm::vec3> colours;
+    const double ms = medianMs(plan.cheapRuns, [&] {
+      shading = cloudlayer::computeForwardScattering(p, toSun, defaults);
+      colours = cloudlayer::computeEyeScattering(p, shading.incident, toSun, cameraP.eye);
+    });
+    const cloudlayer::LinearImage image = cloudlayer::compositeSplats(p, colours, cameraP);
+    const double err = cloudlayer::relRmse(image.view(), finestReference.view());
+    ordered_json extra{ { "runs", plan.cheapRuns } };
+    if (count == sceneDefault)
+    {
+      extra["default_of"] = "scenes (SceneCloudBudget::particlesPerCloud)";
+    }
+    if (count == builderDefault)
+    {
+      extra["default_of"] = "CloudBuilder (defaultParticleCount)";
+    }
+    if (plan.ownReferences || count == finest)
+    {
+      const cloudlayer::LinearImage own = count == finest
+        ? finestReference
+        : cloudlayer::ReferenceVolume(p, toSun, referenceSettings).render(cameraP);
+      extra["rel_rmse_own_reference"] = cloudlayer::relRmse(image.view(), own.view());
+    }
+    study.row("particles", count, ms, err, count == builderDefault || count == sceneDefault, extra);
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Gamma and the scattering model: against the Monte Carlo reference.
+
+struct MonteCarloReference
+{
+  cloudlayer::LinearImage image;
+  double ms = 0.0;
+  double noiseRelRmse = 0.0; ///< relative RMS of the per-pixel standard errors
+  double meanVariance = 0.0; ///< mean over channels of the squared standard error
+  double meanSquare = 0.0;   ///< mean of image^2
+};
+
+/// rel_rmse against the Monte Carlo image, and the same with its noise taken out: E|x - mc|^2 =
+/// |x - truth|^2 + E|mc - truth|^2, so mean((x - mc)^2) - mean(se^2) estimates the error against
+/// the noiseless image (clamped at 0).
+ordered_json againstMonteCarlo(const cloudlayer::LinearImage& image, const MonteCarloReference& mc,
+  double& relRmse)
+{
+  relRmse = cloudlayer::relRmse(image.view(), mc.image.view());
+  double mse = 0.0;
+  for (std::size_t i = 0; i < image.rgb.size(); ++i)
+  {
+    const double d = double(image.rgb[i]) - double(mc.image.rgb[i]);
+    mse += d * d;
+  }
+  mse /= double(std::max<std::size_t>(1, image.rgb.size()));
+  const double signal = mc.meanSquare - mc.meanVariance;
+  const double corrected = signal > 0.0 ? std::sqrt(std::max(0.0, mse - mc.meanVariance) / signal) : relRmse;
+  return { { "rel_rmse_noise_corrected", corrected } };
+}
+
+void monteCarloGroups(Study& study, const Plan& plan)
+{
+  const cloudlayer::CloudType type = cloudlayer::CloudType::CumulusHumilis;
+  const cloudlayer::Particles particles = build(type, plan.particlesB);
+  const cloudlayer::PinholeCamera camera = frame(particles, plan.sizeB);
+  const glm::dvec3 toSun = sunDirection(SUN_ELEVATION_DEG, SUN_AZIMUTH_DEG);
+  const cloudlayer::ForwardScatteringSettings defaults;
+
+  MonteCarloReference mc;
+  {
+    cloudlayer::MonteCarloSettings settings;
+    settings.phase = defaults.phase;
+    settings.samplesPerPixel = plan.spp;
+    const auto start = Clock::now();
+    const cloudlayer::MonteCarloImage result =
+      cloudlayer::MonteCarloRenderer(particles, toSun, settings).render(camera);
+    mc.ms = msSince(start);
+    mc.image = result.image;
+    double se2 = 0.0;
+    double v2 = 0.0;
+    for (std::size_t i = 0; i < mc.image.rgb.size(); ++i)
+    {
+      se2 += double(result.standardError.rgb[i]) * result.standardError.rgb[i];
+      v2 += double(mc.image.rgb[i]) * mc.image.rgb[i];
+    }
+    const double n = double(std::max<std::size_t>(1, mc.image.rgb.size()));
+    mc.noiseRelRmse = v2 > 0.0 ? std::sqrt(se2 / v2) : 0.0;
+    mc.meanVariance = se2 / n;
+    mc.meanSquare = v2 / n;
+  }
+  study.progress("Monte Carlo reference, " + std::to_string(plan.spp) + " spp, " +
+    std::to_string(plan.sizeB) + "^2 px: " + std::to_string(std::lround(mc.ms)) + " ms, noise rel_rmse " +
+    std::to_string(mc.noiseRelRmse));
+  const ordered_json cloud = cloudJson(type, particles.size());
+  const ordered_json cam = cameraJson(camera, "framingCamera from the south (0, -1, 0.15)");
+  const ordered_json sun = fixedSunJson(toSun);
+  const ordered_json mcJson{ { "renderer", "Monte Carlo (full multiple scattering, MonteCarloRenderer.h)" },
+    { "spp", plan.spp }, { "size", plan.sizeB }, { "ms", mc.ms }, { "noise_rel_rmse", mc.noiseRelRmse },
+    { "note", "kept small (a small image, few samples) to bound the run; rel_rmse includes the reference's own "
+              "noise (noise_rel_rmse, added in quadrature), rel_rmse_noise_corrected takes it out" } };
+  const std::string pipelineMs = "the whole image on the CPU (pass 1, eye pass, compositor), median of " +
+    std::to_string(plan.cheapRuns) + " runs; the references: one run";
+
+  // The scattering model.
+  const cloudlayer::MultipleScatteringOctaves octaves;
+  study.group({ { "setting", "scattering" },
+    { "title", "Single scattering vs multiple forward scattering vs octaves vs Monte Carlo" },
+    { "cloud", cloud }, { "camera", cam }, { "sun", sun }, { "reference", mcJson }, { "ms_measures", pipelineMs },
+    { "error", "rel_rmse against the Monte Carlo image" },
+    { "default", "forward_scattering_octaves" },
+    { "default_of", "the scenes' eye pass (sceneEyeSettings: the default octaves " + cloudlayer::octavesName(octaves) +
+        "); the library's EyeScatteringSettings default is forward_scattering (the two passes alone)" } });
+  struct Model
+  {
+    std::string name;
+    bool forward;
+    std::optional<cloudlayer::MultipleScatteringOctaves> octaves;
+  };
+  const std::vector<Model> models{ { "single_scattering", false, std::nullopt },
+    { "forward_scattering", true, std::nullopt }, { "forward_scattering_octaves", true, octaves },
+    { "forward_scattering_octaves_series", true, cloudlayer::seriesFitOctaves() } };
+  for (const Model& m : models)
+  {
+    cloudlayer::ForwardScatteringSettings settings;
+    settings.forwardScattering = m.forward;
+    cloudlayer::EyeScatteringSettings eye;
+    eye.multipleScattering = m.octaves;
+    cloudlayer::LinearImage image;
+    const double ms = medianMs(plan.cheapRuns, [&] {
+      const auto shading = cloudlayer::computeForwardScattering(particles, toSun, settings);
+      image = splat(particles, shading.incident, toSun, camera, eye);
+    });
+    double err = 0.0;
+    ordered_json extra = againstMonteCarlo(image, mc, err);
+    extra["runs"] = plan.cheapRuns;
+    if (m.octaves)
+    {
+      extra["octaves"] = cloudlayer::octavesName(*m.octaves);
+    }
+    study.row("scattering", m.name, ms, err, m.name == "forward_scattering_octaves", extra);
+  }
+  {
+    cloudlayer::ReferenceSettings settings;
+    const auto start = Clock::now();
+    const cloudlayer::LinearImage image = cloudlayer::renderReference(particles, toSun, camera, settings);
+    const double ms = msSince(start);
+    double err = 0.0;
+    ordered_json extra = againstMonteCarlo(image, mc, err);
+    extra["runs"] = 1;
+    study.row("scattering", "forward_model_ray_marched", ms, err, false, extra);
+  }
+  study.row("scattering", "montecarlo", mc.ms, 0.0, false,
+    { { "runs", 1 }, { "spp", plan.spp }, { "noise_rel_rmse", mc.noiseRelRmse },
+      { "note", "the reference itself: rel_rmse 0 by definition" } });
+
+  // Gamma: the forward cone's solid angle.
+  study.group({ { "setting", "gamma_sr" }, { "title", "Forward-cone solid angle gamma (sr)" }, { "cloud", cloud },
+    { "camera", cam }, { "sun", sun }, { "reference", mcJson },
+    { "ms_measures", pipelineMs + "; gamma does not change the work (a particle's footprint does not depend on it), "
+                                  "so the times differ only by noise" },
+    { "error", "rel_rmse against the Monte Carlo image of the two passes alone (the paper's model, where gamma lives); "
+               "rel_rmse_with_octaves with the scenes' octaves added" },
+    { "default", defaults.gammaSr }, { "default_of", "ForwardScatteringSettings::gammaSr (SkyWorks)" } });
+  for (double gamma : plan.gammas)
+  {
+    cloudlayer::ForwardScatteringSettings settings;
+    settings.gammaSr = gamma;
+    cloudlayer::LinearImage image;
+    std::vector<glm::vec3> incident;
+    const double ms = medianMs(plan.cheapRuns, [&] {
+      incident = cloudlayer::computeForwardScattering(particles, toSun, settings).incident;
+      image = splat(particles, incident, toSun, camera);
+    });
+    double err = 0.0;
+    ordered_json extra = againstMonteCarlo(image, mc, err);
+    cloudlayer::EyeScatteringSettings eye;
+    eye.multipleScattering = octaves;
+    double withOctaves = 0.0;
+    againstMonteCarlo(splat(particles, incident, toSun, camera, eye), mc, withOctaves);
+    extra["rel_rmse_with_octaves"] = withOctaves;
+    extra["f_gamma"] = defaults.phase.forwardConeFraction(gamma);
+    extra["runs"] = plan.cheapRuns;
+    study.row("gamma_sr", gamma, ms, err, gamma == defaults.gammaSr, extra);
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// The re-shade threshold over a simulated day.
+
+void reshadeGroup(Study& study, const Plan& plan)
+{
+  const cloudlayer::Particles particles = build(plan.cloudA, plan.particlesA);
+  const cloudlayer::PinholeCamera camera = frame(particles, plan.sizeC);
+  const cloudlayer::ForwardScatteringSettings defaults;
+  // Zurich airport at the June solstice: a long day, the sun from 0 to 66 degrees.
+  const cloudlayer::GeodeticObserver place{ 47.458, 8.548, 432.0 };
+  std::vector<glm::dvec3> day;       // the sun above the horizon, one direction a step
+  std::vector<double> daySeconds;
+  double noonElevation = -90.0;
+  glm::dvec3 noon{ 0.0, 0.0, 1.0 };
+  for (double t = 0.0; t < 86400.0; t += plan.dayStepS)
+  {
+    cloudlayer::UtcTime utc;
+    utc.year = 2026;
+    utc.month = 6;
+    utc.day = 21;
+    utc.hour = int(t / 3600.0);
+    utc.minute = int((t - utc.hour * 3600.0) / 60.0);
+    utc.second = t - utc.hour * 3600.0 - utc.minute * 60.0;
+    const cloudlayer::SkyDirection sun = cloudlayer::sunAndMoonPosition(utc, place).sun;
+    if (sun.elevationDeg > 0.0)
+    {
+      day.push_back(sun.enu); // east-north-up: the cloud frame's x, y, z
+      daySeconds.push_back(t);
+      if (sun.elevationDeg > noonElevation)
+      {
+        noonElevation = sun.elevationDeg;
+        noon = sun.enu;
+      }
+    }
+  }
+  if (day.empty())
+  {
+    throw cloudlayer::RuntimeFailure("sim_demo accuracy: the simulated day has no daylight");
+  }
+  cloudlayer::ForwardScatteringResult noonShading;
+  const double pass1Ms = medianMs(
+    plan.cheapRuns, [&] { noonShading = cloudlayer::computeForwardScattering(particles, noon, defaults); });
+  const double daylightH = double(day.size()) * plan.dayStepS / 3600.0;
+  study.group({ { "setting", "reshade_threshold_deg" },
+    { "title", "Sun-change threshold that triggers re-shading (degrees), over a simulated day" },
+    { "cloud", cloudJson(plan.cloudA, particles.size()) },
+    { "camera", cameraJson(camera, "framingCamera from the south (0, -1, 0.15)") },
+    { "sun", { { "place", "Zurich airport, 47.458 N 8.548 E, 432 m" }, { "date", "2026-06-21" },
+               { "step_s", plan.dayStepS }, { "daylight_h", daylightH }, { "noon_elevation_deg", noonElevation },
+               { "ephemeris", "sunAndMoonPosition (Ephemeris.h), geometric direction; the sun above the horizon" } } },
+    { "reference", { { "renderer", "the same splats shaded exactly for the sun of the moment (pass 1 re-run)" } } },
+    { "ms_measures", "re-shades over the day x pass 1 ms (" + std::to_string(pass1Ms) + " ms, median of " +
+        std::to_string(plan.cheapRuns) + " runs at the noon sun): the shading work of a day" },
+    { "error", "max over " + std::to_string(plan.evaluatedIntervals) +
+        " intervals between re-shades spread evenly through the day, each at its last step before the next "
+        "re-shade (the stalest): rel_rmse of the cloud with pass 1 from the last re-shade's sun against pass 1 "
+        "for the current sun (both with the eye pass for the current sun, as each frame draws them)" },
+    { "default", cloudlayer::DEFAULT_RESHADE_THRESHOLD_DEG }, { "default_of", "DEFAULT_RESHADE_THRESHOLD_DEG (ReshadeRule.h)" } });
+  for (double threshold : plan.thresholds)
+  {
+    const std::vector<std::size_t> schedule = cloudlayer::reshadeSchedule(day, threshold);
+    double maxAngle = 0.0;
+    std::size_t k = 0;
+    for (std::size_t i = 0; i < day.size(); ++i)
+    {
+      while (k + 1 < schedule.size() && schedule[k + 1] <= i)
+      {
+        ++k;
+      }
+      maxAngle = std::max(maxAngle, cloudlayer::angleBetweenDeg(day[schedule[k]], day[i]));
+    }
+    // The intervals evaluated: evenly spread over the schedule, first and last included.
+    const std::size_t intervals = schedule.size();
+    const std::size_t evaluate = std::min<std::size_t>(intervals, std::size_t(plan.evaluatedIntervals));
+    double worst = 0.0;
+    double worstAtH = 0.0;
+    for (std::size_t e = 0; e < evaluate; ++e)
+    {
+      const std::size_t j = evaluate == 1 ? 0 : (e * (intervals - 1) + (evaluate - 1) / 2) / (evaluate - 1);
+      const std::size_t shadedAt = schedule[j];
+      const std::size_t now = j + 1 < intervals ? schedule[j + 1] - 1 : day.size() - 1;
+      const auto stale = cloudlayer::computeForwardScattering(particles, day[shadedAt], defaults);
+      const auto exact = cloudlayer::computeForwardScattering(particles, day[now], defaults);
+      const double err = cloudlayer::relRmse(splat(particles, stale.incident, day[now], camera).view(),
+        splat(particles, exact.incident, day[now], camera).view());
+      if (err >= worst)
+      {
+        worst = err;
+        worstAtH = daySeconds[now] / 3600.0;
+      }
+    }
+    study.row("reshade_threshold_deg", threshold, double(schedule.size()) * pass1Ms, worst,
+      threshold == cloudlayer::DEFAULT_RESHADE_THRESHOLD_DEG,
+      { { "reshades", schedule.size() }, { "pass1_ms", pass1Ms }, { "max_stale_angle_deg", maxAngle },
+        { "evaluated_intervals", evaluate }, { "worst_at_utc_h", worstAtH } });
+  }
+}
+} // namespace
+
+ordered_json runAccuracyStudy(const AccuracyOptions& options)
+{
+  const auto start = Clock::now();
+  const Plan plan = makePlan(options.quick);
+  Study study(options);
+  forwardModelGroups(study, plan);
+  monteCarloGroups(study, plan);
+  reshadeGroup(study, plan);
+  study.markFronts();
+
+  ordered_json out;
+  out["command"] = "accuracy";
+  out["quick"] = options.quick;
+  if (options.gl)
+  {
+    const auto& info = options.gl->glInfo();
+    out["gl"] = { { "renderer", info.renderer }, { "version", info.version },
+      { "backend", std::string(cloudlayer::backendName(options.gl->backend())) }, { "platform", info.platform } };
+  }
+  else
+  {
+    out["gl"] = nullptr;
+    out["gl_missing"] = options.glMissing;
+  }
+  out["settings"] = study.settings();
+  out["rows"] = study.rows();
+  const std::string why = "needs the cloud pass: vtkCloudLayerPass, issue #7";
+  out["not_measured"] = ordered_json::array(
+    { { { "setting", "impostor_tolerance_deg" }, { "values", "0.03 to 2 degrees" }, { "why", why } },
+      { { "setting", "impostor_resolution_cap" }, { "values", "the impostor texture's largest size" }, { "why", why } },
+      { { "setting", "near_cloud_offscreen_resolution" }, { "values", "the offscreen target of near clouds' splats" },
+        { "why", why } } });
+  out["seconds"] = std::chrono::duration<double>(Clock::now() - start).count();
+  return out;
+}
+
+} // namespace sim_demo
