@@ -17,11 +17,11 @@ using nlohmann::ordered_json;
 namespace
 {
 // How close to the best error a cheaper setting must come to be "as good" (the pick the report
-// compares each default with): within 0.01 rel_rmse (1% of the image's RMS radiance, below what
-// a viewer tells apart in a cloud) or 10% of the best error, whichever is larger. For the
+// compares each default with): within 0.01 rel_rmse of the best, 1% of the image's RMS radiance
+// (one or two 8-bit sRGB levels on a cloud's mid-tones). For the
 // scattering group the references (ray marcher, Monte Carlo) are not candidates: they are the
 // yardstick, not a real-time setting.
-const cloudlayer::ParetoTolerance TOLERANCE{ 0.01, 0.10 };
+const cloudlayer::ParetoTolerance TOLERANCE{ 0.01, 0.0 };
 
 bool isCandidate(const ordered_json& row)
 {
@@ -115,7 +115,7 @@ std::vector<std::pair<std::string, std::string>> extraColumns(const std::string&
 {
   if (setting == "raster")
   {
-    return { { "pixel_m", "pixel (m)" } };
+    return { { "pixel_m", "pixel (m)" }, { "rel_rmse_vs_finest", "rel_rmse vs finest raster" } };
   }
   if (setting == "shading_method")
   {
@@ -136,7 +136,8 @@ std::vector<std::pair<std::string, std::string>> extraColumns(const std::string&
   }
   if (setting == "reshade_threshold_deg")
   {
-    return { { "reshades", "re-shades" }, { "max_stale_angle_deg", "max stale angle (deg)" },
+    return { { "reshades", "re-shades" }, { "reshades_per_daylight_hour", "per daylight hour" },
+      { "max_stale_angle_deg", "max stale angle (deg)" },
       { "worst_at_utc_h", "worst at UTC h" } };
   }
   return {};
@@ -156,7 +157,7 @@ std::string cell(const ordered_json& row, const std::string& key)
   return valueText(v);
 }
 
-std::string verdictText(const ordered_json& group, const Verdict& v)
+std::string verdictText(const ordered_json& group, const std::vector<const ordered_json*>& rows, const Verdict& v)
 {
   std::ostringstream md;
   const std::string def = valueText(group["default"]);
@@ -167,32 +168,67 @@ std::string verdictText(const ordered_json& group, const Verdict& v)
     return md.str();
   }
   const ordered_json& d = *v.primaryDefault;
-  md << "**Default " << def << "** (" << group["default_of"].get<std::string>() << "): "
-     << fixed(d["ms"].get<double>(), 2) << " ms, rel_rmse " << fixed(d["rel_rmse"].get<double>(), 4) << ", "
-     << (d["pareto"].get<bool>() ? "on the Pareto front" : "**off the Pareto front** (another value is no slower and no less accurate)")
-     << ". ";
+  const double dMs = d["ms"].get<double>();
+  const double dErr = d["rel_rmse"].get<double>();
+  md << "**Default " << def << "** (" << group["default_of"].get<std::string>() << "): " << fixed(dMs, 2)
+     << " ms, rel_rmse " << fixed(dErr, 4) << ", ";
+  if (d["pareto"].get<bool>())
+  {
+    md << "on the Pareto front. ";
+  }
+  else
+  {
+    md << "**off the Pareto front**: dominated by";
+    bool onlyNoise = true;
+    for (const ordered_json* r : rows)
+    {
+      const double ms = (*r)["ms"].get<double>();
+      const double err = (*r)["rel_rmse"].get<double>();
+      if (r != v.primaryDefault && ms <= dMs && err <= dErr && (ms < dMs || err < dErr))
+      {
+        md << " " << valueText((*r)["value"]) << " (" << fixed(ms, 2) << " ms, rel_rmse " << fixed(err, 4) << ")";
+        onlyNoise = onlyNoise && ms >= 0.95 * dMs;
+      }
+    }
+    md << (onlyNoise ? "; the times are within 5% of each other, i.e. within this machine's timing noise: in "
+                       "time they are equal, and the dominating value is the more accurate. "
+                     : ". ");
+  }
+  if (d.contains("rel_rmse_vs_finest"))
+  {
+    md << "Against the finest value's own image the default differs by rel_rmse "
+       << fixed(d["rel_rmse_vs_finest"].get<double>(), 4) << " (its own share of the error). ";
+  }
   if (v.pick)
   {
     const ordered_json& p = *v.pick;
     md << "The cheapest front value within the tolerance of the best error ("
        << fixed((*v.best)["rel_rmse"].get<double>(), 4) << " at " << valueText((*v.best)["value"]) << ") is **"
        << valueText(p["value"]) << "** (" << fixed(p["ms"].get<double>(), 2) << " ms, rel_rmse "
-       << fixed(p["rel_rmse"].get<double>(), 4) << ")";
+       << fixed(p["rel_rmse"].get<double>(), 4);
+    if (p.contains("rel_rmse_vs_finest"))
+    {
+      md << ", against the finest " << fixed(p["rel_rmse_vs_finest"].get<double>(), 4);
+    }
+    md << ")";
     if (p["value"] == d["value"])
     {
-      md << ": the default is that value, the point where the front levels off.";
+      md << ": the default is that value, where the front levels off.";
     }
-    else if (p["ms"].get<double>() < d["ms"].get<double>())
+    else if (p["ms"].get<double>() < dMs)
     {
-      md << ": cheaper than the default and as accurate by that rule; the default was not changed here "
-            "(the integrator decides).";
+      md << ": cheaper than the default and as accurate by that rule. Not changed here (the integrator decides).";
     }
     else
     {
       md << ": more accurate than the default by more than the tolerance, at "
-         << fixed(p["ms"].get<double>() / std::max(1e-9, d["ms"].get<double>()), 1)
-         << "x its time; the default trades that accuracy for time and was not changed here.";
+         << fixed(p["ms"].get<double>() / std::max(1e-9, dMs), 1)
+         << "x its time. Not changed here (the integrator decides).";
     }
+  }
+  if (group.contains("default_why"))
+  {
+    md << "\n\nWhy the default is what it is (as documented): " << group["default_why"].get<std::string>() << ".";
   }
   return md.str();
 }
@@ -219,8 +255,10 @@ std::string accuracyReportMarkdown(const ordered_json& study, const std::vector<
                                : study["gl"]["renderer"].get<std::string>() + ", " +
            study["gl"]["version"].get<std::string>() + " (" + study["gl"]["backend"].get<std::string>() + ")")
      << "\n- The pick each default is compared with: the cheapest value on the front whose rel_rmse is within "
-     << TOLERANCE.absoluteError << " (absolute) or " << 100.0 * TOLERANCE.relativeError
-     << "% (relative) of the group's best, whichever is larger; the references themselves are not candidates.\n\n";
+     << TOLERANCE.absoluteError << " of the group's best (1% of the image's RMS radiance); the references "
+        "themselves are not candidates. Where a group's error has a floor that no value of the setting removes "
+        "(the splat model against the ray marcher), the rule says which values are as good as the best one, not "
+        "how large each value's own error is: see the extra columns.\n\n";
 
   md << "## Headline\n\n| setting | default | ms | rel_rmse | on the front | cheapest within tolerance | ms | rel_rmse | best rel_rmse (value) |\n"
         "|---|---|---|---|---|---|---|---|---|\n";
@@ -306,7 +344,7 @@ std::string accuracyReportMarkdown(const ordered_json& study, const std::vector<
          << ((*r)["default"].get<bool>() ? (r->contains("default_of") ? (*r)["default_of"].get<std::string>() : "default") : "")
          << " |\n";
     }
-    md << "\n" << verdictText(group, judge(group, rows)) << "\n\n";
+    md << "\n" << verdictText(group, rows, judge(group, rows)) << "\n\n";
     if (const std::string p = plotFor(plots, "accuracy_" + setting + ".png"); !p.empty())
     {
       md << "![" << setting << ": error against time](" << p << ")\n\n";

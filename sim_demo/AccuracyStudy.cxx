@@ -53,16 +53,27 @@ double msSince(Clock::time_point start)
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
 }
 
-/// The median wall time (ms) of `runs` calls of `f`.
+/// The median wall time (ms) of at least `minRuns` calls of `f`; a cheap `f` (the machine is
+/// shared and noisy) runs more, until the calls took MEDIAN_BUDGET_MS together or MAX_RUNS were
+/// made. `runs` gets the count.
+constexpr double MEDIAN_BUDGET_MS = 150.0;
+constexpr int MAX_RUNS = 21;
+
 template <class F>
-double medianMs(int runs, F&& f)
+double medianMs(int minRuns, F&& f, int* runs = nullptr)
 {
   std::vector<double> ms;
-  for (int r = 0; r < runs; ++r)
+  double total = 0.0;
+  while (int(ms.size()) < minRuns || (total < MEDIAN_BUDGET_MS && int(ms.size()) < MAX_RUNS))
   {
     const auto start = Clock::now();
     f();
     ms.push_back(msSince(start));
+    total += ms.back();
+  }
+  if (runs)
+  {
+    *runs = int(ms.size());
   }
   return cloudlayer::percentile(ms, 50.0);
 }
@@ -92,7 +103,7 @@ struct Plan
   bool ownReferences = true;
   std::size_t particlesB = 600;
   int sizeB = 32;
-  int spp = 512;
+  int spp = 2048;
   std::vector<double> gammas{ 0.01, 0.03, 0.09, 0.3, 1.0, 3.0 };
   int sizeC = 64;
   double dayStepS = 10.0;
@@ -270,19 +281,29 @@ void forwardModelGroups(Study& study, const Plan& plan)
   study.group({ { "setting", "raster" }, { "title", "Light-raster resolution (pixels a side)" },
     { "cloud", cloud }, { "camera", cam }, { "sun", sun }, { "reference", referenceJson },
     { "ms_measures", "pass 1 on the CPU (computeForwardScattering), median of " +
-        std::to_string(plan.cheapRuns) + " runs" },
-    { "error", "rel_rmse of the splatted cloud (eye pass + CPU compositor) against the reference" },
-    { "default", defaults.rasterSize }, { "default_of", "ForwardScatteringSettings::rasterSize" } });
+        std::to_string(plan.cheapRuns) + " runs or more (runs)" },
+    { "error", "rel_rmse of the splatted cloud (eye pass + CPU compositor) against the reference; "
+               "rel_rmse_vs_finest against the same splats with the finest raster measured (the raster's own error)" },
+    { "default", defaults.rasterSize }, { "default_of", "ForwardScatteringSettings::rasterSize" },
+    { "default_why", "ForwardScattering.h: about 16 m pixels over a 1 km cumulus, a few pixels per particle footprint" } });
+  const int finestRaster = *std::max_element(plan.rasters.begin(), plan.rasters.end());
+  cloudlayer::ForwardScatteringSettings finestSettings;
+  finestSettings.rasterSize = finestRaster;
+  const cloudlayer::LinearImage finestRasterImage = splat(particles,
+    cloudlayer::computeForwardScattering(particles, toSun, finestSettings).incident, toSun, camera);
   for (int raster : plan.rasters)
   {
     cloudlayer::ForwardScatteringSettings settings;
     settings.rasterSize = raster;
     cloudlayer::ForwardScatteringResult shading;
+    int runs = 0;
     const double ms = medianMs(plan.cheapRuns,
-      [&] { shading = cloudlayer::computeForwardScattering(particles, toSun, settings); });
-    const double err = cloudlayer::relRmse(splat(particles, shading.incident, toSun, camera).view(), reference.view());
+      [&] { shading = cloudlayer::computeForwardScattering(particles, toSun, settings); }, &runs);
+    const cloudlayer::LinearImage image = splat(particles, shading.incident, toSun, camera);
+    const double err = cloudlayer::relRmse(image.view(), reference.view());
     study.row("raster", raster, ms, err, raster == defaults.rasterSize,
-      { { "runs", plan.cheapRuns }, { "pixel_m", shading.pixelSizeM } });
+      { { "runs", runs }, { "pixel_m", shading.pixelSizeM },
+        { "rel_rmse_vs_finest", cloudlayer::relRmse(image.view(), finestRasterImage.view()) } });
   }
 
   // Shading method: the CPU path and the paper's GPU read-back in 8 bits and in float.
@@ -290,15 +311,18 @@ void forwardModelGroups(Study& study, const Plan& plan)
     { "title", "Pass 1 on the CPU in float vs the GPU read-back (8-bit, float)" }, { "cloud", cloud },
     { "camera", cam }, { "sun", sun }, { "reference", referenceJson },
     { "ms_measures", "pass 1 (CPU path, or computeForwardScatteringGpu with its set-up), median of " +
-        std::to_string(plan.cheapRuns) + " (CPU) and " + std::to_string(plan.gpuRuns) + " (GPU) runs, default raster and gamma" },
+        std::to_string(plan.cheapRuns) + " (CPU) and " + std::to_string(plan.gpuRuns) + " (GPU) runs or more (runs), default raster and gamma" },
     { "error", "rel_rmse of the splatted cloud (the same eye pass and CPU compositor for every method) against the reference" },
-    { "default", "cpu_float" }, { "default_of", "the scenes' shading (SceneClouds.h: computeForwardScattering)" } };
+    { "default", "cpu_float" }, { "default_of", "the scenes' shading (SceneClouds.h: computeForwardScattering)" },
+    { "default_why", "GpuForwardScattering.h: the read-back stalls the pipeline once per particle; the CPU path runs "
+                     "the same recurrence in float without the stall" } };
   {
     cloudlayer::ForwardScatteringResult shading;
+    int runs = 0;
     const double ms = medianMs(
-      plan.cheapRuns, [&] { shading = cloudlayer::computeForwardScattering(particles, toSun, defaults); });
+      plan.cheapRuns, [&] { shading = cloudlayer::computeForwardScattering(particles, toSun, defaults); }, &runs);
     const double err = cloudlayer::relRmse(splat(particles, shading.incident, toSun, camera).view(), reference.view());
-    study.row("shading_method", "cpu_float", ms, err, true, { { "runs", plan.cheapRuns } });
+    study.row("shading_method", "cpu_float", ms, err, true, { { "runs", runs } });
   }
   cloudlayer::vtk::RenderContext* gl = study.options().gl;
   if (gl)
@@ -309,16 +333,17 @@ void forwardModelGroups(Study& study, const Plan& plan)
       gl->renderWindow()->MakeCurrent();
       cloudlayer::ForwardScatteringResult shading;
       std::vector<double> readbackUs;
+      int runs = 0;
       const double ms = medianMs(plan.gpuRuns, [&] {
         cloudlayer::vtk::GpuForwardScatteringStats stats;
         shading = cloudlayer::vtk::computeForwardScatteringGpu(
           gl->renderWindow(), particles, toSun, defaults, format, &stats);
         readbackUs.push_back(stats.readbackUsPerParticle());
-      });
+      }, &runs);
       const double err = cloudlayer::relRmse(splat(particles, shading.incident, toSun, camera).view(), reference.view());
       study.row("shading_method", std::string("gl_readback_") + cloudlayer::vtk::lightRasterFormatName(format), ms,
         err, false,
-        { { "runs", plan.gpuRuns }, { "renderer", gl->glInfo().renderer },
+        { { "runs", runs }, { "renderer", gl->glInfo().renderer },
           { "readback_us_per_particle", cloudlayer::percentile(readbackUs, 50.0) } });
     }
   }
@@ -350,23 +375,26 @@ void forwardModelGroups(Study& study, const Plan& plan)
     { "reference", { { "renderer", "reference renderer of the finest build (" + std::to_string(finest) + " particles)" },
                      { "spacing_m", finestVolume.spacingM() }, { "ms", finestMs } } },
     { "ms_measures", "pass 1 and the eye pass on the CPU (what a re-shade and a frame's colours cost), median of " +
-        std::to_string(plan.cheapRuns) + " runs; the GL splat fill each particle costs per frame is not in it (needs the cloud pass)" },
+        std::to_string(plan.cheapRuns) + " runs or more (runs); the GL splat fill each particle costs per frame is not in it (needs the cloud pass)" },
     { "error", "rel_rmse against the finest build's reference image; rel_rmse_own_reference against the reference image of the same particles" },
-    { "default", builderDefault },
-    { "default_of", "CloudBuilder's defaultParticleCount(" + std::string(cloudlayer::cloudTypeName(plan.cloudA)) +
-        "); scenes build " + std::to_string(sceneDefault) + " a cloud (SceneCloudBudget::particlesPerCloud)" } });
+    { "default", sceneDefault },
+    { "default_of", "scenes (SceneCloudBudget::particlesPerCloud); CloudBuilder's own default for " +
+        std::string(cloudlayer::cloudTypeName(plan.cloudA)) + " is " + std::to_string(builderDefault) },
+    { "default_why", "SceneClouds.h: 24 clouds of 600 particles keep a 1280x720 llvmpipe frame near a second outside "
+                     "clouds: a frame-time budget, set by the GL splat fill, which this study's ms does not hold" } });
   for (std::size_t count : plan.particleCounts)
   {
     const cloudlayer::Particles p = count == finest ? finestCloud : build(plan.cloudA, count);
     cloudlayer::ForwardScatteringResult shading;
     std::vector<glm::vec3> colours;
+    int runs = 0;
     const double ms = medianMs(plan.cheapRuns, [&] {
       shading = cloudlayer::computeForwardScattering(p, toSun, defaults);
       colours = cloudlayer::computeEyeScattering(p, shading.incident, toSun, cameraP.eye);
-    });
+    }, &runs);
     const cloudlayer::LinearImage image = cloudlayer::compositeSplats(p, colours, cameraP);
     const double err = cloudlayer::relRmse(image.view(), finestReference.view());
-    ordered_json extra{ { "runs", plan.cheapRuns } };
+    ordered_json extra{ { "runs", runs } };
     if (count == sceneDefault)
     {
       extra["default_of"] = "scenes (SceneCloudBudget::particlesPerCloud)";
@@ -458,7 +486,7 @@ void monteCarloGroups(Study& study, const Plan& plan)
     { "note", "kept small (a small image, few samples) to bound the run; rel_rmse includes the reference's own "
               "noise (noise_rel_rmse, added in quadrature), rel_rmse_noise_corrected takes it out" } };
   const std::string pipelineMs = "the whole image on the CPU (pass 1, eye pass, compositor), median of " +
-    std::to_string(plan.cheapRuns) + " runs; the references: one run";
+    std::to_string(plan.cheapRuns) + " runs or more (runs); the references: one run";
 
   // The scattering model.
   const cloudlayer::MultipleScatteringOctaves octaves;
@@ -468,7 +496,10 @@ void monteCarloGroups(Study& study, const Plan& plan)
     { "error", "rel_rmse against the Monte Carlo image" },
     { "default", "forward_scattering_octaves" },
     { "default_of", "the scenes' eye pass (sceneEyeSettings: the default octaves " + cloudlayer::octavesName(octaves) +
-        "); the library's EyeScatteringSettings default is forward_scattering (the two passes alone)" } });
+        "); the library's EyeScatteringSettings default is forward_scattering (the two passes alone)" },
+    { "default_why", "MultipleScatteringAmbient.h: the octaves were fitted against the Monte Carlo reference "
+                     "(cumulus_humilis, three views) under the bound that creates no light; the series fit is closer "
+                     "in dense clouds but creates light in thin ones" } });
   struct Model
   {
     std::string name;
@@ -485,13 +516,14 @@ void monteCarloGroups(Study& study, const Plan& plan)
     cloudlayer::EyeScatteringSettings eye;
     eye.multipleScattering = m.octaves;
     cloudlayer::LinearImage image;
+    int runs = 0;
     const double ms = medianMs(plan.cheapRuns, [&] {
       const auto shading = cloudlayer::computeForwardScattering(particles, toSun, settings);
       image = splat(particles, shading.incident, toSun, camera, eye);
-    });
+    }, &runs);
     double err = 0.0;
     ordered_json extra = againstMonteCarlo(image, mc, err);
-    extra["runs"] = plan.cheapRuns;
+    extra["runs"] = runs;
     if (m.octaves)
     {
       extra["octaves"] = cloudlayer::octavesName(*m.octaves);
@@ -519,17 +551,19 @@ void monteCarloGroups(Study& study, const Plan& plan)
                                   "so the times differ only by noise" },
     { "error", "rel_rmse against the Monte Carlo image of the two passes alone (the paper's model, where gamma lives); "
                "rel_rmse_with_octaves with the scenes' octaves added" },
-    { "default", defaults.gammaSr }, { "default_of", "ForwardScatteringSettings::gammaSr (SkyWorks)" } });
+    { "default", defaults.gammaSr }, { "default_of", "ForwardScatteringSettings::gammaSr" },
+    { "default_why", "DESIGN.md §2: SkyWorks's 0.09 sr" } });
   for (double gamma : plan.gammas)
   {
     cloudlayer::ForwardScatteringSettings settings;
     settings.gammaSr = gamma;
     cloudlayer::LinearImage image;
     std::vector<glm::vec3> incident;
+    int runs = 0;
     const double ms = medianMs(plan.cheapRuns, [&] {
       incident = cloudlayer::computeForwardScattering(particles, toSun, settings).incident;
       image = splat(particles, incident, toSun, camera);
-    });
+    }, &runs);
     double err = 0.0;
     ordered_json extra = againstMonteCarlo(image, mc, err);
     cloudlayer::EyeScatteringSettings eye;
@@ -538,7 +572,7 @@ void monteCarloGroups(Study& study, const Plan& plan)
     againstMonteCarlo(splat(particles, incident, toSun, camera, eye), mc, withOctaves);
     extra["rel_rmse_with_octaves"] = withOctaves;
     extra["f_gamma"] = defaults.phase.forwardConeFraction(gamma);
-    extra["runs"] = plan.cheapRuns;
+    extra["runs"] = runs;
     study.row("gamma_sr", gamma, ms, err, gamma == defaults.gammaSr, extra);
   }
 }
@@ -583,8 +617,9 @@ void reshadeGroup(Study& study, const Plan& plan)
     throw cloudlayer::RuntimeFailure("sim_demo accuracy: the simulated day has no daylight");
   }
   cloudlayer::ForwardScatteringResult noonShading;
+  int pass1Runs = 0;
   const double pass1Ms = medianMs(
-    plan.cheapRuns, [&] { noonShading = cloudlayer::computeForwardScattering(particles, noon, defaults); });
+    plan.cheapRuns, [&] { noonShading = cloudlayer::computeForwardScattering(particles, noon, defaults); }, &pass1Runs);
   const double daylightH = double(day.size()) * plan.dayStepS / 3600.0;
   study.group({ { "setting", "reshade_threshold_deg" },
     { "title", "Sun-change threshold that triggers re-shading (degrees), over a simulated day" },
@@ -595,12 +630,14 @@ void reshadeGroup(Study& study, const Plan& plan)
                { "ephemeris", "sunAndMoonPosition (Ephemeris.h), geometric direction; the sun above the horizon" } } },
     { "reference", { { "renderer", "the same splats shaded exactly for the sun of the moment (pass 1 re-run)" } } },
     { "ms_measures", "re-shades over the day x pass 1 ms (" + std::to_string(pass1Ms) + " ms, median of " +
-        std::to_string(plan.cheapRuns) + " runs at the noon sun): the shading work of a day" },
+        std::to_string(pass1Runs) + " runs at the noon sun): the shading work of a day; each re-shade is also "
+        "one frame that carries a pass 1" },
     { "error", "max over " + std::to_string(plan.evaluatedIntervals) +
         " intervals between re-shades spread evenly through the day, each at its last step before the next "
         "re-shade (the stalest): rel_rmse of the cloud with pass 1 from the last re-shade's sun against pass 1 "
         "for the current sun (both with the eye pass for the current sun, as each frame draws them)" },
-    { "default", cloudlayer::DEFAULT_RESHADE_THRESHOLD_DEG }, { "default_of", "DEFAULT_RESHADE_THRESHOLD_DEG (ReshadeRule.h)" } });
+    { "default", cloudlayer::DEFAULT_RESHADE_THRESHOLD_DEG }, { "default_of", "DEFAULT_RESHADE_THRESHOLD_DEG (ReshadeRule.h)" },
+    { "default_why", "ReshadeRule.h: half a degree, the sun's own angular diameter (2 minutes of the sun's motion)" } });
   for (double threshold : plan.thresholds)
   {
     const std::vector<std::size_t> schedule = cloudlayer::reshadeSchedule(day, threshold);
@@ -637,7 +674,8 @@ void reshadeGroup(Study& study, const Plan& plan)
     study.row("reshade_threshold_deg", threshold, double(schedule.size()) * pass1Ms, worst,
       threshold == cloudlayer::DEFAULT_RESHADE_THRESHOLD_DEG,
       { { "reshades", schedule.size() }, { "pass1_ms", pass1Ms }, { "max_stale_angle_deg", maxAngle },
-        { "evaluated_intervals", evaluate }, { "worst_at_utc_h", worstAtH } });
+        { "evaluated_intervals", evaluate }, { "worst_at_utc_h", worstAtH },
+        { "reshades_per_daylight_hour", double(schedule.size()) / daylightH } });
   }
 }
 } // namespace

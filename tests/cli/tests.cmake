@@ -29,8 +29,13 @@ set(CLI_DEFS "-DSTDERR_REGEX=^error: sim_demo bench: --suite: expected smoke or 
 cli_test(bad_suite unit 2 bench --suite huge)
 set(CLI_DEFS "-DSTDERR_REGEX=^error: scene 'no_such_scene': no such file \\(looked for config/scenes/no_such_scene.toml\\)" -DSTDERR_LINES=1)
 cli_test(missing_scene unit 2 run no_such_scene)
-set(CLI_DEFS "-DSTDERR_REGEX=^error: sim_demo accuracy: not implemented yet \\(issue #8\\)" -DSTDERR_LINES=1)
-cli_test(pending_command unit 1 accuracy)
+# sim_demo accuracy (issue #8 part 1): bad options give one line and exit 2.
+set(CLI_DEFS "-DSTDERR_REGEX=^error: sim_demo accuracy: unknown option '--quik' \\(did you mean '--quick'\\?\\)" -DSTDERR_LINES=1)
+cli_test(accuracy_unknown_option unit 2 accuracy --quik)
+set(CLI_DEFS "-DSTDERR_REGEX=^error: sim_demo accuracy: " -DSTDERR_LINES=1)
+cli_test(accuracy_positional unit 2 accuracy extra)
+set(CLI_DEFS "-DSTDERR_REGEX=^error: sim_demo accuracy: --out: expected DIR" -DSTDERR_LINES=1)
+cli_test(accuracy_missing_value unit 2 accuracy --out)
 
 # Backend selection (CONTRACTS.md §2): unknown names exit 2, a backend that cannot start exits 1.
 set(CLI_DEFS "-DSTDERR_REGEX=^error: unknown backend 'vulkan' from --backend: expected one of egl, osmesa, x, auto" -DSTDERR_LINES=1)
@@ -81,6 +86,16 @@ add_test(NAME bench_smoke_json_keys
   COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_LIST_DIR}/check_bench_json.py
     ${CLI_OUT}/bench_smoke/bench.json smoke)
 set_tests_properties(bench_smoke_json_keys PROPERTIES LABELS gl FIXTURES_REQUIRED bench_smoke_json)
+
+# The accuracy study's reduced set (seconds) runs, and accuracy.json has the keys of issue #8:
+# setting, value, ms, rel_rmse, pareto (checked against the definition), a front point per group.
+add_test(NAME accuracy_quick
+  COMMAND $<TARGET_FILE:sim_demo> accuracy --quick --out ${CLI_OUT}/accuracy_quick)
+set_tests_properties(accuracy_quick PROPERTIES LABELS gl FIXTURES_SETUP accuracy_quick_json TIMEOUT 120)
+add_test(NAME accuracy_quick_json_keys
+  COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_LIST_DIR}/check_accuracy_json.py
+    ${CLI_OUT}/accuracy_quick/accuracy.json)
+set_tests_properties(accuracy_quick_json_keys PROPERTIES LABELS gl FIXTURES_REQUIRED accuracy_quick_json)
 
 # sim_demo sun (CONTRACTS.md §5): the JSON keys in order on SPA's example (its values to SPA's
 # 0.001 degrees), the defaults, a pole; bad input gives one line and exit 2.
