@@ -15,7 +15,9 @@
 #include <chrono>
 #include <cmath>
 #include <iomanip>
+#include <functional>
 #include <map>
+#include <optional>
 #include <sstream>
 
 #include <glm/geometric.hpp>
@@ -76,6 +78,40 @@ double medianMs(int minRuns, F&& f, int* runs = nullptr)
     *runs = int(ms.size());
   }
   return cloudlayer::percentile(ms, 50.0);
+}
+
+struct Timing
+{
+  double ms = 0.0; ///< median
+  int runs = 0;
+};
+
+/// Times `jobs` in rounds (job 0, 1, ..., n - 1, then again), so that a change in the shared
+/// machine's load hits every value of a setting alike: at least `minRuns` rounds, more while the
+/// rounds took less than MEDIAN_BUDGET_MS per job and fewer than MAX_RUNS were made. The median
+/// of each job's times.
+std::vector<Timing> interleavedMedians(const std::vector<std::function<void()>>& jobs, int minRuns)
+{
+  std::vector<std::vector<double>> ms(jobs.size());
+  double total = 0.0;
+  int rounds = 0;
+  while (rounds < minRuns || (total < MEDIAN_BUDGET_MS * double(jobs.size()) && rounds < MAX_RUNS))
+  {
+    for (std::size_t i = 0; i < jobs.size(); ++i)
+    {
+      const auto start = Clock::now();
+      jobs[i]();
+      ms[i].push_back(msSince(start));
+      total += ms[i].back();
+    }
+    ++rounds;
+  }
+  std::vector<Timing> out;
+  for (const auto& m : ms)
+  {
+    out.push_back({ cloudlayer::percentile(m, 50.0), rounds });
+  }
+  return out;
 }
 
 /// Direction to the sun in the cloud frame (x east, y north, z up) from elevation and azimuth
@@ -286,24 +322,32 @@ void forwardModelGroups(Study& study, const Plan& plan)
                "rel_rmse_vs_finest against the same splats with the finest raster measured (the raster's own error)" },
     { "default", defaults.rasterSize }, { "default_of", "ForwardScatteringSettings::rasterSize" },
     { "default_why", "ForwardScattering.h: about 16 m pixels over a 1 km cumulus, a few pixels per particle footprint" } });
-  const int finestRaster = *std::max_element(plan.rasters.begin(), plan.rasters.end());
-  cloudlayer::ForwardScatteringSettings finestSettings;
-  finestSettings.rasterSize = finestRaster;
-  const cloudlayer::LinearImage finestRasterImage = splat(particles,
-    cloudlayer::computeForwardScattering(particles, toSun, finestSettings).incident, toSun, camera);
-  for (int raster : plan.rasters)
   {
-    cloudlayer::ForwardScatteringSettings settings;
-    settings.rasterSize = raster;
-    cloudlayer::ForwardScatteringResult shading;
-    int runs = 0;
-    const double ms = medianMs(plan.cheapRuns,
-      [&] { shading = cloudlayer::computeForwardScattering(particles, toSun, settings); }, &runs);
-    const cloudlayer::LinearImage image = splat(particles, shading.incident, toSun, camera);
-    const double err = cloudlayer::relRmse(image.view(), reference.view());
-    study.row("raster", raster, ms, err, raster == defaults.rasterSize,
-      { { "runs", runs }, { "pixel_m", shading.pixelSizeM },
-        { "rel_rmse_vs_finest", cloudlayer::relRmse(image.view(), finestRasterImage.view()) } });
+    std::vector<cloudlayer::ForwardScatteringResult> shading(plan.rasters.size());
+    std::vector<std::function<void()>> jobs;
+    for (std::size_t i = 0; i < plan.rasters.size(); ++i)
+    {
+      jobs.push_back([&, i] {
+        cloudlayer::ForwardScatteringSettings settings;
+        settings.rasterSize = plan.rasters[i];
+        shading[i] = cloudlayer::computeForwardScattering(particles, toSun, settings);
+      });
+    }
+    const std::vector<Timing> timings = interleavedMedians(jobs, plan.cheapRuns);
+    std::vector<cloudlayer::LinearImage> images;
+    for (const auto& sh : shading)
+    {
+      images.push_back(splat(particles, sh.incident, toSun, camera));
+    }
+    const std::size_t finest = std::size_t(
+      std::max_element(plan.rasters.begin(), plan.rasters.end()) - plan.rasters.begin());
+    for (std::size_t i = 0; i < plan.rasters.size(); ++i)
+    {
+      const double err = cloudlayer::relRmse(images[i].view(), reference.view());
+      study.row("raster", plan.rasters[i], timings[i].ms, err, plan.rasters[i] == defaults.rasterSize,
+        { { "runs", timings[i].runs }, { "pixel_m", shading[i].pixelSizeM },
+          { "rel_rmse_vs_finest", cloudlayer::relRmse(images[i].view(), images[finest].view()) } });
+    }
   }
 
   // Shading method: the CPU path and the paper's GPU read-back in 8 bits and in float.
@@ -316,38 +360,49 @@ void forwardModelGroups(Study& study, const Plan& plan)
     { "default", "cpu_float" }, { "default_of", "the scenes' shading (SceneClouds.h: computeForwardScattering)" },
     { "default_why", "GpuForwardScattering.h: the read-back stalls the pipeline once per particle; the CPU path runs "
                      "the same recurrence in float without the stall" } };
-  {
-    cloudlayer::ForwardScatteringResult shading;
-    int runs = 0;
-    const double ms = medianMs(
-      plan.cheapRuns, [&] { shading = cloudlayer::computeForwardScattering(particles, toSun, defaults); }, &runs);
-    const double err = cloudlayer::relRmse(splat(particles, shading.incident, toSun, camera).view(), reference.view());
-    study.row("shading_method", "cpu_float", ms, err, true, { { "runs", runs } });
-  }
   cloudlayer::vtk::RenderContext* gl = study.options().gl;
-  if (gl)
   {
-    methodGroup["renderer"] = gl->glInfo().renderer;
-    for (auto format : { cloudlayer::vtk::LightRasterFormat::Rgba8, cloudlayer::vtk::LightRasterFormat::Rgba32F })
+    std::vector<std::string> names{ "cpu_float" };
+    std::vector<cloudlayer::vtk::LightRasterFormat> formats;
+    if (gl)
     {
-      gl->renderWindow()->MakeCurrent();
-      cloudlayer::ForwardScatteringResult shading;
-      std::vector<double> readbackUs;
-      int runs = 0;
-      const double ms = medianMs(plan.gpuRuns, [&] {
+      methodGroup["renderer"] = gl->glInfo().renderer;
+      formats = { cloudlayer::vtk::LightRasterFormat::Rgba8, cloudlayer::vtk::LightRasterFormat::Rgba32F };
+      for (auto format : formats)
+      {
+        names.push_back(std::string("gl_readback_") + cloudlayer::vtk::lightRasterFormatName(format));
+      }
+    }
+    std::vector<cloudlayer::ForwardScatteringResult> shading(names.size());
+    std::vector<std::vector<double>> readbackUs(names.size());
+    std::vector<std::function<void()>> jobs{ [&] {
+      shading[0] = cloudlayer::computeForwardScattering(particles, toSun, defaults);
+    } };
+    for (std::size_t i = 1; i < names.size(); ++i)
+    {
+      jobs.push_back([&, i] {
+        gl->renderWindow()->MakeCurrent();
         cloudlayer::vtk::GpuForwardScatteringStats stats;
-        shading = cloudlayer::vtk::computeForwardScatteringGpu(
-          gl->renderWindow(), particles, toSun, defaults, format, &stats);
-        readbackUs.push_back(stats.readbackUsPerParticle());
-      }, &runs);
-      const double err = cloudlayer::relRmse(splat(particles, shading.incident, toSun, camera).view(), reference.view());
-      study.row("shading_method", std::string("gl_readback_") + cloudlayer::vtk::lightRasterFormatName(format), ms,
-        err, false,
-        { { "runs", runs }, { "renderer", gl->glInfo().renderer },
-          { "readback_us_per_particle", cloudlayer::percentile(readbackUs, 50.0) } });
+        shading[i] = cloudlayer::vtk::computeForwardScatteringGpu(
+          gl->renderWindow(), particles, toSun, defaults, formats[i - 1], &stats);
+        readbackUs[i].push_back(stats.readbackUsPerParticle());
+      });
+    }
+    const std::vector<Timing> timings = interleavedMedians(jobs, gl ? plan.gpuRuns : plan.cheapRuns);
+    for (std::size_t i = 0; i < names.size(); ++i)
+    {
+      const double err =
+        cloudlayer::relRmse(splat(particles, shading[i].incident, toSun, camera).view(), reference.view());
+      ordered_json extra{ { "runs", timings[i].runs } };
+      if (i > 0)
+      {
+        extra["renderer"] = gl->glInfo().renderer;
+        extra["readback_us_per_particle"] = cloudlayer::percentile(readbackUs[i], 50.0);
+      }
+      study.row("shading_method", names[i], timings[i].ms, err, i == 0, extra);
     }
   }
-  else
+  if (!gl)
   {
     methodGroup["missing"] = { { { "value", "gl_readback_u8" }, { "why", study.options().glMissing } },
       { { "value", "gl_readback_f32" }, { "why", study.options().glMissing } } };
@@ -382,16 +437,28 @@ void forwardModelGroups(Study& study, const Plan& plan)
         std::string(cloudlayer::cloudTypeName(plan.cloudA)) + " is " + std::to_string(builderDefault) },
     { "default_why", "SceneClouds.h: 24 clouds of 600 particles keep a 1280x720 llvmpipe frame near a second outside "
                      "clouds: a frame-time budget, set by the GL splat fill, which this study's ms does not hold" } });
+  std::vector<cloudlayer::Particles> clouds;
   for (std::size_t count : plan.particleCounts)
   {
-    const cloudlayer::Particles p = count == finest ? finestCloud : build(plan.cloudA, count);
-    cloudlayer::ForwardScatteringResult shading;
-    std::vector<glm::vec3> colours;
-    int runs = 0;
-    const double ms = medianMs(plan.cheapRuns, [&] {
-      shading = cloudlayer::computeForwardScattering(p, toSun, defaults);
-      colours = cloudlayer::computeEyeScattering(p, shading.incident, toSun, cameraP.eye);
-    }, &runs);
+    clouds.push_back(count == finest ? finestCloud : build(plan.cloudA, count));
+  }
+  std::vector<std::vector<glm::vec3>> particleColours(clouds.size());
+  std::vector<std::function<void()>> particleJobs;
+  for (std::size_t i = 0; i < clouds.size(); ++i)
+  {
+    particleJobs.push_back([&, i] {
+      const auto shading = cloudlayer::computeForwardScattering(clouds[i], toSun, defaults);
+      particleColours[i] = cloudlayer::computeEyeScattering(clouds[i], shading.incident, toSun, cameraP.eye);
+    });
+  }
+  const std::vector<Timing> particleTimings = interleavedMedians(particleJobs, plan.cheapRuns);
+  for (std::size_t i = 0; i < clouds.size(); ++i)
+  {
+    const std::size_t count = plan.particleCounts[i];
+    const cloudlayer::Particles& p = clouds[i];
+    const std::vector<glm::vec3>& colours = particleColours[i];
+    const double ms = particleTimings[i].ms;
+    const int runs = particleTimings[i].runs;
     const cloudlayer::LinearImage image = cloudlayer::compositeSplats(p, colours, cameraP);
     const double err = cloudlayer::relRmse(image.view(), finestReference.view());
     ordered_json extra{ { "runs", runs } };
@@ -509,26 +576,31 @@ void monteCarloGroups(Study& study, const Plan& plan)
   const std::vector<Model> models{ { "single_scattering", false, std::nullopt },
     { "forward_scattering", true, std::nullopt }, { "forward_scattering_octaves", true, octaves },
     { "forward_scattering_octaves_series", true, cloudlayer::seriesFitOctaves() } };
-  for (const Model& m : models)
+  std::vector<cloudlayer::LinearImage> modelImages(models.size());
+  std::vector<std::function<void()>> modelJobs;
+  for (std::size_t i = 0; i < models.size(); ++i)
   {
-    cloudlayer::ForwardScatteringSettings settings;
-    settings.forwardScattering = m.forward;
-    cloudlayer::EyeScatteringSettings eye;
-    eye.multipleScattering = m.octaves;
-    cloudlayer::LinearImage image;
-    int runs = 0;
-    const double ms = medianMs(plan.cheapRuns, [&] {
+    modelJobs.push_back([&, i] {
+      cloudlayer::ForwardScatteringSettings settings;
+      settings.forwardScattering = models[i].forward;
+      cloudlayer::EyeScatteringSettings eye;
+      eye.multipleScattering = models[i].octaves;
       const auto shading = cloudlayer::computeForwardScattering(particles, toSun, settings);
-      image = splat(particles, shading.incident, toSun, camera, eye);
-    }, &runs);
+      modelImages[i] = splat(particles, shading.incident, toSun, camera, eye);
+    });
+  }
+  const std::vector<Timing> modelTimings = interleavedMedians(modelJobs, plan.cheapRuns);
+  for (std::size_t i = 0; i < models.size(); ++i)
+  {
+    const Model& m = models[i];
     double err = 0.0;
-    ordered_json extra = againstMonteCarlo(image, mc, err);
-    extra["runs"] = runs;
+    ordered_json extra = againstMonteCarlo(modelImages[i], mc, err);
+    extra["runs"] = modelTimings[i].runs;
     if (m.octaves)
     {
       extra["octaves"] = cloudlayer::octavesName(*m.octaves);
     }
-    study.row("scattering", m.name, ms, err, m.name == "forward_scattering_octaves", extra);
+    study.row("scattering", m.name, modelTimings[i].ms, err, m.name == "forward_scattering_octaves", extra);
   }
   {
     cloudlayer::ReferenceSettings settings;
@@ -553,27 +625,32 @@ void monteCarloGroups(Study& study, const Plan& plan)
                "rel_rmse_with_octaves with the scenes' octaves added" },
     { "default", defaults.gammaSr }, { "default_of", "ForwardScatteringSettings::gammaSr" },
     { "default_why", "DESIGN.md §2: SkyWorks's 0.09 sr" } });
-  for (double gamma : plan.gammas)
+  std::vector<cloudlayer::LinearImage> gammaImages(plan.gammas.size());
+  std::vector<std::vector<glm::vec3>> gammaIncident(plan.gammas.size());
+  std::vector<std::function<void()>> gammaJobs;
+  for (std::size_t i = 0; i < plan.gammas.size(); ++i)
   {
-    cloudlayer::ForwardScatteringSettings settings;
-    settings.gammaSr = gamma;
-    cloudlayer::LinearImage image;
-    std::vector<glm::vec3> incident;
-    int runs = 0;
-    const double ms = medianMs(plan.cheapRuns, [&] {
-      incident = cloudlayer::computeForwardScattering(particles, toSun, settings).incident;
-      image = splat(particles, incident, toSun, camera);
-    }, &runs);
+    gammaJobs.push_back([&, i] {
+      cloudlayer::ForwardScatteringSettings settings;
+      settings.gammaSr = plan.gammas[i];
+      gammaIncident[i] = cloudlayer::computeForwardScattering(particles, toSun, settings).incident;
+      gammaImages[i] = splat(particles, gammaIncident[i], toSun, camera);
+    });
+  }
+  const std::vector<Timing> gammaTimings = interleavedMedians(gammaJobs, plan.cheapRuns);
+  for (std::size_t i = 0; i < plan.gammas.size(); ++i)
+  {
+    const double gamma = plan.gammas[i];
     double err = 0.0;
-    ordered_json extra = againstMonteCarlo(image, mc, err);
+    ordered_json extra = againstMonteCarlo(gammaImages[i], mc, err);
     cloudlayer::EyeScatteringSettings eye;
     eye.multipleScattering = octaves;
     double withOctaves = 0.0;
-    againstMonteCarlo(splat(particles, incident, toSun, camera, eye), mc, withOctaves);
+    againstMonteCarlo(splat(particles, gammaIncident[i], toSun, camera, eye), mc, withOctaves);
     extra["rel_rmse_with_octaves"] = withOctaves;
     extra["f_gamma"] = defaults.phase.forwardConeFraction(gamma);
-    extra["runs"] = runs;
-    study.row("gamma_sr", gamma, ms, err, gamma == defaults.gammaSr, extra);
+    extra["runs"] = gammaTimings[i].runs;
+    study.row("gamma_sr", gamma, gammaTimings[i].ms, err, gamma == defaults.gammaSr, extra);
   }
 }
 

@@ -96,6 +96,10 @@ add_test(NAME accuracy_quick_json_keys
   COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_LIST_DIR}/check_accuracy_json.py
     ${CLI_OUT}/accuracy_quick/accuracy.json)
 set_tests_properties(accuracy_quick_json_keys PROPERTIES LABELS gl FIXTURES_REQUIRED accuracy_quick_json)
+# Without a GL context the study still runs; the GPU rows are listed as not measured, with why.
+set(CLI_DEFS "-DSTDOUT_REGEX=GPU read-back rows skipped \\(no GL context: backend x: DISPLAY is not set"
+  -DFILE_EXISTS=${CLI_OUT}/accuracy_no_gl/report.md -DUNSET_ENV=DISPLAY)
+cli_test(accuracy_no_gl unit 0 accuracy --quick --backend x --out ${CLI_OUT}/accuracy_no_gl)
 
 # sim_demo sun (CONTRACTS.md §5): the JSON keys in order on SPA's example (its values to SPA's
 # 0.001 degrees), the defaults, a pole; bad input gives one line and exit 2.
