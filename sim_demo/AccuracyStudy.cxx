@@ -8,7 +8,9 @@
 //    the same gamma would only measure the discretisation;
 //  - the re-shade threshold: the cloud shaded exactly for the sun of the moment (the stale
 //    shading's own error; both splatted the same way).
-// Timings are medians of several runs where a run is cheap, one run where it takes seconds.
+// Timings are medians of several runs where a run is cheap (the values of a setting timed in
+// shuffled rounds, on the calling thread's CPU clock where the work runs on it alone; see
+// TimeBase), one run where it takes seconds.
 #include "AccuracyStudy.h"
 
 #include <algorithm>
@@ -17,8 +19,11 @@
 #include <iomanip>
 #include <functional>
 #include <map>
+#include <numeric>
 #include <optional>
 #include <sstream>
+
+#include <time.h>
 
 #include <glm/geometric.hpp>
 #include <vtkRenderWindow.h>
@@ -33,6 +38,7 @@
 #include "cloudlayer/MonteCarloRenderer.h"
 #include "cloudlayer/MultipleScatteringAmbient.h"
 #include "cloudlayer/ParetoFront.h"
+#include "cloudlayer/Random.h"
 #include "cloudlayer/ReferenceRenderer.h"
 #include "cloudlayer/ReshadeRule.h"
 #include "cloudlayer/ReshadeSchedule.h"
@@ -55,61 +61,73 @@ double msSince(Clock::time_point start)
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
 }
 
-/// The median wall time (ms) of at least `minRuns` calls of `f`; a cheap `f` (the machine is
-/// shared and noisy) runs more, until the calls took MEDIAN_BUDGET_MS together or MAX_RUNS were
-/// made. `runs` gets the count.
 constexpr double MEDIAN_BUDGET_MS = 150.0;
 constexpr int MAX_RUNS = 21;
 
-template <class F>
-double medianMs(int minRuns, F&& f, int* runs = nullptr)
+/// CPU time of the calling thread (ms).
+double threadCpuMs()
 {
-  std::vector<double> ms;
-  double total = 0.0;
-  while (int(ms.size()) < minRuns || (total < MEDIAN_BUDGET_MS && int(ms.size()) < MAX_RUNS))
-  {
-    const auto start = Clock::now();
-    f();
-    ms.push_back(msSince(start));
-    total += ms.back();
-  }
-  if (runs)
-  {
-    *runs = int(ms.size());
-  }
-  return cloudlayer::percentile(ms, 50.0);
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return double(t.tv_sec) * 1e3 + double(t.tv_nsec) * 1e-6;
 }
+
+/// Which clock a group's `ms` is read from.
+enum class TimeBase
+{
+  /// CPU time of the calling thread: for work that runs on it alone (pass 1, the eye pass and
+  /// the compositor of these clouds: parallelFor keeps loops under PARALLEL_MIN_ITEMS on the
+  /// caller). On this shared 2-core machine a run is preempted by other processes for a whole
+  /// time slice (measured: 1.65 ms runs coming out at 9.7 ms in 40% of the rounds), which makes
+  /// medians of wall time bimodal; the thread's CPU time is the work itself.
+  ThreadCpu,
+  /// Wall time: for work on other threads (llvmpipe's, the GPU's).
+  Wall,
+};
 
 struct Timing
 {
-  double ms = 0.0; ///< median
+  double ms = 0.0;     ///< the median on the group's clock
+  double wallMs = 0.0; ///< the median wall time
   int runs = 0;
 };
 
-/// Times `jobs` in rounds (job 0, 1, ..., n - 1, then again), so that a change in the shared
-/// machine's load hits every value of a setting alike: at least `minRuns` rounds, more while the
-/// rounds took less than MEDIAN_BUDGET_MS per job and fewer than MAX_RUNS were made. The median
-/// of each job's times.
-std::vector<Timing> interleavedMedians(const std::vector<std::function<void()>>& jobs, int minRuns)
+/// Times `jobs` in rounds (each job once, in a shuffled order, then again), so that a change in
+/// the shared machine's load hits every value of a setting alike: at least `minRuns` rounds,
+/// more while the rounds took less than MEDIAN_BUDGET_MS per job and fewer than MAX_RUNS were
+/// made. The medians of each job's times.
+std::vector<Timing> interleavedMedians(const std::vector<std::function<void()>>& jobs, int minRuns,
+  TimeBase base = TimeBase::ThreadCpu)
 {
-  std::vector<std::vector<double>> ms(jobs.size());
+  std::vector<std::vector<double>> wall(jobs.size());
+  std::vector<std::vector<double>> cpu(jobs.size());
   double total = 0.0;
   int rounds = 0;
+  std::vector<std::size_t> order(jobs.size());
+  std::iota(order.begin(), order.end(), std::size_t(0));
+  cloudlayer::Random rng = cloudlayer::Random::stream(1, 0);
   while (rounds < minRuns || (total < MEDIAN_BUDGET_MS * double(jobs.size()) && rounds < MAX_RUNS))
   {
-    for (std::size_t i = 0; i < jobs.size(); ++i)
+    for (std::size_t k = order.size(); k > 1; --k)
     {
+      std::swap(order[k - 1], order[std::min(k - 1, std::size_t(rng.uniform() * double(k)))]);
+    }
+    for (const std::size_t i : order)
+    {
+      const double cpu0 = threadCpuMs();
       const auto start = Clock::now();
       jobs[i]();
-      ms[i].push_back(msSince(start));
-      total += ms[i].back();
+      wall[i].push_back(msSince(start));
+      cpu[i].push_back(threadCpuMs() - cpu0);
+      total += wall[i].back();
     }
     ++rounds;
   }
   std::vector<Timing> out;
-  for (const auto& m : ms)
+  for (std::size_t i = 0; i < jobs.size(); ++i)
   {
-    out.push_back({ cloudlayer::percentile(m, 50.0), rounds });
+    const double w = cloudlayer::percentile(wall[i], 50.0);
+    out.push_back({ base == TimeBase::Wall ? w : cloudlayer::percentile(cpu[i], 50.0), w, rounds });
   }
   return out;
 }
@@ -316,8 +334,8 @@ void forwardModelGroups(Study& study, const Plan& plan)
   // Light raster.
   study.group({ { "setting", "raster" }, { "title", "Light-raster resolution (pixels a side)" },
     { "cloud", cloud }, { "camera", cam }, { "sun", sun }, { "reference", referenceJson },
-    { "ms_measures", "pass 1 on the CPU (computeForwardScattering), median of " +
-        std::to_string(plan.cheapRuns) + " runs or more (runs)" },
+    { "ms_measures", "pass 1 on the CPU (computeForwardScattering): the median over " +
+        std::to_string(plan.cheapRuns) + " or more interleaved runs (runs) of the calling thread's CPU time (the work itself, free of the shared machine's preemptions; wall_ms: the median wall time)" },
     { "error", "rel_rmse of the splatted cloud (eye pass + CPU compositor) against the reference; "
                "rel_rmse_vs_finest against the same splats with the finest raster measured (the raster's own error)" },
     { "default", defaults.rasterSize }, { "default_of", "ForwardScatteringSettings::rasterSize" },
@@ -345,22 +363,23 @@ void forwardModelGroups(Study& study, const Plan& plan)
     {
       const double err = cloudlayer::relRmse(images[i].view(), reference.view());
       study.row("raster", plan.rasters[i], timings[i].ms, err, plan.rasters[i] == defaults.rasterSize,
-        { { "runs", timings[i].runs }, { "pixel_m", shading[i].pixelSizeM },
+        { { "runs", timings[i].runs }, { "wall_ms", timings[i].wallMs }, { "pixel_m", shading[i].pixelSizeM },
           { "rel_rmse_vs_finest", cloudlayer::relRmse(images[i].view(), images[finest].view()) } });
     }
   }
 
   // Shading method: the CPU path and the paper's GPU read-back in 8 bits and in float.
+  cloudlayer::vtk::RenderContext* gl = study.options().gl;
   ordered_json methodGroup{ { "setting", "shading_method" },
     { "title", "Pass 1 on the CPU in float vs the GPU read-back (8-bit, float)" }, { "cloud", cloud },
     { "camera", cam }, { "sun", sun }, { "reference", referenceJson },
-    { "ms_measures", "pass 1 (CPU path, or computeForwardScatteringGpu with its set-up), median of " +
-        std::to_string(plan.cheapRuns) + " (CPU) and " + std::to_string(plan.gpuRuns) + " (GPU) runs or more (runs), default raster and gamma" },
+    { "ms_measures", "pass 1 (CPU path, or computeForwardScatteringGpu with its set-up) at the default raster and gamma: "
+        "the median wall time over " + std::to_string(gl ? plan.gpuRuns : plan.cheapRuns) +
+        " or more interleaved runs (runs); wall time for all three, since the GPU path works on the GL's threads" },
     { "error", "rel_rmse of the splatted cloud (the same eye pass and CPU compositor for every method) against the reference" },
     { "default", "cpu_float" }, { "default_of", "the scenes' shading (SceneClouds.h: computeForwardScattering)" },
     { "default_why", "GpuForwardScattering.h: the read-back stalls the pipeline once per particle; the CPU path runs "
                      "the same recurrence in float without the stall" } };
-  cloudlayer::vtk::RenderContext* gl = study.options().gl;
   {
     std::vector<std::string> names{ "cpu_float" };
     std::vector<cloudlayer::vtk::LightRasterFormat> formats;
@@ -388,7 +407,8 @@ void forwardModelGroups(Study& study, const Plan& plan)
         readbackUs[i].push_back(stats.readbackUsPerParticle());
       });
     }
-    const std::vector<Timing> timings = interleavedMedians(jobs, gl ? plan.gpuRuns : plan.cheapRuns);
+    const std::vector<Timing> timings =
+      interleavedMedians(jobs, gl ? plan.gpuRuns : plan.cheapRuns, TimeBase::Wall);
     for (std::size_t i = 0; i < names.size(); ++i)
     {
       const double err =
@@ -429,8 +449,9 @@ void forwardModelGroups(Study& study, const Plan& plan)
     { "sun", sun },
     { "reference", { { "renderer", "reference renderer of the finest build (" + std::to_string(finest) + " particles)" },
                      { "spacing_m", finestVolume.spacingM() }, { "ms", finestMs } } },
-    { "ms_measures", "pass 1 and the eye pass on the CPU (what a re-shade and a frame's colours cost), median of " +
-        std::to_string(plan.cheapRuns) + " runs or more (runs); the GL splat fill each particle costs per frame is not in it (needs the cloud pass)" },
+    { "ms_measures", "pass 1 and the eye pass on the CPU (what a re-shade and a frame's colours cost): the median over " +
+        std::to_string(plan.cheapRuns) + " or more interleaved runs (runs) of the calling thread's CPU time (the work itself, free of the shared machine's preemptions; wall_ms: the median wall time); the GL splat fill each "
+        "particle costs per frame is not in it (needs the cloud pass)" },
     { "error", "rel_rmse against the finest build's reference image; rel_rmse_own_reference against the reference image of the same particles" },
     { "default", sceneDefault },
     { "default_of", "scenes (SceneCloudBudget::particlesPerCloud); CloudBuilder's own default for " +
@@ -459,9 +480,10 @@ void forwardModelGroups(Study& study, const Plan& plan)
     const std::vector<glm::vec3>& colours = particleColours[i];
     const double ms = particleTimings[i].ms;
     const int runs = particleTimings[i].runs;
+    const double wallMs = particleTimings[i].wallMs;
     const cloudlayer::LinearImage image = cloudlayer::compositeSplats(p, colours, cameraP);
     const double err = cloudlayer::relRmse(image.view(), finestReference.view());
-    ordered_json extra{ { "runs", runs } };
+    ordered_json extra{ { "runs", runs }, { "wall_ms", wallMs } };
     if (count == sceneDefault)
     {
       extra["default_of"] = "scenes (SceneCloudBudget::particlesPerCloud)";
@@ -552,8 +574,9 @@ void monteCarloGroups(Study& study, const Plan& plan)
     { "spp", plan.spp }, { "size", plan.sizeB }, { "ms", mc.ms }, { "noise_rel_rmse", mc.noiseRelRmse },
     { "note", "kept small (a small image, few samples) to bound the run; rel_rmse includes the reference's own "
               "noise (noise_rel_rmse, added in quadrature), rel_rmse_noise_corrected takes it out" } };
-  const std::string pipelineMs = "the whole image on the CPU (pass 1, eye pass, compositor), median of " +
-    std::to_string(plan.cheapRuns) + " runs or more (runs); the references: one run";
+  const std::string pipelineMs = "the whole image on the CPU (pass 1, eye pass, compositor): the median over " +
+    std::to_string(plan.cheapRuns) + " or more interleaved runs (runs) of the calling thread's CPU time (the work itself, free of the shared machine's preemptions; wall_ms: the median wall time); the references (on all cores): "
+    "the wall time of one run";
 
   // The scattering model.
   const cloudlayer::MultipleScatteringOctaves octaves;
@@ -596,6 +619,7 @@ void monteCarloGroups(Study& study, const Plan& plan)
     double err = 0.0;
     ordered_json extra = againstMonteCarlo(modelImages[i], mc, err);
     extra["runs"] = modelTimings[i].runs;
+    extra["wall_ms"] = modelTimings[i].wallMs;
     if (m.octaves)
     {
       extra["octaves"] = cloudlayer::octavesName(*m.octaves);
@@ -650,6 +674,7 @@ void monteCarloGroups(Study& study, const Plan& plan)
     extra["rel_rmse_with_octaves"] = withOctaves;
     extra["f_gamma"] = defaults.phase.forwardConeFraction(gamma);
     extra["runs"] = gammaTimings[i].runs;
+    extra["wall_ms"] = gammaTimings[i].wallMs;
     study.row("gamma_sr", gamma, gammaTimings[i].ms, err, gamma == defaults.gammaSr, extra);
   }
 }
@@ -694,9 +719,10 @@ void reshadeGroup(Study& study, const Plan& plan)
     throw cloudlayer::RuntimeFailure("sim_demo accuracy: the simulated day has no daylight");
   }
   cloudlayer::ForwardScatteringResult noonShading;
-  int pass1Runs = 0;
-  const double pass1Ms = medianMs(
-    plan.cheapRuns, [&] { noonShading = cloudlayer::computeForwardScattering(particles, noon, defaults); }, &pass1Runs);
+  const Timing pass1 = interleavedMedians(
+    { [&] { noonShading = cloudlayer::computeForwardScattering(particles, noon, defaults); } }, plan.cheapRuns)[0];
+  const double pass1Ms = pass1.ms;
+  const int pass1Runs = pass1.runs;
   const double daylightH = double(day.size()) * plan.dayStepS / 3600.0;
   study.group({ { "setting", "reshade_threshold_deg" },
     { "title", "Sun-change threshold that triggers re-shading (degrees), over a simulated day" },
@@ -706,9 +732,9 @@ void reshadeGroup(Study& study, const Plan& plan)
                { "step_s", plan.dayStepS }, { "daylight_h", daylightH }, { "noon_elevation_deg", noonElevation },
                { "ephemeris", "sunAndMoonPosition (Ephemeris.h), geometric direction; the sun above the horizon" } } },
     { "reference", { { "renderer", "the same splats shaded exactly for the sun of the moment (pass 1 re-run)" } } },
-    { "ms_measures", "re-shades over the day x pass 1 ms (" + std::to_string(pass1Ms) + " ms, median of " +
-        std::to_string(pass1Runs) + " runs at the noon sun): the shading work of a day; each re-shade is also "
-        "one frame that carries a pass 1" },
+    { "ms_measures", "re-shades over the day x pass 1 ms (" + std::to_string(pass1Ms) + " ms: the median over " +
+        std::to_string(pass1Runs) + " runs at the noon sun of the calling thread's CPU time (the work itself, free of the shared machine's preemptions)): the shading work of a day; "
+        "each re-shade is also one frame that carries a pass 1" },
     { "error", "max over " + std::to_string(plan.evaluatedIntervals) +
         " intervals between re-shades spread evenly through the day, each at its last step before the next "
         "re-shade (the stalest): rel_rmse of the cloud with pass 1 from the last re-shade's sun against pass 1 "

@@ -73,7 +73,6 @@ def run(data, outdir):
 
 def accuracy_axes(ax, setting, rows, default):
     xs = [r["ms"] for r in rows]
-    ys = [r["rel_rmse"] for r in rows]
     off = [r for r in rows if not r["pareto"]]
     on = sorted((r for r in rows if r["pareto"]), key=lambda r: r["ms"])
     ax.scatter([r["ms"] for r in off], [r["rel_rmse"] for r in off], s=22, color="tab:gray",
@@ -94,8 +93,7 @@ def accuracy_axes(ax, setting, rows, default):
     ax.set_ylabel("rel_rmse")
     ax.set_title(setting, fontsize=9)
     ax.grid(alpha=0.3)
-    if ys and max(ys) > 0:
-        ax.set_ylim(bottom=0)
+    ax.margins(0.12)
 
 
 def accuracy(data, outdir):
