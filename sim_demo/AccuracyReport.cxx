@@ -22,6 +22,9 @@ namespace
 // scattering group the references (ray marcher, Monte Carlo) are not candidates: they are the
 // yardstick, not a real-time setting.
 const cloudlayer::ParetoTolerance TOLERANCE{ 0.01, 0.0 };
+// Times within this fraction of each other are equal on this shared machine (medians of the
+// CPU clock repeat to 1-2% between runs; see AccuracyStudy.cxx's TimeBase).
+constexpr double NOISE_FRACTION = 0.05;
 
 bool isCandidate(const ordered_json& row)
 {
@@ -194,6 +197,23 @@ std::string verdictText(const ordered_json& group, const std::vector<const order
                        "time they are equal, and the dominating value is the more accurate. "
                      : ". ");
   }
+  // A setting whose values all cost the same (gamma): the front is decided by noise in ms.
+  double lo = 0.0;
+  double hi = 0.0;
+  for (const ordered_json* r : rows)
+  {
+    if (isCandidate(*r))
+    {
+      const double ms = (*r)["ms"].get<double>();
+      lo = lo == 0.0 ? ms : std::min(lo, ms);
+      hi = std::max(hi, ms);
+    }
+  }
+  if (lo > 0.0 && hi <= (1.0 + NOISE_FRACTION) * lo)
+  {
+    md << "Every value costs the same within timing noise (" << fixed(lo, 2) << " to " << fixed(hi, 2)
+       << " ms): which of them the front holds is decided by that noise; read this setting by its error alone. ";
+  }
   if (d.contains("rel_rmse_vs_finest"))
   {
     md << "Against the finest value's own image the default differs by rel_rmse "
@@ -211,13 +231,21 @@ std::string verdictText(const ordered_json& group, const std::vector<const order
       md << ", against the finest " << fixed(p["rel_rmse_vs_finest"].get<double>(), 4);
     }
     md << ")";
+    const double pMs = p["ms"].get<double>();
     if (p["value"] == d["value"])
     {
       md << ": the default is that value, where the front levels off.";
     }
-    else if (p["ms"].get<double>() < dMs)
+    else if (std::abs(pMs - dMs) <= NOISE_FRACTION * dMs)
     {
-      md << ": cheaper than the default and as accurate by that rule. Not changed here (the integrator decides).";
+      md << ": as fast as the default within timing noise (" << 100.0 * NOISE_FRACTION
+         << "%) and more accurate by " << fixed(dErr - p["rel_rmse"].get<double>(), 4)
+         << ". Not changed here (the integrator decides).";
+    }
+    else if (pMs < dMs)
+    {
+      md << ": " << fixed(dMs / std::max(1e-9, pMs), 1)
+         << "x cheaper than the default and as accurate by that rule. Not changed here (the integrator decides).";
     }
     else
     {
@@ -241,10 +269,17 @@ std::string accuracyReportMarkdown(const ordered_json& study, const std::vector<
   md << "# Accuracy against time\n\n";
   md << "`sim_demo accuracy" << (study["quick"].get<bool>() ? " --quick" : "")
      << "`: every setting that trades time for accuracy, one row per value (`accuracy.json`). "
-        "Time: wall-clock ms on this machine (median of several runs where a run is cheap); error: "
+        "Time: ms on this machine, the median of several runs where a run is cheap (on the calling thread's CPU "
+        "clock for CPU work, wall time for GPU work and the references; each group says which); error: "
         "rel_rmse (CONTRACTS.md §6) against each group's reference. `pareto`: no other value of the "
         "same setting is both no slower and no less accurate (ParetoFront.h).\n\n";
   md << "- Run time: " << fixed(study["seconds"].get<double>(), 1) << " s";
+  if (study.contains("load_average") && study["load_average"].is_array())
+  {
+    md << " (load average " << fixed(study["load_average"][0].get<double>(), 1) << " at the start, "
+       << fixed(study["load_average"][1].get<double>(), 1) << " at the end, on " << study.value("cpus", 0)
+       << " CPUs: wall times carry the other processes' load)";
+  }
   if (study["quick"].get<bool>())
   {
     md << " (**--quick**: a reduced set on a small cloud and tiny images, for the tests; its "

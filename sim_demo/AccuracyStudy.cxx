@@ -22,7 +22,9 @@
 #include <numeric>
 #include <optional>
 #include <sstream>
+#include <thread>
 
+#include <stdlib.h>
 #include <time.h>
 
 #include <glm/geometric.hpp>
@@ -786,6 +788,8 @@ void reshadeGroup(Study& study, const Plan& plan)
 ordered_json runAccuracyStudy(const AccuracyOptions& options)
 {
   const auto start = Clock::now();
+  double loadStart[1] = { -1.0 };
+  getloadavg(loadStart, 1);
   const Plan plan = makePlan(options.quick);
   Study study(options);
   forwardModelGroups(study, plan);
@@ -816,6 +820,10 @@ ordered_json runAccuracyStudy(const AccuracyOptions& options)
       { { "setting", "near_cloud_offscreen_resolution" }, { "values", "the offscreen target of near clouds' splats" },
         { "why", why } } });
   out["seconds"] = std::chrono::duration<double>(Clock::now() - start).count();
+  double loadEnd[1] = { -1.0 };
+  getloadavg(loadEnd, 1);
+  out["load_average"] = { loadStart[0], loadEnd[0] };
+  out["cpus"] = std::thread::hardware_concurrency();
   return out;
 }
 
