@@ -20,7 +20,8 @@ namespace fs = std::filesystem;
 
 int accuracyCommand(const Args& args)
 {
-  const CommandSpec spec{ "accuracy", "sim_demo accuracy [--out DIR] [--quick]",
+  const CommandSpec spec{ "accuracy",
+    "sim_demo accuracy [--out DIR] [--quick]",
     "Measure time and error of the settings that trade one for the other (light raster, gamma,\n"
     "CPU vs GPU shading, particles per cloud, the scattering model, the re-shade threshold over a\n"
     "day) against the reference renderers; write DIR/accuracy.json, DIR/report.md and plots of\n"
@@ -28,8 +29,10 @@ int accuracyCommand(const Args& args)
     "runs a reduced set in seconds. The GPU read-back rows need a GL context (--backend); without\n"
     "one they are listed as not measured.",
     { { "--out", "DIR", "output folder (default out/accuracy)" },
-      { "--quick", "", "a reduced set (seconds): fewer values, a small cloud, tiny images" }, backendOption() },
-    0, "" };
+      { "--quick", "", "a reduced set (seconds): fewer values, a small cloud, tiny images" },
+      backendOption() },
+    0,
+    "" };
   const ParsedArgs parsed = parseCommandLine(spec, args);
   if (parsed.has("--help"))
   {
@@ -64,7 +67,8 @@ int accuracyCommand(const Args& args)
   options.quick = parsed.has("--quick");
   options.gl = context.get();
   options.glMissing = glMissing;
-  options.progress = [](const std::string& line) { std::cout << "sim_demo accuracy: " << line << std::endl; };
+  options.progress = [](const std::string& line)
+  { std::cout << "sim_demo accuracy: " << line << std::endl; };
   const auto study = runAccuracyStudy(options);
   writeText((out / "accuracy.json").string(), study.dump(2) + "\n");
   const PlotResult plots = makePlots("accuracy", out / "accuracy.json", out);
@@ -72,9 +76,11 @@ int accuracyCommand(const Args& args)
   {
     std::cerr << "warning: " << plots.problem << "\n";
   }
-  writeText((out / "report.md").string(), accuracyReportMarkdown(study, plots.files, plots.problem));
-  std::cout << "sim_demo accuracy: " << study["rows"].size() << " rows in " << study["seconds"].get<double>()
-            << " s -> " << (out / "accuracy.json").string() << ", " << (out / "report.md").string() << "\n";
+  writeText(
+    (out / "report.md").string(), accuracyReportMarkdown(study, plots.files, plots.problem));
+  std::cout << "sim_demo accuracy: " << study["rows"].size() << " rows in "
+            << study["seconds"].get<double>() << " s -> " << (out / "accuracy.json").string()
+            << ", " << (out / "report.md").string() << "\n";
   return 0;
 }
 

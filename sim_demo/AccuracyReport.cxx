@@ -29,7 +29,8 @@ constexpr double NOISE_FRACTION = 0.05;
 bool isCandidate(const ordered_json& row)
 {
   const std::string v = row["value"].is_string() ? row["value"].get<std::string>() : "";
-  return !(row["setting"] == "scattering" && (v == "montecarlo" || v == "forward_model_ray_marched"));
+  return !(
+    row["setting"] == "scattering" && (v == "montecarlo" || v == "forward_model_ray_marched"));
 }
 
 std::string valueText(const ordered_json& v)
@@ -134,12 +135,14 @@ std::vector<std::pair<std::string, std::string>> extraColumns(const std::string&
   }
   if (setting == "gamma_sr")
   {
-    return { { "f_gamma", "f_gamma" }, { "rel_rmse_noise_corrected", "rel_rmse, MC noise taken out" },
+    return { { "f_gamma", "f_gamma" },
+      { "rel_rmse_noise_corrected", "rel_rmse, MC noise taken out" },
       { "rel_rmse_with_octaves", "rel_rmse with octaves" } };
   }
   if (setting == "reshade_threshold_deg")
   {
-    return { { "reshades", "re-shades" }, { "reshades_per_daylight_hour", "per daylight hour" },
+    return { { "reshades", "re-shades" },
+      { "reshades_per_daylight_hour", "per daylight hour" },
       { "max_stale_angle_deg", "max stale angle (deg)" },
       { "worst_at_utc_h", "worst at UTC h" } };
   }
@@ -160,7 +163,9 @@ std::string cell(const ordered_json& row, const std::string& key)
   return valueText(v);
 }
 
-std::string verdictText(const ordered_json& group, const std::vector<const ordered_json*>& rows, const Verdict& v)
+std::string verdictText(const ordered_json& group,
+  const std::vector<const ordered_json*>& rows,
+  const Verdict& v)
 {
   std::ostringstream md;
   const std::string def = valueText(group["default"]);
@@ -173,8 +178,8 @@ std::string verdictText(const ordered_json& group, const std::vector<const order
   const ordered_json& d = *v.primaryDefault;
   const double dMs = d["ms"].get<double>();
   const double dErr = d["rel_rmse"].get<double>();
-  md << "**Default " << def << "** (" << group["default_of"].get<std::string>() << "): " << fixed(dMs, 2)
-     << " ms, rel_rmse " << fixed(dErr, 4) << ", ";
+  md << "**Default " << def << "** (" << group["default_of"].get<std::string>()
+     << "): " << fixed(dMs, 2) << " ms, rel_rmse " << fixed(dErr, 4) << ", ";
   if (d["pareto"].get<bool>())
   {
     md << "on the Pareto front. ";
@@ -189,11 +194,13 @@ std::string verdictText(const ordered_json& group, const std::vector<const order
       const double err = (*r)["rel_rmse"].get<double>();
       if (r != v.primaryDefault && ms <= dMs && err <= dErr && (ms < dMs || err < dErr))
       {
-        md << " " << valueText((*r)["value"]) << " (" << fixed(ms, 2) << " ms, rel_rmse " << fixed(err, 4) << ")";
+        md << " " << valueText((*r)["value"]) << " (" << fixed(ms, 2) << " ms, rel_rmse "
+           << fixed(err, 4) << ")";
         onlyNoise = onlyNoise && ms >= 0.95 * dMs;
       }
     }
-    md << (onlyNoise ? "; the times are within 5% of each other, i.e. within this machine's timing noise: in "
+    md << (onlyNoise ? "; the times are within 5% of each other, i.e. within this machine's timing "
+                       "noise: in "
                        "time they are equal, and the dominating value is the more accurate. "
                      : ". ");
   }
@@ -211,8 +218,10 @@ std::string verdictText(const ordered_json& group, const std::vector<const order
   }
   if (lo > 0.0 && hi <= (1.0 + NOISE_FRACTION) * lo)
   {
-    md << "Every value costs the same within timing noise (" << fixed(lo, 2) << " to " << fixed(hi, 2)
-       << " ms): which of them the front holds is decided by that noise; read this setting by its error alone. ";
+    md << "Every value costs the same within timing noise (" << fixed(lo, 2) << " to "
+       << fixed(hi, 2)
+       << " ms): which of them the front holds is decided by that noise; read this setting by its "
+          "error alone. ";
   }
   if (d.contains("rel_rmse_vs_finest"))
   {
@@ -223,9 +232,9 @@ std::string verdictText(const ordered_json& group, const std::vector<const order
   {
     const ordered_json& p = *v.pick;
     md << "The cheapest front value within the tolerance of the best error ("
-       << fixed((*v.best)["rel_rmse"].get<double>(), 4) << " at " << valueText((*v.best)["value"]) << ") is **"
-       << valueText(p["value"]) << "** (" << fixed(p["ms"].get<double>(), 2) << " ms, rel_rmse "
-       << fixed(p["rel_rmse"].get<double>(), 4);
+       << fixed((*v.best)["rel_rmse"].get<double>(), 4) << " at " << valueText((*v.best)["value"])
+       << ") is **" << valueText(p["value"]) << "** (" << fixed(p["ms"].get<double>(), 2)
+       << " ms, rel_rmse " << fixed(p["rel_rmse"].get<double>(), 4);
     if (p.contains("rel_rmse_vs_finest"))
     {
       md << ", against the finest " << fixed(p["rel_rmse_vs_finest"].get<double>(), 4);
@@ -245,7 +254,8 @@ std::string verdictText(const ordered_json& group, const std::vector<const order
     else if (pMs < dMs)
     {
       md << ": " << fixed(dMs / std::max(1e-9, pMs), 1)
-         << "x cheaper than the default and as accurate by that rule. Not changed here (the integrator decides).";
+         << "x cheaper than the default and as accurate by that rule. Not changed here (the "
+            "integrator decides).";
     }
     else
     {
@@ -256,29 +266,34 @@ std::string verdictText(const ordered_json& group, const std::vector<const order
   }
   if (group.contains("default_why"))
   {
-    md << "\n\nWhy the default is what it is (as documented): " << group["default_why"].get<std::string>() << ".";
+    md << "\n\nWhy the default is what it is (as documented): "
+       << group["default_why"].get<std::string>() << ".";
   }
   return md.str();
 }
 } // namespace
 
-std::string accuracyReportMarkdown(const ordered_json& study, const std::vector<std::string>& plots,
+std::string accuracyReportMarkdown(const ordered_json& study,
+  const std::vector<std::string>& plots,
   const std::string& plotProblem)
 {
   std::ostringstream md;
   md << "# Accuracy against time\n\n";
-  md << "`sim_demo accuracy" << (study["quick"].get<bool>() ? " --quick" : "")
-     << "`: every setting that trades time for accuracy, one row per value (`accuracy.json`). "
-        "Time: ms on this machine, the median of several runs where a run is cheap (on the calling thread's CPU "
-        "clock for CPU work, wall time for GPU work and the references; each group says which); error: "
-        "rel_rmse (CONTRACTS.md §6) against each group's reference. `pareto`: no other value of the "
-        "same setting is both no slower and no less accurate (ParetoFront.h).\n\n";
+  md
+    << "`sim_demo accuracy" << (study["quick"].get<bool>() ? " --quick" : "")
+    << "`: every setting that trades time for accuracy, one row per value (`accuracy.json`). "
+       "Time: ms on this machine, the median of several runs where a run is cheap (on the calling "
+       "thread's CPU "
+       "clock for CPU work, wall time for GPU work and the references; each group says which); "
+       "error: "
+       "rel_rmse (CONTRACTS.md §6) against each group's reference. `pareto`: no other value of the "
+       "same setting is both no slower and no less accurate (ParetoFront.h).\n\n";
   md << "- Run time: " << fixed(study["seconds"].get<double>(), 1) << " s";
   if (study.contains("load_average") && study["load_average"].is_array())
   {
     md << " (load average " << fixed(study["load_average"][0].get<double>(), 1) << " at the start, "
-       << fixed(study["load_average"][1].get<double>(), 1) << " at the end, on " << study.value("cpus", 0)
-       << " CPUs: wall times carry the other processes' load)";
+       << fixed(study["load_average"][1].get<double>(), 1) << " at the end, on "
+       << study.value("cpus", 0) << " CPUs: wall times carry the other processes' load)";
   }
   if (study["quick"].get<bool>())
   {
@@ -286,16 +301,23 @@ std::string accuracyReportMarkdown(const ordered_json& study, const std::vector<
           "figures are not the study's)";
   }
   md << "\n- GPU rows: "
-     << (study["gl"].is_null() ? "not measured (" + study.value("gl_missing", std::string("no GL context")) + ")"
-                               : study["gl"]["renderer"].get<std::string>() + ", " +
-           study["gl"]["version"].get<std::string>() + " (" + study["gl"]["backend"].get<std::string>() + ")")
-     << "\n- The pick each default is compared with: the cheapest value on the front whose rel_rmse is within "
-     << TOLERANCE.absoluteError << " of the group's best (1% of the image's RMS radiance); the references "
-        "themselves are not candidates. Where a group's error has a floor that no value of the setting removes "
-        "(the splat model against the ray marcher), the rule says which values are as good as the best one, not "
+     << (study["gl"].is_null()
+            ? "not measured (" + study.value("gl_missing", std::string("no GL context")) + ")"
+            : study["gl"]["renderer"].get<std::string>() + ", " +
+                study["gl"]["version"].get<std::string>() + " (" +
+                study["gl"]["backend"].get<std::string>() + ")")
+     << "\n- The pick each default is compared with: the cheapest value on the front whose "
+        "rel_rmse is within "
+     << TOLERANCE.absoluteError
+     << " of the group's best (1% of the image's RMS radiance); the references "
+        "themselves are not candidates. Where a group's error has a floor that no value of the "
+        "setting removes "
+        "(the splat model against the ray marcher), the rule says which values are as good as the "
+        "best one, not "
         "how large each value's own error is: see the extra columns.\n\n";
 
-  md << "## Headline\n\n| setting | default | ms | rel_rmse | on the front | cheapest within tolerance | ms | rel_rmse | best rel_rmse (value) |\n"
+  md << "## Headline\n\n| setting | default | ms | rel_rmse | on the front | cheapest within "
+        "tolerance | ms | rel_rmse | best rel_rmse (value) |\n"
         "|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& group : study["settings"])
   {
@@ -314,14 +336,16 @@ std::string accuracyReportMarkdown(const ordered_json& study, const std::vector<
     }
     if (v.pick)
     {
-      md << valueText((*v.pick)["value"]) << " | " << fixed((*v.pick)["ms"].get<double>(), 2) << " | "
-         << fixed((*v.pick)["rel_rmse"].get<double>(), 4) << " | ";
+      md << valueText((*v.pick)["value"]) << " | " << fixed((*v.pick)["ms"].get<double>(), 2)
+         << " | " << fixed((*v.pick)["rel_rmse"].get<double>(), 4) << " | ";
     }
     else
     {
       md << "— | — | — | ";
     }
-    md << (v.best ? fixed((*v.best)["rel_rmse"].get<double>(), 4) + " (" + valueText((*v.best)["value"]) + ")" : "—")
+    md << (v.best ? fixed((*v.best)["rel_rmse"].get<double>(), 4) + " (" +
+                      valueText((*v.best)["value"]) + ")"
+                  : "—")
        << " |\n";
   }
   md << "\n";
@@ -339,10 +363,12 @@ std::string accuracyReportMarkdown(const ordered_json& study, const std::vector<
     const std::string setting = group["setting"].get<std::string>();
     const auto rows = rowsOf(study, setting);
     md << "## " << group["title"].get<std::string>() << " (`" << setting << "`)\n\n";
-    md << "- Cloud: " << group["cloud"].dump() << "\n- Camera: " << group["camera"]["how"].get<std::string>()
-       << ", " << group["camera"]["size"] << "x" << group["camera"]["size"] << " px, fov "
-       << group["camera"]["fov_deg"] << " deg\n- Sun: " << group["sun"].dump() << "\n- Reference: "
-       << group["reference"].dump() << "\n- ms: " << group["ms_measures"].get<std::string>()
+    md << "- Cloud: " << group["cloud"].dump()
+       << "\n- Camera: " << group["camera"]["how"].get<std::string>() << ", "
+       << group["camera"]["size"] << "x" << group["camera"]["size"] << " px, fov "
+       << group["camera"]["fov_deg"] << " deg\n- Sun: " << group["sun"].dump()
+       << "\n- Reference: " << group["reference"].dump()
+       << "\n- ms: " << group["ms_measures"].get<std::string>()
        << "\n- Error: " << group["error"].get<std::string>() << "\n";
     if (group.contains("renderer"))
     {
@@ -352,7 +378,8 @@ std::string accuracyReportMarkdown(const ordered_json& study, const std::vector<
     {
       for (const auto& m : group["missing"])
       {
-        md << "- Not measured: " << m["value"].get<std::string>() << " (" << m["why"].get<std::string>() << ")\n";
+        md << "- Not measured: " << m["value"].get<std::string>() << " ("
+           << m["why"].get<std::string>() << ")\n";
       }
     }
     md << "\n| value | ms | rel_rmse |";
@@ -376,7 +403,9 @@ std::string accuracyReportMarkdown(const ordered_json& study, const std::vector<
         md << " " << cell(*r, key) << " |";
       }
       md << " " << ((*r)["pareto"].get<bool>() ? "**yes**" : "no") << " | "
-         << ((*r)["default"].get<bool>() ? (r->contains("default_of") ? (*r)["default_of"].get<std::string>() : "default") : "")
+         << ((*r)["default"].get<bool>()
+                ? (r->contains("default_of") ? (*r)["default_of"].get<std::string>() : "default")
+                : "")
          << " |\n";
     }
     md << "\n" << verdictText(group, rows, judge(group, rows)) << "\n\n";

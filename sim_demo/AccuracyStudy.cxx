@@ -98,7 +98,8 @@ struct Timing
 /// the shared machine's load hits every value of a setting alike: at least `minRuns` rounds,
 /// more while the rounds took less than MEDIAN_BUDGET_MS per job and fewer than MAX_RUNS were
 /// made. The medians of each job's times.
-std::vector<Timing> interleavedMedians(const std::vector<std::function<void()>>& jobs, int minRuns,
+std::vector<Timing> interleavedMedians(const std::vector<std::function<void()>>& jobs,
+  int minRuns,
   TimeBase base = TimeBase::ThreadCpu)
 {
   std::vector<std::vector<double>> wall(jobs.size());
@@ -197,20 +198,24 @@ Plan makePlan(bool quick)
 
 ordered_json cloudJson(cloudlayer::CloudType type, std::size_t particles)
 {
-  return { { "type", std::string(cloudlayer::cloudTypeName(type)) }, { "seed", 1 },
+  return { { "type", std::string(cloudlayer::cloudTypeName(type)) },
+    { "seed", 1 },
     { "particles", particles } };
 }
 
 ordered_json cameraJson(const cloudlayer::PinholeCamera& c, const std::string& how)
 {
-  return { { "how", how }, { "eye", { c.eye.x, c.eye.y, c.eye.z } },
-    { "target", { c.target.x, c.target.y, c.target.z } }, { "fov_deg", c.fovYDeg },
+  return { { "how", how },
+    { "eye", { c.eye.x, c.eye.y, c.eye.z } },
+    { "target", { c.target.x, c.target.y, c.target.z } },
+    { "fov_deg", c.fovYDeg },
     { "size", c.width } };
 }
 
 ordered_json fixedSunJson(const glm::dvec3& toSun)
 {
-  return { { "elevation_deg", SUN_ELEVATION_DEG }, { "azimuth_deg", SUN_AZIMUTH_DEG },
+  return { { "elevation_deg", SUN_ELEVATION_DEG },
+    { "azimuth_deg", SUN_AZIMUTH_DEG },
     { "direction", { toSun.x, toSun.y, toSun.z } } };
 }
 
@@ -229,8 +234,10 @@ cloudlayer::PinholeCamera frame(const cloudlayer::Particles& p, int size)
 }
 
 /// The eye pass and the CPU compositor: the same for every shading compared.
-cloudlayer::LinearImage splat(const cloudlayer::Particles& p, const std::vector<glm::vec3>& incident,
-  const glm::dvec3& toSun, const cloudlayer::PinholeCamera& camera,
+cloudlayer::LinearImage splat(const cloudlayer::Particles& p,
+  const std::vector<glm::vec3>& incident,
+  const glm::dvec3& toSun,
+  const cloudlayer::PinholeCamera& camera,
   const cloudlayer::EyeScatteringSettings& eye = {})
 {
   const auto colours = cloudlayer::computeEyeScattering(p, incident, toSun, camera.eye, eye);
@@ -248,11 +255,19 @@ public:
 
   void group(ordered_json description) { mSettings.push_back(std::move(description)); }
 
-  ordered_json& row(const std::string& setting, ordered_json value, double ms, double relRmse,
-    bool isDefault, const ordered_json& extra = ordered_json::object())
+  ordered_json& row(const std::string& setting,
+    ordered_json value,
+    double ms,
+    double relRmse,
+    bool isDefault,
+    const ordered_json& extra = ordered_json::object())
   {
-    ordered_json r{ { "setting", setting }, { "value", std::move(value) }, { "ms", ms },
-      { "rel_rmse", relRmse }, { "pareto", false }, { "default", isDefault } };
+    ordered_json r{ { "setting", setting },
+      { "value", std::move(value) },
+      { "ms", ms },
+      { "rel_rmse", relRmse },
+      { "pareto", false },
+      { "default", isDefault } };
     for (const auto& [k, v] : extra.items())
     {
       r[k] = v;
@@ -261,8 +276,8 @@ public:
     if (mOptions.progress)
     {
       std::ostringstream line;
-      line << setting << " " << mRows.back()["value"].dump() << ": " << std::fixed << std::setprecision(2)
-           << ms << " ms, rel_rmse " << std::setprecision(4) << relRmse;
+      line << setting << " " << mRows.back()["value"].dump() << ": " << std::fixed
+           << std::setprecision(2) << ms << " ms, rel_rmse " << std::setprecision(4) << relRmse;
       mOptions.progress(line.str());
     }
     return mRows.back();
@@ -325,33 +340,50 @@ void forwardModelGroups(Study& study, const Plan& plan)
   const cloudlayer::ReferenceVolume volume(particles, toSun, referenceSettings);
   const cloudlayer::LinearImage reference = volume.render(camera);
   const double referenceMs = msSince(start);
-  study.progress("reference renderer, " + std::to_string(particles.size()) + " particles: " +
-    std::to_string(std::lround(referenceMs)) + " ms");
+  study.progress("reference renderer, " + std::to_string(particles.size()) +
+                 " particles: " + std::to_string(std::lround(referenceMs)) + " ms");
   const ordered_json cloud = cloudJson(plan.cloudA, particles.size());
   const ordered_json cam = cameraJson(camera, "framingCamera from the south (0, -1, 0.15)");
   const ordered_json sun = fixedSunJson(toSun);
-  const ordered_json referenceJson{ { "renderer", "reference (forward model ray marched, ReferenceRenderer.h)" },
-    { "spacing_m", volume.spacingM() }, { "ms", referenceMs } };
+  const ordered_json referenceJson{
+    { "renderer", "reference (forward model ray marched, ReferenceRenderer.h)" },
+    { "spacing_m", volume.spacingM() },
+    { "ms", referenceMs }
+  };
 
   // Light raster.
-  study.group({ { "setting", "raster" }, { "title", "Light-raster resolution (pixels a side)" },
-    { "cloud", cloud }, { "camera", cam }, { "sun", sun }, { "reference", referenceJson },
-    { "ms_measures", "pass 1 on the CPU (computeForwardScattering): the median over " +
-        std::to_string(plan.cheapRuns) + " or more interleaved runs (runs) of the calling thread's CPU time (the work itself, free of the shared machine's preemptions; wall_ms: the median wall time)" },
-    { "error", "rel_rmse of the splatted cloud (eye pass + CPU compositor) against the reference; "
-               "rel_rmse_vs_finest against the same splats with the finest raster measured (the raster's own error)" },
-    { "default", defaults.rasterSize }, { "default_of", "ForwardScatteringSettings::rasterSize" },
-    { "default_why", "ForwardScattering.h: about 16 m pixels over a 1 km cumulus, a few pixels per particle footprint" } });
+  study.group({ { "setting", "raster" },
+    { "title", "Light-raster resolution (pixels a side)" },
+    { "cloud", cloud },
+    { "camera", cam },
+    { "sun", sun },
+    { "reference", referenceJson },
+    { "ms_measures",
+      "pass 1 on the CPU (computeForwardScattering): the median over " +
+        std::to_string(plan.cheapRuns) +
+        " or more interleaved runs (runs) of the calling thread's CPU time (the work itself, free "
+        "of the shared machine's preemptions; wall_ms: the median wall time)" },
+    { "error",
+      "rel_rmse of the splatted cloud (eye pass + CPU compositor) against the reference; "
+      "rel_rmse_vs_finest against the same splats with the finest raster measured (the raster's "
+      "own error)" },
+    { "default", defaults.rasterSize },
+    { "default_of", "ForwardScatteringSettings::rasterSize" },
+    { "default_why",
+      "ForwardScattering.h: about 16 m pixels over a 1 km cumulus, a few pixels per particle "
+      "footprint" } });
   {
     std::vector<cloudlayer::ForwardScatteringResult> shading(plan.rasters.size());
     std::vector<std::function<void()>> jobs;
     for (std::size_t i = 0; i < plan.rasters.size(); ++i)
     {
-      jobs.push_back([&, i] {
-        cloudlayer::ForwardScatteringSettings settings;
-        settings.rasterSize = plan.rasters[i];
-        shading[i] = cloudlayer::computeForwardScattering(particles, toSun, settings);
-      });
+      jobs.push_back(
+        [&, i]
+        {
+          cloudlayer::ForwardScatteringSettings settings;
+          settings.rasterSize = plan.rasters[i];
+          shading[i] = cloudlayer::computeForwardScattering(particles, toSun, settings);
+        });
     }
     const std::vector<Timing> timings = interleavedMedians(jobs, plan.cheapRuns);
     std::vector<cloudlayer::LinearImage> images;
@@ -364,8 +396,14 @@ void forwardModelGroups(Study& study, const Plan& plan)
     for (std::size_t i = 0; i < plan.rasters.size(); ++i)
     {
       const double err = cloudlayer::relRmse(images[i].view(), reference.view());
-      study.row("raster", plan.rasters[i], timings[i].ms, err, plan.rasters[i] == defaults.rasterSize,
-        { { "runs", timings[i].runs }, { "wall_ms", timings[i].wallMs }, { "pixel_m", shading[i].pixelSizeM },
+      study.row("raster",
+        plan.rasters[i],
+        timings[i].ms,
+        err,
+        plan.rasters[i] == defaults.rasterSize,
+        { { "runs", timings[i].runs },
+          { "wall_ms", timings[i].wallMs },
+          { "pixel_m", shading[i].pixelSizeM },
           { "rel_rmse_vs_finest", cloudlayer::relRmse(images[i].view(), images[finest].view()) } });
     }
   }
@@ -373,48 +411,63 @@ void forwardModelGroups(Study& study, const Plan& plan)
   // Shading method: the CPU path and the paper's GPU read-back in 8 bits and in float.
   cloudlayer::vtk::RenderContext* gl = study.options().gl;
   ordered_json methodGroup{ { "setting", "shading_method" },
-    { "title", "Pass 1 on the CPU in float vs the GPU read-back (8-bit, float)" }, { "cloud", cloud },
-    { "camera", cam }, { "sun", sun }, { "reference", referenceJson },
-    { "ms_measures", "pass 1 (CPU path, or computeForwardScatteringGpu with its set-up) at the default raster and gamma: "
-        "the median wall time over " + std::to_string(gl ? plan.gpuRuns : plan.cheapRuns) +
-        " or more interleaved runs (runs); wall time for all three, since the GPU path works on the GL's threads" },
-    { "error", "rel_rmse of the splatted cloud (the same eye pass and CPU compositor for every method) against the reference" },
-    { "default", "cpu_float" }, { "default_of", "the scenes' shading (SceneClouds.h: computeForwardScattering)" },
-    { "default_why", "GpuForwardScattering.h: the read-back stalls the pipeline once per particle; the CPU path runs "
-                     "the same recurrence in float without the stall" } };
+    { "title", "Pass 1 on the CPU in float vs the GPU read-back (8-bit, float)" },
+    { "cloud", cloud },
+    { "camera", cam },
+    { "sun", sun },
+    { "reference", referenceJson },
+    { "ms_measures",
+      "pass 1 (CPU path, or computeForwardScatteringGpu with its set-up) at the default raster and "
+      "gamma: "
+      "the median wall time over " +
+        std::to_string(gl ? plan.gpuRuns : plan.cheapRuns) +
+        " or more interleaved runs (runs); wall time for all three, since the GPU path works on "
+        "the GL's threads" },
+    { "error",
+      "rel_rmse of the splatted cloud (the same eye pass and CPU compositor for every method) "
+      "against the reference" },
+    { "default", "cpu_float" },
+    { "default_of", "the scenes' shading (SceneClouds.h: computeForwardScattering)" },
+    { "default_why",
+      "GpuForwardScattering.h: the read-back stalls the pipeline once per particle; the CPU path "
+      "runs "
+      "the same recurrence in float without the stall" } };
   {
     std::vector<std::string> names{ "cpu_float" };
     std::vector<cloudlayer::vtk::LightRasterFormat> formats;
     if (gl)
     {
       methodGroup["renderer"] = gl->glInfo().renderer;
-      formats = { cloudlayer::vtk::LightRasterFormat::Rgba8, cloudlayer::vtk::LightRasterFormat::Rgba32F };
+      formats = { cloudlayer::vtk::LightRasterFormat::Rgba8,
+        cloudlayer::vtk::LightRasterFormat::Rgba32F };
       for (auto format : formats)
       {
-        names.push_back(std::string("gl_readback_") + cloudlayer::vtk::lightRasterFormatName(format));
+        names.push_back(
+          std::string("gl_readback_") + cloudlayer::vtk::lightRasterFormatName(format));
       }
     }
     std::vector<cloudlayer::ForwardScatteringResult> shading(names.size());
     std::vector<std::vector<double>> readbackUs(names.size());
-    std::vector<std::function<void()>> jobs{ [&] {
-      shading[0] = cloudlayer::computeForwardScattering(particles, toSun, defaults);
-    } };
+    std::vector<std::function<void()>> jobs{ [&]
+      { shading[0] = cloudlayer::computeForwardScattering(particles, toSun, defaults); } };
     for (std::size_t i = 1; i < names.size(); ++i)
     {
-      jobs.push_back([&, i] {
-        gl->renderWindow()->MakeCurrent();
-        cloudlayer::vtk::GpuForwardScatteringStats stats;
-        shading[i] = cloudlayer::vtk::computeForwardScatteringGpu(
-          gl->renderWindow(), particles, toSun, defaults, formats[i - 1], &stats);
-        readbackUs[i].push_back(stats.readbackUsPerParticle());
-      });
+      jobs.push_back(
+        [&, i]
+        {
+          gl->renderWindow()->MakeCurrent();
+          cloudlayer::vtk::GpuForwardScatteringStats stats;
+          shading[i] = cloudlayer::vtk::computeForwardScatteringGpu(
+            gl->renderWindow(), particles, toSun, defaults, formats[i - 1], &stats);
+          readbackUs[i].push_back(stats.readbackUsPerParticle());
+        });
     }
     const std::vector<Timing> timings =
       interleavedMedians(jobs, gl ? plan.gpuRuns : plan.cheapRuns, TimeBase::Wall);
     for (std::size_t i = 0; i < names.size(); ++i)
     {
-      const double err =
-        cloudlayer::relRmse(splat(particles, shading[i].incident, toSun, camera).view(), reference.view());
+      const double err = cloudlayer::relRmse(
+        splat(particles, shading[i].incident, toSun, camera).view(), reference.view());
       ordered_json extra{ { "runs", timings[i].runs } };
       if (i > 0)
       {
@@ -426,40 +479,61 @@ void forwardModelGroups(Study& study, const Plan& plan)
   }
   if (!gl)
   {
-    methodGroup["missing"] = { { { "value", "gl_readback_u8" }, { "why", study.options().glMissing } },
+    methodGroup["missing"] = { { { "value", "gl_readback_u8" },
+                                 { "why", study.options().glMissing } },
       { { "value", "gl_readback_f32" }, { "why", study.options().glMissing } } };
   }
   study.group(methodGroup);
 
   // Particles per cloud: the same cloud description (type, seed) built with more or fewer
   // particles, against the reference renderer's image of its finest build.
-  const std::size_t finest = *std::max_element(plan.particleCounts.begin(), plan.particleCounts.end());
+  const std::size_t finest =
+    *std::max_element(plan.particleCounts.begin(), plan.particleCounts.end());
   const cloudlayer::Particles finestCloud = build(plan.cloudA, finest);
   const cloudlayer::PinholeCamera cameraP = frame(finestCloud, plan.sizeA);
   start = Clock::now();
   const cloudlayer::ReferenceVolume finestVolume(finestCloud, toSun, referenceSettings);
   const cloudlayer::LinearImage finestReference = finestVolume.render(cameraP);
   const double finestMs = msSince(start);
-  study.progress("reference renderer, " + std::to_string(finest) + " particles: " +
-    std::to_string(std::lround(finestMs)) + " ms");
+  study.progress("reference renderer, " + std::to_string(finest) +
+                 " particles: " + std::to_string(std::lround(finestMs)) + " ms");
   const std::size_t builderDefault = cloudlayer::defaultParticleCount(plan.cloudA);
   const std::size_t sceneDefault = cloudlayer::SceneCloudBudget{}.particlesPerCloud;
-  study.group({ { "setting", "particles" }, { "title", "Particles per cloud (one cloud description)" },
-    { "cloud", { { "type", std::string(cloudlayer::cloudTypeName(plan.cloudA)) }, { "seed", 1 },
-                 { "particles", plan.particleCounts } } },
-    { "camera", cameraJson(cameraP, "framingCamera from the south (0, -1, 0.15) of the finest build") },
+  study.group({ { "setting", "particles" },
+    { "title", "Particles per cloud (one cloud description)" },
+    { "cloud",
+      { { "type", std::string(cloudlayer::cloudTypeName(plan.cloudA)) },
+        { "seed", 1 },
+        { "particles", plan.particleCounts } } },
+    { "camera",
+      cameraJson(cameraP, "framingCamera from the south (0, -1, 0.15) of the finest build") },
     { "sun", sun },
-    { "reference", { { "renderer", "reference renderer of the finest build (" + std::to_string(finest) + " particles)" },
-                     { "spacing_m", finestVolume.spacingM() }, { "ms", finestMs } } },
-    { "ms_measures", "pass 1 and the eye pass on the CPU (what a re-shade and a frame's colours cost): the median over " +
-        std::to_string(plan.cheapRuns) + " or more interleaved runs (runs) of the calling thread's CPU time (the work itself, free of the shared machine's preemptions; wall_ms: the median wall time); the GL splat fill each "
+    { "reference",
+      { { "renderer",
+          "reference renderer of the finest build (" + std::to_string(finest) + " particles)" },
+        { "spacing_m", finestVolume.spacingM() },
+        { "ms", finestMs } } },
+    { "ms_measures",
+      "pass 1 and the eye pass on the CPU (what a re-shade and a frame's colours cost): the median "
+      "over " +
+        std::to_string(plan.cheapRuns) +
+        " or more interleaved runs (runs) of the calling thread's CPU time (the work itself, free "
+        "of the shared machine's preemptions; wall_ms: the median wall time); the GL splat fill "
+        "each "
         "particle costs per frame is not in it (needs the cloud pass)" },
-    { "error", "rel_rmse against the finest build's reference image; rel_rmse_own_reference against the reference image of the same particles" },
+    { "error",
+      "rel_rmse against the finest build's reference image; rel_rmse_own_reference against the "
+      "reference image of the same particles" },
     { "default", sceneDefault },
-    { "default_of", "scenes (SceneCloudBudget::particlesPerCloud); CloudBuilder's own default for " +
-        std::string(cloudlayer::cloudTypeName(plan.cloudA)) + " is " + std::to_string(builderDefault) },
-    { "default_why", "SceneClouds.h: 24 clouds of 600 particles keep a 1280x720 llvmpipe frame near a second outside "
-                     "clouds: a frame-time budget, set by the GL splat fill, which this study's ms does not hold" } });
+    { "default_of",
+      "scenes (SceneCloudBudget::particlesPerCloud); CloudBuilder's own default for " +
+        std::string(cloudlayer::cloudTypeName(plan.cloudA)) + " is " +
+        std::to_string(builderDefault) },
+    { "default_why",
+      "SceneClouds.h: 24 clouds of 600 particles keep a 1280x720 llvmpipe frame near a second "
+      "outside "
+      "clouds: a frame-time budget, set by the GL splat fill, which this study's ms does not "
+      "hold" } });
   std::vector<cloudlayer::Particles> clouds;
   for (std::size_t count : plan.particleCounts)
   {
@@ -469,10 +543,13 @@ void forwardModelGroups(Study& study, const Plan& plan)
   std::vector<std::function<void()>> particleJobs;
   for (std::size_t i = 0; i < clouds.size(); ++i)
   {
-    particleJobs.push_back([&, i] {
-      const auto shading = cloudlayer::computeForwardScattering(clouds[i], toSun, defaults);
-      particleColours[i] = cloudlayer::computeEyeScattering(clouds[i], shading.incident, toSun, cameraP.eye);
-    });
+    particleJobs.push_back(
+      [&, i]
+      {
+        const auto shading = cloudlayer::computeForwardScattering(clouds[i], toSun, defaults);
+        particleColours[i] =
+          cloudlayer::computeEyeScattering(clouds[i], shading.incident, toSun, cameraP.eye);
+      });
   }
   const std::vector<Timing> particleTimings = interleavedMedians(particleJobs, plan.cheapRuns);
   for (std::size_t i = 0; i < clouds.size(); ++i)
@@ -496,9 +573,9 @@ void forwardModelGroups(Study& study, const Plan& plan)
     }
     if (plan.ownReferences || count == finest)
     {
-      const cloudlayer::LinearImage own = count == finest
-        ? finestReference
-        : cloudlayer::ReferenceVolume(p, toSun, referenceSettings).render(cameraP);
+      const cloudlayer::LinearImage own =
+        count == finest ? finestReference
+                        : cloudlayer::ReferenceVolume(p, toSun, referenceSettings).render(cameraP);
       extra["rel_rmse_own_reference"] = cloudlayer::relRmse(image.view(), own.view());
     }
     study.row("particles", count, ms, err, count == builderDefault || count == sceneDefault, extra);
@@ -520,7 +597,8 @@ struct MonteCarloReference
 /// rel_rmse against the Monte Carlo image, and the same with its noise taken out: E|x - mc|^2 =
 /// |x - truth|^2 + E|mc - truth|^2, so mean((x - mc)^2) - mean(se^2) estimates the error against
 /// the noiseless image (clamped at 0).
-ordered_json againstMonteCarlo(const cloudlayer::LinearImage& image, const MonteCarloReference& mc,
+ordered_json againstMonteCarlo(const cloudlayer::LinearImage& image,
+  const MonteCarloReference& mc,
   double& relRmse)
 {
   relRmse = cloudlayer::relRmse(image.view(), mc.image.view());
@@ -532,7 +610,8 @@ ordered_json againstMonteCarlo(const cloudlayer::LinearImage& image, const Monte
   }
   mse /= double(std::max<std::size_t>(1, image.rgb.size()));
   const double signal = mc.meanSquare - mc.meanVariance;
-  const double corrected = signal > 0.0 ? std::sqrt(std::max(0.0, mse - mc.meanVariance) / signal) : relRmse;
+  const double corrected =
+    signal > 0.0 ? std::sqrt(std::max(0.0, mse - mc.meanVariance) / signal) : relRmse;
   return { { "rel_rmse_noise_corrected", corrected } };
 }
 
@@ -567,31 +646,50 @@ void monteCarloGroups(Study& study, const Plan& plan)
     mc.meanSquare = v2 / n;
   }
   study.progress("Monte Carlo reference, " + std::to_string(plan.spp) + " spp, " +
-    std::to_string(plan.sizeB) + "^2 px: " + std::to_string(std::lround(mc.ms)) + " ms, noise rel_rmse " +
-    std::to_string(mc.noiseRelRmse));
+                 std::to_string(plan.sizeB) + "^2 px: " + std::to_string(std::lround(mc.ms)) +
+                 " ms, noise rel_rmse " + std::to_string(mc.noiseRelRmse));
   const ordered_json cloud = cloudJson(type, particles.size());
   const ordered_json cam = cameraJson(camera, "framingCamera from the south (0, -1, 0.15)");
   const ordered_json sun = fixedSunJson(toSun);
-  const ordered_json mcJson{ { "renderer", "Monte Carlo (full multiple scattering, MonteCarloRenderer.h)" },
-    { "spp", plan.spp }, { "size", plan.sizeB }, { "ms", mc.ms }, { "noise_rel_rmse", mc.noiseRelRmse },
-    { "note", "kept small (a small image, few samples) to bound the run; rel_rmse includes the reference's own "
-              "noise (noise_rel_rmse, added in quadrature), rel_rmse_noise_corrected takes it out" } };
-  const std::string pipelineMs = "the whole image on the CPU (pass 1, eye pass, compositor): the median over " +
-    std::to_string(plan.cheapRuns) + " or more interleaved runs (runs) of the calling thread's CPU time (the work itself, free of the shared machine's preemptions; wall_ms: the median wall time); the references (on all cores): "
+  const ordered_json mcJson{ { "renderer",
+                               "Monte Carlo (full multiple scattering, MonteCarloRenderer.h)" },
+    { "spp", plan.spp },
+    { "size", plan.sizeB },
+    { "ms", mc.ms },
+    { "noise_rel_rmse", mc.noiseRelRmse },
+    { "note",
+      "kept small (a small image, few samples) to bound the run; rel_rmse includes the reference's "
+      "own "
+      "noise (noise_rel_rmse, added in quadrature), rel_rmse_noise_corrected takes it out" } };
+  const std::string pipelineMs =
+    "the whole image on the CPU (pass 1, eye pass, compositor): the median over " +
+    std::to_string(plan.cheapRuns) +
+    " or more interleaved runs (runs) of the calling thread's CPU time (the work itself, free of "
+    "the shared machine's preemptions; wall_ms: the median wall time); the references (on all "
+    "cores): "
     "the wall time of one run";
 
   // The scattering model.
   const cloudlayer::MultipleScatteringOctaves octaves;
   study.group({ { "setting", "scattering" },
     { "title", "Single scattering vs multiple forward scattering vs octaves vs Monte Carlo" },
-    { "cloud", cloud }, { "camera", cam }, { "sun", sun }, { "reference", mcJson }, { "ms_measures", pipelineMs },
+    { "cloud", cloud },
+    { "camera", cam },
+    { "sun", sun },
+    { "reference", mcJson },
+    { "ms_measures", pipelineMs },
     { "error", "rel_rmse against the Monte Carlo image" },
     { "default", "forward_scattering_octaves" },
-    { "default_of", "the scenes' eye pass (sceneEyeSettings: the default octaves " + cloudlayer::octavesName(octaves) +
-        "); the library's EyeScatteringSettings default is forward_scattering (the two passes alone)" },
-    { "default_why", "MultipleScatteringAmbient.h: the octaves were fitted against the Monte Carlo reference "
-                     "(cumulus_humilis, three views) under the bound that creates no light; the series fit is closer "
-                     "in dense clouds but creates light in thin ones" } });
+    { "default_of",
+      "the scenes' eye pass (sceneEyeSettings: the default octaves " +
+        cloudlayer::octavesName(octaves) +
+        "); the library's EyeScatteringSettings default is forward_scattering (the two passes "
+        "alone)" },
+    { "default_why",
+      "MultipleScatteringAmbient.h: the octaves were fitted against the Monte Carlo reference "
+      "(cumulus_humilis, three views) under the bound that creates no light; the series fit is "
+      "closer "
+      "in dense clouds but creates light in thin ones" } });
   struct Model
   {
     std::string name;
@@ -599,20 +697,23 @@ void monteCarloGroups(Study& study, const Plan& plan)
     std::optional<cloudlayer::MultipleScatteringOctaves> octaves;
   };
   const std::vector<Model> models{ { "single_scattering", false, std::nullopt },
-    { "forward_scattering", true, std::nullopt }, { "forward_scattering_octaves", true, octaves },
+    { "forward_scattering", true, std::nullopt },
+    { "forward_scattering_octaves", true, octaves },
     { "forward_scattering_octaves_series", true, cloudlayer::seriesFitOctaves() } };
   std::vector<cloudlayer::LinearImage> modelImages(models.size());
   std::vector<std::function<void()>> modelJobs;
   for (std::size_t i = 0; i < models.size(); ++i)
   {
-    modelJobs.push_back([&, i] {
-      cloudlayer::ForwardScatteringSettings settings;
-      settings.forwardScattering = models[i].forward;
-      cloudlayer::EyeScatteringSettings eye;
-      eye.multipleScattering = models[i].octaves;
-      const auto shading = cloudlayer::computeForwardScattering(particles, toSun, settings);
-      modelImages[i] = splat(particles, shading.incident, toSun, camera, eye);
-    });
+    modelJobs.push_back(
+      [&, i]
+      {
+        cloudlayer::ForwardScatteringSettings settings;
+        settings.forwardScattering = models[i].forward;
+        cloudlayer::EyeScatteringSettings eye;
+        eye.multipleScattering = models[i].octaves;
+        const auto shading = cloudlayer::computeForwardScattering(particles, toSun, settings);
+        modelImages[i] = splat(particles, shading.incident, toSun, camera, eye);
+      });
   }
   const std::vector<Timing> modelTimings = interleavedMedians(modelJobs, plan.cheapRuns);
   for (std::size_t i = 0; i < models.size(); ++i)
@@ -626,42 +727,62 @@ void monteCarloGroups(Study& study, const Plan& plan)
     {
       extra["octaves"] = cloudlayer::octavesName(*m.octaves);
     }
-    study.row("scattering", m.name, modelTimings[i].ms, err, m.name == "forward_scattering_octaves", extra);
+    study.row(
+      "scattering", m.name, modelTimings[i].ms, err, m.name == "forward_scattering_octaves", extra);
   }
   {
     cloudlayer::ReferenceSettings settings;
     const auto start = Clock::now();
-    const cloudlayer::LinearImage image = cloudlayer::renderReference(particles, toSun, camera, settings);
+    const cloudlayer::LinearImage image =
+      cloudlayer::renderReference(particles, toSun, camera, settings);
     const double ms = msSince(start);
     double err = 0.0;
     ordered_json extra = againstMonteCarlo(image, mc, err);
     extra["runs"] = 1;
     study.row("scattering", "forward_model_ray_marched", ms, err, false, extra);
   }
-  study.row("scattering", "montecarlo", mc.ms, 0.0, false,
-    { { "runs", 1 }, { "spp", plan.spp }, { "noise_rel_rmse", mc.noiseRelRmse },
+  study.row("scattering",
+    "montecarlo",
+    mc.ms,
+    0.0,
+    false,
+    { { "runs", 1 },
+      { "spp", plan.spp },
+      { "noise_rel_rmse", mc.noiseRelRmse },
       { "note", "the reference itself: rel_rmse 0 by definition" } });
 
   // Gamma: the forward cone's solid angle.
-  study.group({ { "setting", "gamma_sr" }, { "title", "Forward-cone solid angle gamma (sr)" }, { "cloud", cloud },
-    { "camera", cam }, { "sun", sun }, { "reference", mcJson },
-    { "ms_measures", pipelineMs + "; gamma does not change the work (a particle's footprint does not depend on it), "
-                                  "so the times differ only by noise" },
-    { "error", "rel_rmse against the Monte Carlo image of the two passes alone (the paper's model, where gamma lives); "
-               "rel_rmse_with_octaves with the scenes' octaves added" },
-    { "default", defaults.gammaSr }, { "default_of", "ForwardScatteringSettings::gammaSr" },
+  study.group({ { "setting", "gamma_sr" },
+    { "title", "Forward-cone solid angle gamma (sr)" },
+    { "cloud", cloud },
+    { "camera", cam },
+    { "sun", sun },
+    { "reference", mcJson },
+    { "ms_measures",
+      pipelineMs +
+        "; gamma does not change the work (a particle's footprint does not depend on it), "
+        "so the times differ only by noise" },
+    { "error",
+      "rel_rmse against the Monte Carlo image of the two passes alone (the paper's model, where "
+      "gamma lives); "
+      "rel_rmse_with_octaves with the scenes' octaves added" },
+    { "default", defaults.gammaSr },
+    { "default_of", "ForwardScatteringSettings::gammaSr" },
     { "default_why", "DESIGN.md §2: SkyWorks's 0.09 sr" } });
   std::vector<cloudlayer::LinearImage> gammaImages(plan.gammas.size());
   std::vector<std::vector<glm::vec3>> gammaIncident(plan.gammas.size());
   std::vector<std::function<void()>> gammaJobs;
   for (std::size_t i = 0; i < plan.gammas.size(); ++i)
   {
-    gammaJobs.push_back([&, i] {
-      cloudlayer::ForwardScatteringSettings settings;
-      settings.gammaSr = plan.gammas[i];
-      gammaIncident[i] = cloudlayer::computeForwardScattering(particles, toSun, settings).incident;
-      gammaImages[i] = splat(particles, gammaIncident[i], toSun, camera);
-    });
+    gammaJobs.push_back(
+      [&, i]
+      {
+        cloudlayer::ForwardScatteringSettings settings;
+        settings.gammaSr = plan.gammas[i];
+        gammaIncident[i] =
+          cloudlayer::computeForwardScattering(particles, toSun, settings).incident;
+        gammaImages[i] = splat(particles, gammaIncident[i], toSun, camera);
+      });
   }
   const std::vector<Timing> gammaTimings = interleavedMedians(gammaJobs, plan.cheapRuns);
   for (std::size_t i = 0; i < plan.gammas.size(); ++i)
@@ -691,7 +812,7 @@ void reshadeGroup(Study& study, const Plan& plan)
   const cloudlayer::ForwardScatteringSettings defaults;
   // Zurich airport at the June solstice: a long day, the sun from 0 to 66 degrees.
   const cloudlayer::GeodeticObserver place{ 47.458, 8.548, 432.0 };
-  std::vector<glm::dvec3> day;       // the sun above the horizon, one direction a step
+  std::vector<glm::dvec3> day; // the sun above the horizon, one direction a step
   std::vector<double> daySeconds;
   double noonElevation = -90.0;
   glm::dvec3 noon{ 0.0, 0.0, 1.0 };
@@ -722,7 +843,8 @@ void reshadeGroup(Study& study, const Plan& plan)
   }
   cloudlayer::ForwardScatteringResult noonShading;
   const Timing pass1 = interleavedMedians(
-    { [&] { noonShading = cloudlayer::computeForwardScattering(particles, noon, defaults); } }, plan.cheapRuns)[0];
+    { [&] { noonShading = cloudlayer::computeForwardScattering(particles, noon, defaults); } },
+    plan.cheapRuns)[0];
   const double pass1Ms = pass1.ms;
   const int pass1Runs = pass1.runs;
   const double daylightH = double(day.size()) * plan.dayStepS / 3600.0;
@@ -730,19 +852,36 @@ void reshadeGroup(Study& study, const Plan& plan)
     { "title", "Sun-change threshold that triggers re-shading (degrees), over a simulated day" },
     { "cloud", cloudJson(plan.cloudA, particles.size()) },
     { "camera", cameraJson(camera, "framingCamera from the south (0, -1, 0.15)") },
-    { "sun", { { "place", "Zurich airport, 47.458 N 8.548 E, 432 m" }, { "date", "2026-06-21" },
-               { "step_s", plan.dayStepS }, { "daylight_h", daylightH }, { "noon_elevation_deg", noonElevation },
-               { "ephemeris", "sunAndMoonPosition (Ephemeris.h), geometric direction; the sun above the horizon" } } },
-    { "reference", { { "renderer", "the same splats shaded exactly for the sun of the moment (pass 1 re-run)" } } },
-    { "ms_measures", "re-shades over the day x pass 1 ms (" + std::to_string(pass1Ms) + " ms: the median over " +
-        std::to_string(pass1Runs) + " runs at the noon sun of the calling thread's CPU time (the work itself, free of the shared machine's preemptions)): the shading work of a day; "
+    { "sun",
+      { { "place", "Zurich airport, 47.458 N 8.548 E, 432 m" },
+        { "date", "2026-06-21" },
+        { "step_s", plan.dayStepS },
+        { "daylight_h", daylightH },
+        { "noon_elevation_deg", noonElevation },
+        { "ephemeris",
+          "sunAndMoonPosition (Ephemeris.h), geometric direction; the sun above the horizon" } } },
+    { "reference",
+      { { "renderer",
+        "the same splats shaded exactly for the sun of the moment (pass 1 re-run)" } } },
+    { "ms_measures",
+      "re-shades over the day x pass 1 ms (" + std::to_string(pass1Ms) + " ms: the median over " +
+        std::to_string(pass1Runs) +
+        " runs at the noon sun of the calling thread's CPU time (the work itself, free of the "
+        "shared machine's preemptions)): the shading work of a day; "
         "each re-shade is also one frame that carries a pass 1" },
-    { "error", "max over " + std::to_string(plan.evaluatedIntervals) +
-        " intervals between re-shades spread evenly through the day, each at its last step before the next "
-        "re-shade (the stalest): rel_rmse of the cloud with pass 1 from the last re-shade's sun against pass 1 "
-        "for the current sun (both with the eye pass for the current sun, as each frame draws them)" },
-    { "default", cloudlayer::DEFAULT_RESHADE_THRESHOLD_DEG }, { "default_of", "DEFAULT_RESHADE_THRESHOLD_DEG (ReshadeRule.h)" },
-    { "default_why", "ReshadeRule.h: half a degree, the sun's own angular diameter (2 minutes of the sun's motion)" } });
+    { "error",
+      "max over " + std::to_string(plan.evaluatedIntervals) +
+        " intervals between re-shades spread evenly through the day, each at its last step before "
+        "the next "
+        "re-shade (the stalest): rel_rmse of the cloud with pass 1 from the last re-shade's sun "
+        "against pass 1 "
+        "for the current sun (both with the eye pass for the current sun, as each frame draws "
+        "them)" },
+    { "default", cloudlayer::DEFAULT_RESHADE_THRESHOLD_DEG },
+    { "default_of", "DEFAULT_RESHADE_THRESHOLD_DEG (ReshadeRule.h)" },
+    { "default_why",
+      "ReshadeRule.h: half a degree, the sun's own angular diameter (2 minutes of the sun's "
+      "motion)" } });
   for (double threshold : plan.thresholds)
   {
     const std::vector<std::size_t> schedule = cloudlayer::reshadeSchedule(day, threshold);
@@ -758,28 +897,37 @@ void reshadeGroup(Study& study, const Plan& plan)
     }
     // The intervals evaluated: evenly spread over the schedule, first and last included.
     const std::size_t intervals = schedule.size();
-    const std::size_t evaluate = std::min<std::size_t>(intervals, std::size_t(plan.evaluatedIntervals));
+    const std::size_t evaluate =
+      std::min<std::size_t>(intervals, std::size_t(plan.evaluatedIntervals));
     double worst = 0.0;
     double worstAtH = 0.0;
     for (std::size_t e = 0; e < evaluate; ++e)
     {
-      const std::size_t j = evaluate == 1 ? 0 : (e * (intervals - 1) + (evaluate - 1) / 2) / (evaluate - 1);
+      const std::size_t j =
+        evaluate == 1 ? 0 : (e * (intervals - 1) + (evaluate - 1) / 2) / (evaluate - 1);
       const std::size_t shadedAt = schedule[j];
       const std::size_t now = j + 1 < intervals ? schedule[j + 1] - 1 : day.size() - 1;
       const auto stale = cloudlayer::computeForwardScattering(particles, day[shadedAt], defaults);
       const auto exact = cloudlayer::computeForwardScattering(particles, day[now], defaults);
-      const double err = cloudlayer::relRmse(splat(particles, stale.incident, day[now], camera).view(),
-        splat(particles, exact.incident, day[now], camera).view());
+      const double err =
+        cloudlayer::relRmse(splat(particles, stale.incident, day[now], camera).view(),
+          splat(particles, exact.incident, day[now], camera).view());
       if (err >= worst)
       {
         worst = err;
         worstAtH = daySeconds[now] / 3600.0;
       }
     }
-    study.row("reshade_threshold_deg", threshold, double(schedule.size()) * pass1Ms, worst,
+    study.row("reshade_threshold_deg",
+      threshold,
+      double(schedule.size()) * pass1Ms,
+      worst,
       threshold == cloudlayer::DEFAULT_RESHADE_THRESHOLD_DEG,
-      { { "reshades", schedule.size() }, { "pass1_ms", pass1Ms }, { "max_stale_angle_deg", maxAngle },
-        { "evaluated_intervals", evaluate }, { "worst_at_utc_h", worstAtH },
+      { { "reshades", schedule.size() },
+        { "pass1_ms", pass1Ms },
+        { "max_stale_angle_deg", maxAngle },
+        { "evaluated_intervals", evaluate },
+        { "worst_at_utc_h", worstAtH },
         { "reshades_per_daylight_hour", double(schedule.size()) / daylightH } });
   }
 }
@@ -803,8 +951,10 @@ ordered_json runAccuracyStudy(const AccuracyOptions& options)
   if (options.gl)
   {
     const auto& info = options.gl->glInfo();
-    out["gl"] = { { "renderer", info.renderer }, { "version", info.version },
-      { "backend", std::string(cloudlayer::backendName(options.gl->backend())) }, { "platform", info.platform } };
+    out["gl"] = { { "renderer", info.renderer },
+      { "version", info.version },
+      { "backend", std::string(cloudlayer::backendName(options.gl->backend())) },
+      { "platform", info.platform } };
   }
   else
   {
@@ -814,11 +964,15 @@ ordered_json runAccuracyStudy(const AccuracyOptions& options)
   out["settings"] = study.settings();
   out["rows"] = study.rows();
   const std::string why = "needs the cloud pass: vtkCloudLayerPass, issue #7";
-  out["not_measured"] = ordered_json::array(
-    { { { "setting", "impostor_tolerance_deg" }, { "values", "0.03 to 2 degrees" }, { "why", why } },
-      { { "setting", "impostor_resolution_cap" }, { "values", "the impostor texture's largest size" }, { "why", why } },
-      { { "setting", "near_cloud_offscreen_resolution" }, { "values", "the offscreen target of near clouds' splats" },
-        { "why", why } } });
+  out["not_measured"] = ordered_json::array({ { { "setting", "impostor_tolerance_deg" },
+                                                { "values", "0.03 to 2 degrees" },
+                                                { "why", why } },
+    { { "setting", "impostor_resolution_cap" },
+      { "values", "the impostor texture's largest size" },
+      { "why", why } },
+    { { "setting", "near_cloud_offscreen_resolution" },
+      { "values", "the offscreen target of near clouds' splats" },
+      { "why", why } } });
   out["seconds"] = std::chrono::duration<double>(Clock::now() - start).count();
   double loadEnd[1] = { -1.0 };
   getloadavg(loadEnd, 1);

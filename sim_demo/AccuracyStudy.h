@@ -36,6 +36,7 @@ nlohmann::ordered_json runAccuracyStudy(const AccuracyOptions& options);
 /// why they sit where they do on the front, and the plots (`plots` beside it; `plotProblem` when
 /// none were made).
 std::string accuracyReportMarkdown(const nlohmann::ordered_json& study,
-  const std::vector<std::string>& plots, const std::string& plotProblem);
+  const std::vector<std::string>& plots,
+  const std::string& plotProblem);
 
 } // namespace sim_demo

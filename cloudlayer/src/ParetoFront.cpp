@@ -19,10 +19,10 @@ void checkPoints(std::span<const ParetoPoint> points)
   {
     // NaN fails both comparisons; -inf is not a cost or an error.
     if (!(points[i].cost > -std::numeric_limits<double>::infinity()) ||
-      !(points[i].error > -std::numeric_limits<double>::infinity()))
+        !(points[i].error > -std::numeric_limits<double>::infinity()))
     {
       throw InputError("Pareto front: point " + std::to_string(i) +
-        ": expected a cost and an error that are numbers (finite or +infinity)");
+                       ": expected a cost and an error that are numbers (finite or +infinity)");
     }
   }
 }
@@ -34,17 +34,20 @@ std::vector<bool> paretoFront(std::span<const ParetoPoint> points)
   std::vector<std::size_t> order(points.size());
   std::iota(order.begin(), order.end(), std::size_t(0));
   // Cheapest first, then most accurate: a point can only be dominated by points before it.
-  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-    if (points[a].cost != points[b].cost)
+  std::sort(order.begin(),
+    order.end(),
+    [&](std::size_t a, std::size_t b)
     {
-      return points[a].cost < points[b].cost;
-    }
-    if (points[a].error != points[b].error)
-    {
-      return points[a].error < points[b].error;
-    }
-    return a < b;
-  });
+      if (points[a].cost != points[b].cost)
+      {
+        return points[a].cost < points[b].cost;
+      }
+      if (points[a].error != points[b].error)
+      {
+        return points[a].error < points[b].error;
+      }
+      return a < b;
+    });
   std::vector<bool> front(points.size(), false);
   // A point is on the front when its error is the smallest of its cost and smaller than every
   // strictly cheaper point's (an equal error at a lower cost dominates it; +infinity included).
@@ -75,7 +78,7 @@ std::optional<std::size_t> cheapestWithinTolerance(std::span<const ParetoPoint> 
   const ParetoTolerance& tolerance)
 {
   if (!(tolerance.absoluteError >= 0.0 && std::isfinite(tolerance.absoluteError)) ||
-    !(tolerance.relativeError >= 0.0 && std::isfinite(tolerance.relativeError)))
+      !(tolerance.relativeError >= 0.0 && std::isfinite(tolerance.relativeError)))
   {
     throw InputError("Pareto front: tolerance: expected finite values >= 0");
   }
@@ -92,8 +95,8 @@ std::optional<std::size_t> cheapestWithinTolerance(std::span<const ParetoPoint> 
   // With every error +infinity the limit is +infinity: the cheapest front point (a non-empty
   // set always has one).
   const double limit = std::isinf(best)
-    ? best
-    : best + std::max(tolerance.absoluteError, tolerance.relativeError * best);
+                         ? best
+                         : best + std::max(tolerance.absoluteError, tolerance.relativeError * best);
   std::optional<std::size_t> pick;
   for (std::size_t i = 0; i < points.size(); ++i)
   {
@@ -102,7 +105,7 @@ std::optional<std::size_t> cheapestWithinTolerance(std::span<const ParetoPoint> 
       continue;
     }
     if (!pick || points[i].cost < points[*pick].cost ||
-      (points[i].cost == points[*pick].cost && points[i].error < points[*pick].error))
+        (points[i].cost == points[*pick].cost && points[i].error < points[*pick].error))
     {
       pick = i;
     }

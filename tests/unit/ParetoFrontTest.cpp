@@ -43,11 +43,14 @@ TEST(ParetoFront, SmallCases)
   EXPECT_EQ(paretoFront(one), std::vector<bool>{ true });
   // A typical sweep: cost rising, error falling then levelling off, one point worse than a
   // cheaper one (index 3), one costlier with the same error as a cheaper one (index 4).
-  const std::vector<ParetoPoint> sweep{ { 1.0, 0.5 }, { 2.0, 0.2 }, { 4.0, 0.1 }, { 8.0, 0.15 },
-    { 16.0, 0.1 }, { 32.0, 0.09 } };
+  const std::vector<ParetoPoint> sweep{
+    { 1.0, 0.5 }, { 2.0, 0.2 }, { 4.0, 0.1 }, { 8.0, 0.15 }, { 16.0, 0.1 }, { 32.0, 0.09 }
+  };
   EXPECT_EQ(paretoFront(sweep), (std::vector<bool>{ true, true, true, false, false, true }));
   // Input order does not matter.
-  const std::vector<ParetoPoint> shuffled{ sweep[3], sweep[5], sweep[0], sweep[4], sweep[2], sweep[1] };
+  const std::vector<ParetoPoint> shuffled{
+    sweep[3], sweep[5], sweep[0], sweep[4], sweep[2], sweep[1]
+  };
   EXPECT_EQ(paretoFront(shuffled), (std::vector<bool>{ false, true, true, false, true, true }));
 }
 
@@ -55,8 +58,9 @@ TEST(ParetoFront, TiesAndEqualPoints)
 {
   // Equal points do not dominate each other; same cost, larger error is dominated; same error,
   // larger cost is dominated.
-  const std::vector<ParetoPoint> p{ { 1.0, 0.3 }, { 1.0, 0.3 }, { 1.0, 0.4 }, { 2.0, 0.3 },
-    { 2.0, 0.1 } };
+  const std::vector<ParetoPoint> p{
+    { 1.0, 0.3 }, { 1.0, 0.3 }, { 1.0, 0.4 }, { 2.0, 0.3 }, { 2.0, 0.1 }
+  };
   EXPECT_EQ(paretoFront(p), (std::vector<bool>{ true, true, false, false, true }));
 }
 
@@ -64,15 +68,18 @@ TEST(ParetoFront, InfinitiesAndNaN)
 {
   // +infinity is a value like any other: an error of +inf (a reference that is all black) is
   // dominated by any point no costlier with a finite error; alone at the lowest cost it stays.
-  const std::vector<ParetoPoint> p{ { 1.0, INF }, { 2.0, 0.5 }, { INF, 0.1 }, { 3.0, INF },
-    { INF, 0.1 } };
+  const std::vector<ParetoPoint> p{
+    { 1.0, INF }, { 2.0, 0.5 }, { INF, 0.1 }, { 3.0, INF }, { INF, 0.1 }
+  };
   EXPECT_EQ(paretoFront(p), (std::vector<bool>{ true, true, true, false, true }));
   EXPECT_EQ(paretoFront(p), bruteForce(p));
   const std::vector<ParetoPoint> allInf{ { 1.0, INF }, { 1.0, INF }, { 2.0, INF } };
   EXPECT_EQ(paretoFront(allInf), (std::vector<bool>{ true, true, false }));
 
   const double nan = std::nan("");
-  for (const ParetoPoint bad : { ParetoPoint{ nan, 0.0 }, ParetoPoint{ 0.0, nan }, ParetoPoint{ -INF, 0.0 },
+  for (const ParetoPoint bad : { ParetoPoint{ nan, 0.0 },
+         ParetoPoint{ 0.0, nan },
+         ParetoPoint{ -INF, 0.0 },
          ParetoPoint{ 0.0, -INF } })
   {
     const std::vector<ParetoPoint> q{ { 1.0, 1.0 }, bad };
@@ -113,8 +120,9 @@ TEST(ParetoFront, MatchesTheDefinitionOnRandomSets)
 
 TEST(ParetoFront, CheapestWithinTolerance)
 {
-  const std::vector<ParetoPoint> sweep{ { 1.0, 0.5 }, { 2.0, 0.2 }, { 4.0, 0.11 }, { 8.0, 0.15 },
-    { 16.0, 0.1 }, { 32.0, 0.1 } };
+  const std::vector<ParetoPoint> sweep{
+    { 1.0, 0.5 }, { 2.0, 0.2 }, { 4.0, 0.11 }, { 8.0, 0.15 }, { 16.0, 0.1 }, { 32.0, 0.1 }
+  };
   EXPECT_EQ(cheapestWithinTolerance({}, {}), std::nullopt);
   // No tolerance: the most accurate, and of those the cheapest.
   EXPECT_EQ(cheapestWithinTolerance(sweep, {}), std::size_t(4));

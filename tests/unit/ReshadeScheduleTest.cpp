@@ -21,7 +21,9 @@ std::vector<glm::dvec3> turning(double stepDeg, int steps)
   for (int i = 0; i <= steps; ++i)
   {
     const double a = double(i) * stepDeg * DEG;
-    d.push_back({ std::cos(a) * std::cos(30.0 * DEG), std::sin(a) * std::cos(30.0 * DEG), std::sin(30.0 * DEG) });
+    d.push_back({ std::cos(a) * std::cos(30.0 * DEG),
+      std::sin(a) * std::cos(30.0 * DEG),
+      std::sin(30.0 * DEG) });
   }
   return d;
 }
