@@ -264,6 +264,54 @@ std::string verdictText(const ordered_json& group,
          << "x its time. Not changed here (the integrator decides).";
     }
   }
+  // The setting's own error, where the group's error has a floor (raster): the same rule on
+  // rel_rmse against the finest value's image.
+  if (d.contains("rel_rmse_vs_finest"))
+  {
+    std::vector<const ordered_json*> own;
+    std::vector<cloudlayer::ParetoPoint> points;
+    for (const ordered_json* r : rows)
+    {
+      if (r->contains("rel_rmse_vs_finest"))
+      {
+        own.push_back(r);
+        points.push_back({ (*r)["ms"].get<double>(), (*r)["rel_rmse_vs_finest"].get<double>() });
+      }
+    }
+    if (const auto i = cloudlayer::cheapestWithinTolerance(points, TOLERANCE))
+    {
+      const ordered_json& q = *own[*i];
+      md << " By the setting's own error (rel_rmse against the finest value's image, the same "
+            "tolerance) "
+            "the cheapest value is **"
+         << valueText(q["value"]) << "** (" << fixed(q["ms"].get<double>(), 2) << " ms, "
+         << fixed(q["rel_rmse_vs_finest"].get<double>(), 4) << ")"
+         << (q["value"] == d["value"] ? ": the default." : ".");
+    }
+  }
+  // The same values with the scenes' octaves added (gamma): the error may run the other way.
+  if (d.contains("rel_rmse_with_octaves") && v.pick && v.pick->contains("rel_rmse_with_octaves"))
+  {
+    const ordered_json* bestWith = nullptr;
+    for (const ordered_json* r : rows)
+    {
+      if (r->contains("rel_rmse_with_octaves") &&
+          (!bestWith || (*r)["rel_rmse_with_octaves"].get<double>() <
+                          (*bestWith)["rel_rmse_with_octaves"].get<double>()))
+      {
+        bestWith = r;
+      }
+    }
+    md << " With the octaves the scenes add, rel_rmse is "
+       << fixed(d["rel_rmse_with_octaves"].get<double>(), 4) << " at the default and "
+       << fixed((*v.pick)["rel_rmse_with_octaves"].get<double>(), 4) << " at "
+       << valueText((*v.pick)["value"]) << "; the best with them is "
+       << valueText((*bestWith)["value"]) << " ("
+       << fixed((*bestWith)["rel_rmse_with_octaves"].get<double>(), 4) << ")"
+       << ((*bestWith)["value"] == (*v.pick)["value"]
+              ? "."
+              : ": the two models pull this setting opposite ways.");
+  }
   if (group.contains("default_why"))
   {
     md << "\n\nWhy the default is what it is (as documented): "
