@@ -25,9 +25,9 @@ int accuracyCommand(const Args& args)
     "Measure time and error of the settings that trade one for the other (light raster, gamma,\n"
     "CPU vs GPU shading, particles per cloud, the scattering model, the re-shade threshold over a\n"
     "day) against the reference renderers; write DIR/accuracy.json, DIR/report.md and plots of\n"
-    "error against time with the Pareto front marked. A few minutes on a 2-core machine; --quick\n"
-    "runs a reduced set in seconds. The GPU read-back rows need a GL context (--backend); without\n"
-    "one they are listed as not measured.",
+    "error against time with the Pareto front marked. About 1-2 minutes on a loaded 2-core machine\n"
+    "(65-120 s measured); --quick runs a reduced set in seconds. The GPU read-back rows need a GL\n"
+    "context (--backend); without one they are listed as not measured.",
     { { "--out", "DIR", "output folder (default out/accuracy)" },
       { "--quick", "", "a reduced set (seconds): fewer values, a small cloud, tiny images" },
       backendOption() },
