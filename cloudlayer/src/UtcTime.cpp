@@ -217,4 +217,75 @@ std::string formatUtcTime(const UtcTime& t)
   return buffer;
 }
 
+namespace
+{
+// Days from 1970-01-01 to year-month-day of the proleptic Gregorian calendar, and back, by
+// counting 400-year eras of 146,097 days from 0000-03-01 (a year starting in March puts the leap
+// day at its end).
+long long daysFromCivil(long long y, int m, int d)
+{
+  y -= m <= 2 ? 1 : 0;
+  const long long era = (y >= 0 ? y : y - 399) / 400;
+  const long long yearOfEra = y - era * 400;
+  const long long dayOfYear = (153 * (m + (m > 2 ? -3 : 9)) + 2) / 5 + d - 1;
+  const long long dayOfEra = yearOfEra * 365 + yearOfEra / 4 - yearOfEra / 100 + dayOfYear;
+  return era * 146097 + dayOfEra - 719468;
+}
+
+void civilFromDays(long long z, long long& y, int& m, int& d)
+{
+  z += 719468;
+  const long long era = (z >= 0 ? z : z - 146096) / 146097;
+  const long long dayOfEra = z - era * 146097;
+  const long long yearOfEra =
+    (dayOfEra - dayOfEra / 1460 + dayOfEra / 36524 - dayOfEra / 146096) / 365;
+  const long long dayOfYear = dayOfEra - (365 * yearOfEra + yearOfEra / 4 - yearOfEra / 100);
+  const long long mp = (5 * dayOfYear + 2) / 153;
+  d = static_cast<int>(dayOfYear - (153 * mp + 2) / 5 + 1);
+  m = static_cast<int>(mp < 10 ? mp + 3 : mp - 9);
+  y = yearOfEra + era * 400 + (m <= 2 ? 1 : 0);
+}
+} // namespace
+
+UtcTime addUtcSeconds(const UtcTime& time, double seconds, std::string_view context)
+{
+  checkUtcTime(time, context);
+  // 1e12 s is 30,000 years: far outside the year range, and small enough for exact days.
+  if (!std::isfinite(seconds) || std::abs(seconds) > 1e12)
+  {
+    throw InputError(std::string(context) + ": expected a finite step of seconds, found " +
+      std::to_string(seconds));
+  }
+  const double total = time.secondsOfDay() + seconds;
+  const double dayShift = std::floor(total / 86400.0);
+  double inDay = total - dayShift * 86400.0;
+  if (!(inDay < 86400.0))
+  {
+    inDay = std::nextafter(86400.0, 0.0);
+  }
+  long long year = 0;
+  int month = 1;
+  int day = 1;
+  civilFromDays(daysFromCivil(time.year, time.month, time.day) + static_cast<long long>(dayShift),
+    year, month, day);
+  if (year < UTC_YEAR_MIN || year > UTC_YEAR_MAX)
+  {
+    throw InputError(std::string(context) + ": expected a time in the years [" +
+      std::to_string(UTC_YEAR_MIN) + ", " + std::to_string(UTC_YEAR_MAX) + "], found year " +
+      std::to_string(year));
+  }
+  UtcTime out;
+  out.year = static_cast<int>(year);
+  out.month = month;
+  out.day = day;
+  out.hour = std::min(23, static_cast<int>(inDay / 3600.0));
+  out.minute = std::min(59, static_cast<int>((inDay - out.hour * 3600.0) / 60.0));
+  out.second = inDay - out.hour * 3600.0 - out.minute * 60.0;
+  if (out.second >= 60.0)
+  {
+    out.second = std::nextafter(60.0, 0.0);
+  }
+  return out;
+}
+
 } // namespace cloudlayer

@@ -1,3 +1,4 @@
+#include <cmath>
 #include <limits>
 #include <string>
 
@@ -148,3 +149,63 @@ TEST(UtcTime, FormatsMilliseconds)
   EXPECT_EQ(cloudlayer::formatUtcTime(parseUtcTime("1800-01-01T00:00:00Z")),
     "1800-01-01T00:00:00.000Z");
 }
+
+// addUtcSeconds: the time of day stepped by `sim_demo view`'s [ and ], rolled over days, months,
+// leap years and years; exact for whole seconds (doubles hold them exactly).
+namespace
+{
+TEST(UtcTimeAdd, RollsOverDaysMonthsAndYears)
+{
+  struct Case
+  {
+    const char* from;
+    double seconds;
+    const char* to;
+  };
+  const Case cases[] = {
+    { "2024-06-20T12:00:00Z", 1800.0, "2024-06-20T12:30:00.000Z" },
+    { "2024-06-20T23:45:00Z", 1800.0, "2024-06-21T00:15:00.000Z" },
+    { "2024-06-20T00:15:00Z", -1800.0, "2024-06-19T23:45:00.000Z" },
+    { "2024-02-28T23:30:00Z", 3600.0, "2024-02-29T00:30:00.000Z" }, // leap year
+    { "2023-02-28T23:30:00Z", 3600.0, "2023-03-01T00:30:00.000Z" },
+    { "2024-03-01T00:10:00Z", -1200.0, "2024-02-29T23:50:00.000Z" },
+    { "2100-02-28T23:00:00Z", 7200.0, "2100-03-01T01:00:00.000Z" }, // 2100 is not a leap year
+    { "2000-02-28T23:00:00Z", 7200.0, "2000-02-29T01:00:00.000Z" }, // 2000 is
+    { "2024-12-31T23:00:00Z", 10800.0, "2025-01-01T02:00:00.000Z" },
+    { "2025-01-01T01:00:00Z", -10800.0, "2024-12-31T22:00:00.000Z" },
+    { "2024-06-20T12:00:00.250Z", 0.5, "2024-06-20T12:00:00.750Z" },
+    { "2024-06-20T12:00:00Z", 86400.0 * 366, "2025-06-21T12:00:00.000Z" },
+    { "1970-01-01T00:00:00Z", -1.0, "1969-12-31T23:59:59.000Z" },
+  };
+  for (const Case& c : cases)
+  {
+    const auto t = cloudlayer::addUtcSeconds(cloudlayer::parseUtcTime(c.from), c.seconds);
+    EXPECT_EQ(cloudlayer::formatUtcTime(t), c.to) << c.from << " + " << c.seconds;
+    EXPECT_NO_THROW(cloudlayer::checkUtcTime(t));
+  }
+}
+
+TEST(UtcTimeAdd, StepsBackAndForthReturnExactly)
+{
+  const auto start = cloudlayer::parseUtcTime("2024-03-31T22:17:09.5Z");
+  auto t = start;
+  for (int i = 0; i < 100; ++i)
+  {
+    t = cloudlayer::addUtcSeconds(t, 1800.0);
+  }
+  for (int i = 0; i < 100; ++i)
+  {
+    t = cloudlayer::addUtcSeconds(t, -1800.0);
+  }
+  EXPECT_EQ(cloudlayer::formatUtcTime(t), cloudlayer::formatUtcTime(start));
+  EXPECT_EQ(t.second, start.second);
+}
+
+TEST(UtcTimeAdd, RejectsStepsOutOfRange)
+{
+  const auto t = cloudlayer::parseUtcTime("2200-12-31T23:00:00Z");
+  EXPECT_THROW(cloudlayer::addUtcSeconds(t, 7200.0), cloudlayer::InputError);
+  EXPECT_THROW(cloudlayer::addUtcSeconds(t, NAN), cloudlayer::InputError);
+  EXPECT_THROW(cloudlayer::addUtcSeconds(t, INFINITY), cloudlayer::InputError);
+}
+} // namespace

@@ -42,6 +42,13 @@ void checkUtcTime(const UtcTime& time, std::string_view context = "UTC time");
 /// `YYYY-MM-DDTHH:MM:SS.sssZ` (milliseconds, rounded down so that 59.9996 stays in its minute).
 std::string formatUtcTime(const UtcTime& time);
 
+/// `time` plus `seconds` (finite, any sign) of UTC clock time, the date rolled over months and
+/// years: for stepping a scene's time of day (`sim_demo view`'s [ and ]). Days count 86,400 s:
+/// a leap second on the way is not counted (an error of at most one second a leap second), and
+/// a time inside one (23:59:60.x) rolls into the next day. Throws InputError (prefixed with
+/// `context`) for a non-finite step or a result outside [UTC_YEAR_MIN, UTC_YEAR_MAX].
+UtcTime addUtcSeconds(const UtcTime& time, double seconds, std::string_view context = "UTC time");
+
 /// Days in a month of the proleptic Gregorian calendar (month in [1, 12]).
 int daysInMonth(int year, int month);
 
