@@ -25,7 +25,8 @@ find_package(X11 REQUIRED)
 find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel CommonMath CommonTransforms
   FiltersCore FiltersSources FiltersGeneral
-  RenderingCore RenderingOpenGL2 IOImage ImagingCore InteractionStyle RenderingUI glew)
+  RenderingCore RenderingOpenGL2 IOImage ImagingCore InteractionStyle RenderingUI RenderingFreeType
+  glew)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(tomlplusplus 3 REQUIRED CONFIG) # configuration files (TOML), core library only
 

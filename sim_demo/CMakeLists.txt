@@ -16,8 +16,9 @@ target_include_directories(sim_demo PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
 target_link_libraries(sim_demo PRIVATE cloudlayer::vtk cloudlayer::cloudlayer cloudlayer_warnings
   nlohmann_json::nlohmann_json
   VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::FiltersSources VTK::IOImage
-  VTK::RenderingCore VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::RenderingUI)
+  VTK::RenderingCore VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::RenderingUI
+  VTK::RenderingFreeType X11::X11)
 vtk_module_autoinit(TARGETS sim_demo MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle
-  VTK::RenderingUI)
+  VTK::RenderingUI VTK::RenderingFreeType)
 install(TARGETS sim_demo RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 target_compile_definitions(sim_demo PRIVATE CLOUDLAYER_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")

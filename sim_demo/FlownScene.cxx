@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
 
 #include <glm/geometric.hpp>
@@ -108,68 +109,36 @@ FlownScene::FlownScene(const cloudlayer::Scene& scene,
   }
   mOrigin = std::make_unique<FloatingOrigin>(renderOrigin, MAX_RECENTRE_DISTANCE_M);
 
-  // Sun and moon at the scene's start, at the origin.
-  const UtcTime utc = options.utc.value_or(scene.utcStart);
-  const SunMoonPosition sky = sunAndMoonPosition(utc,
-    GeodeticObserver{
-      scene.origin.latitudeDeg, normalizeLongitudeDeg(scene.origin.longitudeDeg), elevation });
-  const SceneSun sun{ sky.sun.enu, sky.moon.enu, sky.moonIlluminatedFraction };
-  mSunElevationDeg = sky.sun.elevationDeg;
-
-  // The clouds.
+  // The clouds along the track (their light comes from applyLight).
   std::vector<CloudField> fields;
   for (const CloudFieldLayer& layer : cloudFieldLayers(scene.weather, elevation, scene.origin))
   {
     fields.emplace_back(layer);
   }
-  const std::vector<SceneCloud> chosen = selectSceneClouds(fields, track, 0.0, options.budget);
-  const std::vector<ShadedCloud> shaded = shadeSceneClouds(chosen, *mOrigin, sun, options.budget);
-  mShaded = shaded.size();
-
-  // Exposure from the light at the camera's altitude.
-  const double cameraAltitude = track.front().heightM;
-  const CloudLight atCamera =
-    lightForCloud(sun.sunDir, sun.moonDir, sun.moonIlluminatedFraction, cameraAltitude);
-  mLightSource = atCamera.source == LightSource::Sun    ? "sun"
-                 : atCamera.source == LightSource::Moon ? "moon"
-                                                        : "none";
-  mExposure = autoExposure(atCamera.direct, atCamera.directionToLight.z, atCamera.sky.fromAbove) *
-              options.exposureScale;
+  mChosen = selectSceneClouds(fields, track, 0.0, options.budget);
+  mBudget = options.budget;
+  mExposureScale = options.exposureScale;
+  mCloudGain = options.cloudGain;
+  mCameraAltitude = track.front().heightM;
+  // Clouds are shaded in the render frame as it is now (a path may re-centre mOrigin later).
+  mShadeOrigin = std::make_unique<FloatingOrigin>(*mOrigin);
 
   mRenderer = vtkSmartPointer<vtkRenderer>::New();
   mRenderer->AutomaticLightCreationOff();
-  vtkNew<vtkLight> light;
-  light->SetLightTypeToSceneLight();
-  light->SetPositional(false);
-  const glm::dvec3 toLight = atCamera.directionToLight;
-  light->SetPosition(toLight.x, toLight.y, toLight.z);
-  light->SetFocalPoint(0.0, 0.0, 0.0);
-  light->SetIntensity(toLight.z > -0.05 ? 1.0 : 0.0);
-  mRenderer->AddLight(light);
+  mLight = vtkSmartPointer<vtkLight>::New();
+  mLight->SetLightTypeToSceneLight();
+  mLight->SetPositional(false);
+  mLight->SetFocalPoint(0.0, 0.0, 0.0);
+  mRenderer->AddLight(mLight);
   mRenderer->SetAmbient(1.0, 1.0, 1.0);
   window->AddRenderer(mRenderer);
 
-  // Sky gradient: SkyModel's radiance at the zenith and just above the horizon in the view's
-  // azimuth, under the same exposure, plus the night-sky floor.
+  // The sky gradient looks along the start view's azimuth.
   const Pose start = poseAt(0.0);
   glm::dvec3 horizontal(start.forward.x, start.forward.y, 0.0);
   horizontal =
     glm::length(horizontal) > 1e-6 ? glm::normalize(horizontal) : glm::dvec3(0.0, 1.0, 0.0);
-  const glm::dvec3 horizonDir = glm::normalize(horizontal + glm::dvec3(0.0, 0.0, 0.035));
-  const SkyModel& skyModel = SkyModel::earth();
-  const glm::dvec3 floor(NIGHT_SKY_RADIANCE);
-  // The moon's sky: the same scattering with the moon as the source, scaled by its light.
-  const double moonRatio = moonIrradianceRatio(sun.moonIlluminatedFraction);
-  const auto skyAt = [&](const glm::dvec3& dir)
-  {
-    return skyModel.skyRadiance(dir, sun.sunDir, cameraAltitude) +
-           skyModel.skyRadiance(dir, sun.moonDir, cameraAltitude) * moonRatio + floor;
-  };
-  const glm::dvec3 zenith = clamp01(skyAt({ 0.0, 0.0, 1.0 }) * mExposure);
-  const glm::dvec3 horizon = clamp01(skyAt(horizonDir) * mExposure);
-  mRenderer->GradientBackgroundOn();
-  mRenderer->SetBackground(horizon.x, horizon.y, horizon.z);
-  mRenderer->SetBackground2(zenith.x, zenith.y, zenith.z);
+  mHorizonDir = glm::normalize(horizontal + glm::dvec3(0.0, 0.0, 0.035));
 
   // Ground: flat at the scene's elevation (z = 0 of the render frame), out past the draw radius.
   const double groundHalf = options.budget.drawRadiusM + 10000.0;
@@ -181,7 +150,7 @@ FlownScene::FlownScene(const cloudlayer::Scene& scene,
   planeMapper->SetInputConnection(plane->GetOutputPort());
   vtkNew<vtkActor> ground;
   ground->SetMapper(planeMapper);
-  lightSurface(ground->GetProperty(), GROUND_ALBEDO, atCamera, mExposure);
+  mSurfaces.push_back({ ground, GROUND_ALBEDO });
   mRenderer->AddActor(ground);
 
   // Objects, placed from the scene's ENU frame into the render frame.
@@ -209,16 +178,94 @@ FlownScene::FlownScene(const cloudlayer::Scene& scene,
     vtkNew<vtkActor> actor;
     actor->SetMapper(mapper);
     actor->SetPosition(centre.x, centre.y, centre.z);
-    lightSurface(actor->GetProperty(), OBJECT_ALBEDO, atCamera, mExposure);
+    mSurfaces.push_back({ actor, OBJECT_ALBEDO });
     mRenderer->AddActor(actor);
   }
 
-  // Clouds, in the render frame.
+  // Clouds, in the render frame: lit and added by applyLight; their bounds do not depend on it.
   mClouds = vtkSmartPointer<vtkCloudSplatPass>::New();
-  mClouds->SetExposure(mExposure * options.cloudGain);
+  mClouds->InstallInto(mRenderer);
+  applyLight(options.utc.value_or(scene.utcStart));
   double farthest = groundHalf;
   const glm::dvec3 eye0 = start.position;
-  for (const ShadedCloud& cloud : shaded)
+  for (const ShadedCloud& cloud : mShadedClouds)
+  {
+    const OrientedBox box = fitBounds(cloud.particles);
+    mBounds.push_back(box);
+    farthest = std::max(farthest,
+      glm::length(box.centre - eye0) + box.boundingRadiusM() +
+        (mPath ? mPath->totalLengthM() : 0.0));
+  }
+  // The far plane: past the farthest cloud and the ground's corner.
+  mFarM = std::max(farthest, std::sqrt(2.0) * groundHalf + std::abs(eye0.z)) * 1.05;
+  update(0.0);
+}
+
+void FlownScene::applyLight(const cloudlayer::UtcTime& utc)
+{
+  using namespace cloudlayer;
+  const auto t0 = std::chrono::steady_clock::now();
+  const double elevation = mScene.origin.heightM;
+  // Sun and moon at `utc`, at the origin.
+  const SunMoonPosition sky = sunAndMoonPosition(utc,
+    GeodeticObserver{
+      mScene.origin.latitudeDeg, normalizeLongitudeDeg(mScene.origin.longitudeDeg), elevation });
+  const SceneSun sun{ sky.sun.enu, sky.moon.enu, sky.moonIlluminatedFraction };
+  mSunElevationDeg = sky.sun.elevationDeg;
+  mUtc = utc;
+
+  mShadedClouds = shadeSceneClouds(mChosen, *mShadeOrigin, sun, mBudget);
+  mShaded = mShadedClouds.size();
+
+  // Exposure from the light at the camera's altitude.
+  const CloudLight atCamera =
+    lightForCloud(sun.sunDir, sun.moonDir, sun.moonIlluminatedFraction, mCameraAltitude);
+  mLightSource = atCamera.source == LightSource::Sun    ? "sun"
+                 : atCamera.source == LightSource::Moon ? "moon"
+                                                        : "none";
+  mExposure = autoExposure(atCamera.direct, atCamera.directionToLight.z, atCamera.sky.fromAbove) *
+              mExposureScale;
+
+  const glm::dvec3 toLight = atCamera.directionToLight;
+  mLight->SetPosition(toLight.x, toLight.y, toLight.z);
+  mLight->SetIntensity(toLight.z > -0.05 ? 1.0 : 0.0);
+
+  // Sky gradient: SkyModel's radiance at the zenith and just above the horizon in the view's
+  // azimuth, under the same exposure, plus the night-sky floor.
+  const SkyModel& skyModel = SkyModel::earth();
+  const glm::dvec3 floor(NIGHT_SKY_RADIANCE);
+  // The moon's sky: the same scattering with the moon as the source, scaled by its light.
+  const double moonRatio = moonIrradianceRatio(sun.moonIlluminatedFraction);
+  const auto skyAt = [&](const glm::dvec3& dir)
+  {
+    return skyModel.skyRadiance(dir, sun.sunDir, mCameraAltitude) +
+           skyModel.skyRadiance(dir, sun.moonDir, mCameraAltitude) * moonRatio + floor;
+  };
+  const glm::dvec3 zenith = clamp01(skyAt({ 0.0, 0.0, 1.0 }) * mExposure);
+  const glm::dvec3 horizon = clamp01(skyAt(mHorizonDir) * mExposure);
+  mRenderer->GradientBackgroundOn();
+  mRenderer->SetBackground(horizon.x, horizon.y, horizon.z);
+  mRenderer->SetBackground2(zenith.x, zenith.y, zenith.z);
+
+  for (const Surface& surface : mSurfaces)
+  {
+    lightSurface(surface.actor->GetProperty(), surface.albedo, atCamera, mExposure);
+  }
+
+  mClouds->SetExposure(mExposure * mCloudGain);
+  addClouds();
+  mShadingMs =
+    std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+void FlownScene::addClouds()
+{
+  mClouds->RemoveAllClouds();
+  if (!mCloudsVisible)
+  {
+    return;
+  }
+  for (const cloudlayer::ShadedCloud& cloud : mShadedClouds)
   {
     const int index = mClouds->AddCloud(cloud.particles,
       cloud.incident,
@@ -227,16 +274,26 @@ FlownScene::FlownScene(const cloudlayer::Scene& scene,
       glm::dvec3(0.0));
     // Octaves and sky ambient (SceneClouds.h's sceneEyeSettings).
     mClouds->SetCloudEyeSettings(index, cloud.eye);
-    const OrientedBox box = fitBounds(cloud.particles);
-    mBounds.push_back(box);
-    farthest = std::max(farthest,
-      glm::length(box.centre - eye0) + box.boundingRadiusM() +
-        (mPath ? mPath->totalLengthM() : 0.0));
   }
-  mClouds->InstallInto(mRenderer);
-  // The far plane: past the farthest cloud and the ground's corner.
-  mFarM = std::max(farthest, std::sqrt(2.0) * groundHalf + std::abs(eye0.z)) * 1.05;
-  update(0.0);
+}
+
+void FlownScene::relight(const cloudlayer::UtcTime& utc)
+{
+  applyLight(utc);
+}
+
+void FlownScene::setCloudsVisible(bool visible)
+{
+  if (visible != mCloudsVisible)
+  {
+    mCloudsVisible = visible;
+    addClouds();
+  }
+}
+
+double FlownScene::pathDurationS() const
+{
+  return mPath ? mPath->endTimeS() - mPath->startTimeS() : 0.0;
 }
 
 FlownScene::~FlownScene() = default;
@@ -267,7 +324,11 @@ glm::dvec3 FlownScene::cameraPosition(double simTimeS) const
 
 void FlownScene::update(double simTimeS)
 {
-  const Pose pose = poseAt(simTimeS);
+  placeCamera(poseAt(simTimeS));
+}
+
+void FlownScene::placeCamera(const CameraPose& pose)
+{
   vtkCamera* camera = mRenderer->GetActiveCamera();
   camera->SetPosition(pose.position.x, pose.position.y, pose.position.z);
   const glm::dvec3 focus = pose.position + pose.forward * 100.0;

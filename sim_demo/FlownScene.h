@@ -5,9 +5,9 @@
 // SkyModel at the zenith and the horizon, the camera fixed or flying the scene's path, and one
 // exposure for everything (ToneMapping.h's autoExposure for the light at the camera).
 //
-// Lighting is computed once, at the scene's UTC start (the sun moves 0.25 degrees a minute of
-// simulated time; the default runs fly 10 s), and the clouds are placed at the field's time 0
-// (they do not drift during a run).
+// Lighting is computed at the scene's UTC start (the sun moves 0.25 degrees a minute of
+// simulated time; the default runs fly 10 s), or again for another time by relight() (`sim_demo
+// view`'s time-of-day keys); the clouds are placed at the field's time 0 (they do not drift).
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -16,6 +16,7 @@
 
 #include <glm/vec3.hpp>
 #include <vtkActor.h>
+#include <vtkLight.h>
 #include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
 
@@ -60,8 +61,33 @@ public:
     const FlownSceneOptions& options);
   ~FlownScene();
 
+  struct CameraPose
+  {
+    glm::dvec3 position; ///< render frame (metres)
+    glm::dvec3 forward;  ///< unit
+    glm::dvec3 up;       ///< unit, across forward
+  };
+
   /// Places the camera for simulation time `simTimeS` (seconds from the scene's start).
   void update(double simTimeS);
+  /// The scene's camera (fixed, or on the path) at `simTimeS`; may re-centre a path's render
+  /// frame as update() does.
+  CameraPose cameraPose(double simTimeS) const { return poseAt(simTimeS); }
+  /// Puts the camera at `pose` (a free-flying camera's), with the view angle and clipping range
+  /// update() uses.
+  void placeCamera(const CameraPose& pose);
+  /// Lights the scene for `utc` instead: sun and moon, the sky gradient, the surfaces, the
+  /// exposure, and pass 1 of every cloud again (shadeSceneClouds: CPU work, lastShadingMs()).
+  void relight(const cloudlayer::UtcTime& utc);
+  /// The time the scene is lit for.
+  const cloudlayer::UtcTime& utc() const { return mUtc; }
+  /// Draws the clouds (default) or not.
+  void setCloudsVisible(bool visible);
+  bool cloudsVisible() const { return mCloudsVisible; }
+  /// Wall time (ms) of the last lighting (at construction or relight), cloud shading included.
+  double lastShadingMs() const { return mShadingMs; }
+  /// Seconds the scene's path lasts (0 without a path).
+  double pathDurationS() const;
   /// The camera position (render frame, metres) at `simTimeS`.
   glm::dvec3 cameraPosition(double simTimeS) const;
   cloudlayer::FlightSegment segmentAt(double simTimeS) const;
@@ -76,13 +102,15 @@ public:
   bool fliesPath() const { return mPath != nullptr; }
 
 private:
-  struct Pose
+  using Pose = CameraPose;
+  struct Surface
   {
-    glm::dvec3 position;
-    glm::dvec3 forward;
-    glm::dvec3 up;
+    vtkSmartPointer<vtkActor> actor;
+    glm::dvec3 albedo;
   };
   Pose poseAt(double simTimeS) const;
+  void applyLight(const cloudlayer::UtcTime& utc);
+  void addClouds();
 
   cloudlayer::Scene mScene;
   std::unique_ptr<cloudlayer::FlightPath> mPath;
@@ -95,6 +123,20 @@ private:
   double mSunElevationDeg = 0.0;
   double mFarM = 30000.0;
   std::string mLightSource;
+  // Lighting inputs kept for relight().
+  std::vector<cloudlayer::SceneCloud> mChosen;
+  std::vector<cloudlayer::ShadedCloud> mShadedClouds;
+  cloudlayer::SceneCloudBudget mBudget;
+  std::unique_ptr<cloudlayer::FloatingOrigin> mShadeOrigin;
+  vtkSmartPointer<vtkLight> mLight;
+  std::vector<Surface> mSurfaces;
+  cloudlayer::UtcTime mUtc;
+  glm::dvec3 mHorizonDir{ 0.0, 1.0, 0.0 };
+  double mCameraAltitude = 0.0;
+  double mExposureScale = 1.0;
+  double mCloudGain = 1.0;
+  double mShadingMs = 0.0;
+  bool mCloudsVisible = true;
 };
 
 } // namespace sim_demo

@@ -30,8 +30,6 @@ using nlohmann::ordered_json;
 
 namespace
 {
-// The scene `sim_demo run` flies without a SCENE argument.
-constexpr const char* DEFAULT_SCENE = "fair_weather_flyby";
 // Frames a run renders by default: the scene's duration at its step, at most this many.
 constexpr int DEFAULT_MAX_FRAMES = 90;
 
@@ -54,35 +52,6 @@ CommandSpec runSpec()
     1, "SCENE" };
 }
 
-fs::path resolveScenePath(const ParsedArgs& parsed)
-{
-  const std::string scene = parsed.positionals.empty() ? DEFAULT_SCENE : parsed.positionals.front();
-  const bool bareName = scene.find('/') == std::string::npos &&
-    fs::path(scene).extension() != ".toml";
-  if (!bareName)
-  {
-    if (!fs::exists(scene))
-    {
-      throw cloudlayer::InputError("scene '" + scene + "': no such file");
-    }
-    return scene;
-  }
-  const fs::path local = fs::path("config/scenes") / (scene + ".toml");
-  if (fs::exists(local))
-  {
-    return local;
-  }
-#ifdef CLOUDLAYER_CONFIG_DIR
-  // The source tree's config/, for a sim_demo run from elsewhere (the build tree, the tests).
-  const fs::path shipped = fs::path(CLOUDLAYER_CONFIG_DIR) / "scenes" / (scene + ".toml");
-  if (fs::exists(shipped))
-  {
-    return shipped;
-  }
-#endif
-  throw cloudlayer::InputError("scene '" + scene + "': no such file (looked for " +
-    local.string() + ")");
-}
 // One frame of the scene per time, each written as frames/utc_N.png, and all of them side by
 // side (left to right, in the order given) in montage.png.
 int runMontage(const cloudlayer::Scene& sceneFile, cloudlayer::vtk::RenderContext& context,
@@ -135,7 +104,8 @@ int runCommand(const Args& args)
     std::cout << helpText(spec);
     return 0;
   }
-  const fs::path scenePath = resolveScenePath(parsed);
+  const fs::path scenePath =
+    resolveScenePath(parsed.positionals.empty() ? DEFAULT_SCENE : parsed.positionals.front());
   const std::string stem = scenePath.stem().string();
   const cloudlayer::Scene sceneFile = cloudlayer::loadSceneFile(scenePath);
   const double stepS = sceneFile.stepS;
