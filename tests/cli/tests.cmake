@@ -61,13 +61,32 @@ if(XVFB_RUN)
   set_tests_properties(cli_run_x_under_xvfb PROPERTIES LABELS gl PASS_REGULAR_EXPRESSION "\\(x\\)"
     RESOURCE_LOCK xvfb)
   add_test(NAME cli_view_under_xvfb
-    COMMAND ${CMAKE_CURRENT_LIST_DIR}/xvfb_run.sh $<TARGET_FILE:sim_demo> view --exit-after 5
-      --size 160x90)
+    COMMAND ${CMAKE_CURRENT_LIST_DIR}/xvfb_run.sh $<TARGET_FILE:sim_demo> view --frames 5
+      --size 160x90 --particles 50 --max-clouds 4)
   set_tests_properties(cli_view_under_xvfb PROPERTIES LABELS gl
-    PASS_REGULAR_EXPRESSION "sim_demo view: .*, 5 timed frames" RESOURCE_LOCK xvfb)
+    PASS_REGULAR_EXPRESSION "sim_demo view: .*, 5 frames" RESOURCE_LOCK xvfb)
 endif()
 set(CLI_DEFS "-DSTDERR_REGEX=^error: sim_demo view: --backend egl: expected x" -DSTDERR_LINES=1)
 cli_test(view_needs_x unit 2 view --backend egl)
+# sim_demo view: bad input is checked before any window (exit 2), no display is one line (exit 1).
+set(CLI_DEFS "-DSTDERR_REGEX=^error: sim_demo view: no X display \\(DISPLAY is not set\\)" -DSTDERR_LINES=1
+  -DUNSET_ENV=DISPLAY)
+cli_test(view_without_display unit 1 view --frames 1)
+set(CLI_DEFS "-DSTDERR_REGEX=^error: scene 'no_such_scene': no such file" -DSTDERR_LINES=1 -DUNSET_ENV=DISPLAY)
+cli_test(view_missing_scene unit 2 view no_such_scene)
+set(CLI_DEFS "-DSTDERR_REGEX=^error: sim_demo view: --keys: item 2 'x:3': expected a key of the key map" -DSTDERR_LINES=1 -DUNSET_ENV=DISPLAY)
+cli_test(view_bad_keys unit 2 view --keys w:2,x:3)
+set(CLI_DEFS "-DSTDOUT_REGEX=W +fly forward.*Up +nose down.*\\[ +time of day -30 min")
+cli_test(view_help_key_map unit 0 view --help)
+# Screenshots under Xvfb (skipped, exit 77, where xvfb-run is missing): clouds in them, and the
+# counters key changes the image.
+add_executable(cloudlayer_image_check ${CMAKE_CURRENT_LIST_DIR}/image_check.cxx)
+target_link_libraries(cloudlayer_image_check PRIVATE cloudlayer::vtk cloudlayer_warnings)
+add_test(NAME cli_view_screenshots
+  COMMAND ${CMAKE_CURRENT_LIST_DIR}/view_screenshots.sh $<TARGET_FILE:sim_demo>
+    $<TARGET_FILE:cloudlayer_image_check> ${CLI_OUT}/view_screenshots)
+set_tests_properties(cli_view_screenshots PROPERTIES LABELS "gl;xvfb" SKIP_RETURN_CODE 77
+  RESOURCE_LOCK xvfb TIMEOUT 120)
 
 # The smoke benchmark is part of the tests: it runs, and bench.json has the keys of §6.
 add_test(NAME bench_smoke
