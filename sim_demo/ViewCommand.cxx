@@ -429,7 +429,11 @@ private:
     cloudlayer::vtk::RgbImage image = cloudlayer::vtk::readFrame(mContext.renderWindow());
     encodeSrgbInPlace(image.rgb);
     cloudlayer::vtk::writePng(image, path);
-    std::cout << "view: screenshot " << path.string() << "\n";
+    const cloudlayer::FreeFlightAttitude a = cloudlayer::freeFlightAttitude(mCamera);
+    std::cout << "view: screenshot " << path.string() << " (camera at " << fixed(mCamera.positionM.x, 1)
+              << ", " << fixed(mCamera.positionM.y, 1) << ", " << fixed(mCamera.positionM.z, 1)
+              << " m, hdg " << fixed(a.headingDeg, 1) << " pitch " << fixed(a.pitchDeg, 1)
+              << " roll " << fixed(a.rollDeg, 1) << ")\n";
   }
 
   FlownScene& mScene;

@@ -87,6 +87,14 @@ add_test(NAME cli_view_screenshots
     $<TARGET_FILE:cloudlayer_image_check> ${CLI_OUT}/view_screenshots)
 set_tests_properties(cli_view_screenshots PROPERTIES LABELS "gl;xvfb" SKIP_RETURN_CODE 77
   RESOURCE_LOCK xvfb TIMEOUT 120)
+# Real X events (keys and a mouse drag, XSendEvent) through VTK's interactor to the key map.
+add_executable(cloudlayer_x_send_input ${CMAKE_CURRENT_LIST_DIR}/x_send_input.cxx)
+target_link_libraries(cloudlayer_x_send_input PRIVATE X11::X11 cloudlayer_warnings)
+add_test(NAME cli_view_x_events
+  COMMAND ${CMAKE_CURRENT_LIST_DIR}/view_x_events.sh $<TARGET_FILE:sim_demo>
+    $<TARGET_FILE:cloudlayer_x_send_input> ${CLI_OUT}/view_x_events)
+set_tests_properties(cli_view_x_events PROPERTIES LABELS "gl;xvfb" SKIP_RETURN_CODE 77
+  RESOURCE_LOCK xvfb TIMEOUT 90)
 
 # The smoke benchmark is part of the tests: it runs, and bench.json has the keys of §6.
 add_test(NAME bench_smoke
