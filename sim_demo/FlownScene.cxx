@@ -213,6 +213,7 @@ void FlownScene::applyLight(const cloudlayer::UtcTime& utc)
   const SceneSun sun{ sky.sun.enu, sky.moon.enu, sky.moonIlluminatedFraction };
   mSunElevationDeg = sky.sun.elevationDeg;
   mUtc = utc;
+  mLitSunDir = sky.sun.enu;
 
   mShadedClouds = shadeSceneClouds(mChosen, *mShadeOrigin, sun, mBudget);
   mShaded = mShadedClouds.size();
@@ -275,6 +276,15 @@ void FlownScene::addClouds()
     // Octaves and sky ambient (SceneClouds.h's sceneEyeSettings).
     mClouds->SetCloudEyeSettings(index, cloud.eye);
   }
+}
+
+glm::dvec3 FlownScene::sunDirection(const cloudlayer::UtcTime& utc) const
+{
+  using namespace cloudlayer;
+  return sunAndMoonPosition(utc,
+    GeodeticObserver{ mScene.origin.latitudeDeg, normalizeLongitudeDeg(mScene.origin.longitudeDeg),
+      mScene.origin.heightM })
+    .sun.enu;
 }
 
 void FlownScene::relight(const cloudlayer::UtcTime& utc)

@@ -81,6 +81,12 @@ public:
   void relight(const cloudlayer::UtcTime& utc);
   /// The time the scene is lit for.
   const cloudlayer::UtcTime& utc() const { return mUtc; }
+  /// The direction to the sun (local ENU at the scene's origin, unit) at `utc`, and the one the
+  /// scene is lit for: what ReshadeRule.h's needsReshade compares.
+  glm::dvec3 sunDirection(const cloudlayer::UtcTime& utc) const;
+  const glm::dvec3& litSunDirection() const { return mLitSunDir; }
+  /// The scene's time rate (simulated seconds per second of flight, SceneFile.h).
+  double timeRate() const { return mScene.timeRate; }
   /// Draws the clouds (default) or not.
   void setCloudsVisible(bool visible);
   bool cloudsVisible() const { return mCloudsVisible; }
@@ -132,6 +138,7 @@ private:
   std::vector<Surface> mSurfaces;
   cloudlayer::UtcTime mUtc;
   glm::dvec3 mHorizonDir{ 0.0, 1.0, 0.0 };
+  glm::dvec3 mLitSunDir{ 0.0, 0.0, 1.0 };
   double mCameraAltitude = 0.0;
   double mExposureScale = 1.0;
   double mCloudGain = 1.0;

@@ -7,6 +7,8 @@
 // Frames: interactively each frame moves the camera by the wall time since the last one (at
 // most MAX_FRAME_DT_S, so a slow frame does not throw the camera far); with --frames or --keys
 // every frame is one fixed step of the scene (its step_s), so a scripted run is reproducible.
+// The scene's clock runs at its time rate (or --time-rate) in both; the scene is re-lit when the
+// sun has moved past ReshadeRule.h's threshold since it was lit, and at once for [ and ].
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -33,6 +35,7 @@
 #include "cloudlayer/FreeFlightCamera.h"
 #include "cloudlayer/FrameStatistics.h"
 #include "cloudlayer/KeyScript.h"
+#include "cloudlayer/ReshadeRule.h"
 #include "cloudlayer/SceneFile.h"
 #include "cloudlayer/UtcTime.h"
 #include "cloudlayer/ViewerKeyMap.h"
@@ -66,6 +69,8 @@ CommandSpec viewSpec()
     { backendOption(), { "--size", "WxH", "window size (default: the scene's render size)" },
       { "--follow-path", "", "start flying the scene's path (F toggles; steering takes over)" },
       { "--utc", "TIME", "light the scene for this UTC time (YYYY-MM-DDTHH:MM:SSZ) instead of its start" },
+      { "--time-rate", "R", "simulated seconds per second, 0..10000 (default: the scene's time_rate);\n"
+        "the scene is re-lit whenever the sun has moved half a degree" },
       { "--frames", "N", "render N frames, then exit, 1..100000 (each frame one fixed step of the scene)" },
       { "--keys", "SCRIPT", "scripted input, one item a frame or more: KEY[:N] items separated by\n"
         "commas (held keys held N frames, others pressed N times), shift+KEY, wait:N;\n"
@@ -105,7 +110,7 @@ public:
   Viewer(FlownScene& scene, cloudlayer::vtk::RenderContext& context,
     vtkRenderWindowInteractor* interactor, const cloudlayer::Scene& sceneFile)
     : mScene(scene), mContext(context), mInteractor(interactor), mStepS(sceneFile.stepS),
-      mStartUtc(scene.utc())
+      mStartUtc(scene.utc()), mClockUtc(scene.utc())
   {
     mOverlay->GetTextProperty()->SetFontFamilyToCourier();
     mOverlay->GetTextProperty()->SetColor(1.0, 1.0, 1.0);
@@ -122,6 +127,7 @@ public:
   long long frameLimit = -1; ///< frames to render, -1: until the user quits
   std::optional<fs::path> finalScreenshot;
   fs::path screenshotDir = "out/view";
+  double timeRate = 1.0; ///< simulated seconds per second (the scene's, or --time-rate)
 
   void start()
   {
@@ -203,6 +209,7 @@ public:
     held.insert(held.end(), fromScript.held.begin(), fromScript.held.end());
     pressed.insert(pressed.end(), fromScript.pressed.begin(), fromScript.pressed.end());
     mFast = std::find(held.begin(), held.end(), ViewerAction::Fast) != held.end();
+    passTime(dt * timeRate);
     for (ViewerAction action : pressed)
     {
       handlePress(action);
@@ -289,19 +296,45 @@ private:
     std::cout << "view: " << why << "\n";
   }
 
+  // The scene's clock runs at its time rate; the scene is re-lit when the sun has moved by
+  // ReshadeRule.h's threshold (half a degree: two minutes at time rate 1) since it was lit.
+  void passTime(double seconds)
+  {
+    if (seconds == 0.0)
+    {
+      return;
+    }
+    try
+    {
+      mClockUtc = cloudlayer::addUtcSeconds(mClockUtc, seconds, "view: time of day");
+    }
+    catch (const cloudlayer::InputError&)
+    {
+      return; // the clock stops at the end of the ephemeris' years
+    }
+    if (cloudlayer::needsReshade(mScene.litSunDirection(), mScene.sunDirection(mClockUtc)))
+    {
+      relightAt(mClockUtc);
+    }
+  }
+
   void relight(double stepS)
   {
     try
     {
-      const cloudlayer::UtcTime utc =
-        cloudlayer::addUtcSeconds(mScene.utc(), stepS, "view: time of day");
-      mScene.relight(utc);
+      mClockUtc = cloudlayer::addUtcSeconds(mClockUtc, stepS, "view: time of day");
     }
     catch (const cloudlayer::InputError& e)
     {
       std::cout << "view: " << e.what() << "\n";
       return;
     }
+    relightAt(mClockUtc);
+  }
+
+  void relightAt(const cloudlayer::UtcTime& utc)
+  {
+    mScene.relight(utc);
     std::cout << "view: " << cloudlayer::formatUtcTime(mScene.utc()) << ": sun "
               << fixed(mScene.sunElevationDeg(), 1) << " deg, light " << mScene.lightSource()
               << ", exposure " << fixed(mScene.exposure(), 3) << " (re-lit in "
@@ -356,6 +389,7 @@ private:
       case ViewerAction::Reset:
         resetCamera();
         mFollowPath = followPathAtStart && mScene.fliesPath();
+        mClockUtc = mStartUtc;
         if (cloudlayer::formatUtcTime(mScene.utc()) != cloudlayer::formatUtcTime(mStartUtc))
         {
           mScene.relight(mStartUtc);
@@ -414,7 +448,7 @@ private:
          << "\ncloud_pass_ms " << fixed(clouds->GetCloudPassMs(), 2)
          << "  sorts " << clouds->GetSorts() << "  shading_ms "
          << fixed(mScene.lastShadingMs(), 0) << "\n"
-         << cloudlayer::formatUtcTime(mScene.utc()) << "  sun " << fixed(mScene.sunElevationDeg(), 1)
+         << cloudlayer::formatUtcTime(mClockUtc).substr(0, 19) << "Z  sun " << fixed(mScene.sunElevationDeg(), 1)
          << " deg (" << mScene.lightSource() << ")  exposure " << fixed(mScene.exposure(), 2) << "\n"
          << (mFollowPath ? "path t " + fixed(mPathTimeS, 1) + " s" : std::string("free flight"))
          << "  " << fixed(mCamera.speedMps, 0) << " m/s  height " << fixed(mCamera.positionM.z, 0)
@@ -441,6 +475,7 @@ private:
   vtkRenderWindowInteractor* mInteractor;
   const double mStepS;
   const cloudlayer::UtcTime mStartUtc;
+  cloudlayer::UtcTime mClockUtc; ///< the scene's clock (the scene is lit for mScene.utc())
   vtkNew<vtkTextActor> mOverlay;
   cloudlayer::FreeFlightSettings mSettings;
   cloudlayer::FreeFlightState mCamera;
@@ -566,6 +601,8 @@ int viewCommand(const Args& args)
   {
     frameLimit = script.frames() + 1; // the script's frames, then one to show their result
   }
+  const double timeRate =
+    parsed.numberValue("--time-rate", 0.0, 10000.0, false).value_or(sceneFile.timeRate);
   FlownSceneOptions sceneOptions;
   if (const auto utc = parsed.value("--utc"))
   {
@@ -610,6 +647,7 @@ int viewCommand(const Args& args)
 
   Viewer viewer(scene, *context, interactor, sceneFile);
   viewer.followPathAtStart = parsed.has("--follow-path");
+  viewer.timeRate = timeRate;
   viewer.script = script;
   viewer.frameLimit = frameLimit;
   if (const auto shot = parsed.value("--screenshot"))

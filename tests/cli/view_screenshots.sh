@@ -28,7 +28,11 @@ view clouds --keys "c,wait:2"
 view no_clouds --keys "c,o,wait:2"
 # 6 h later (shift+] twice): re-lit sky, ground and clouds.
 view later --keys "c,shift+]:2,wait:1"
-grep -q "T19:30:00.000Z: sun" "$out/later.log" || { echo "no re-light to 19:30:"; cat "$out/later.log"; exit 1; }
+grep -q "T19:30:00\.[0-9]*Z: sun" "$out/later.log" || { echo "no re-light to 19:30:"; cat "$out/later.log"; exit 1; }
+# The scene's clock at 3600 s a second: 120 s a frame at the scene's step of 1/30 s; re-lit once
+# the sun has moved half a degree (every second frame or so).
+view clock --keys "c,wait:3" --time-rate 3600
+grep -q "^view: 2024-07-14T13:3[0-9]:.*re-lit in" "$out/clock.log" || { echo "the clock did not re-light:"; cat "$out/clock.log"; exit 1; }
 # The counters overlay on (the default) and off.
 view counters --keys "wait:3"
 grep -q ", 4 frames" "$out/counters.log" || { echo "unexpected frame count:"; cat "$out/counters.log"; exit 1; }
