@@ -59,22 +59,31 @@ constexpr double MAX_FRAME_DT_S = 0.25;
 // The repeating timer that drives the frames (ms): as fast as the frames render.
 constexpr int TIMER_MS = 10;
 
+std::string withoutFinalNewline(std::string text)
+{
+  if (!text.empty() && text.back() == '\n')
+  {
+    text.pop_back();
+  }
+  return text;
+}
+
 CommandSpec viewSpec()
 {
   return { "view", "sim_demo view [SCENE] [options]",
     "Fly a scene (config/scenes/NAME.toml by bare name, or a path; default fair_weather_flyby)\n"
     "in an interactive X window (needs DISPLAY): its clouds, ground, objects and sky, from the\n"
     "scene's camera or the start of its path. The keys are printed on start.\n\n" +
-      cloudlayer::viewerKeyMapText(),
+      withoutFinalNewline(cloudlayer::viewerKeyMapText()),
     { backendOption(), { "--size", "WxH", "window size (default: the scene's render size)" },
       { "--follow-path", "", "start flying the scene's path (F toggles; steering takes over)" },
       { "--utc", "TIME", "light the scene for this UTC time (YYYY-MM-DDTHH:MM:SSZ) instead of its start" },
       { "--time-rate", "R", "simulated seconds per second, 0..10000 (default: the scene's time_rate);\n"
-        "the scene is re-lit whenever the sun has moved half a degree" },
+        "                          the scene is re-lit whenever the sun has moved half a degree" },
       { "--frames", "N", "render N frames, then exit, 1..100000 (each frame one fixed step of the scene)" },
       { "--keys", "SCRIPT", "scripted input, one item a frame or more: KEY[:N] items separated by\n"
-        "commas (held keys held N frames, others pressed N times), shift+KEY, wait:N;\n"
-        "e.g. \"w:30,]:2,c,p\". Exits after the script (or after --frames)" },
+        "                          commas (held keys held N frames, others pressed N times), shift+KEY,\n"
+        "                          wait:N; e.g. \"w:30,]:2,c,p\". Exits after the script (or after --frames)" },
       { "--screenshot", "FILE", "write the last frame as PNG when the viewer ends" },
       { "--out", "DIR", "folder for the P key's screenshots (default out/view)" },
       { "--max-clouds", "N", "clouds drawn, nearest the camera first, 1..10000 (default 24)" },
