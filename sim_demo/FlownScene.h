@@ -1,13 +1,18 @@
 #pragma once
 // A scene file (cloudlayer/SceneFile.h) made into a VTK scene for `sim_demo run SCENE`: its
 // weather's clouds around the camera track (cloudlayer/SceneClouds.h) drawn by vtkCloudSplatPass,
-// a flat ground at the scene's elevation, its objects as boxes and spheres, a sky gradient from
-// SkyModel at the zenith and the horizon, the camera fixed or flying the scene's path, and one
-// exposure for everything (ToneMapping.h's autoExposure for the light at the camera).
+// a flat ground at the scene's elevation, its objects as boxes and spheres, the sky behind them
+// per pixel from SkyModel with the sun's and moon's discs (SkyDome.h, drawn by
+// cloudlayer::vtk::SkyBackground), aerial perspective on the clouds (EyeScatteringSettings'
+// air, per cloud, for the current eye), the ground (GroundHaze.h, per vertex) and the objects,
+// the camera fixed or flying the scene's path, and one exposure for everything: metered from a
+// rendered frame (FrameMetering.h), starting from ToneMapping.h's autoExposure for the light at
+// the camera.
 //
 // Lighting is computed at the scene's UTC start (the sun moves 0.25 degrees a minute of
 // simulated time; the default runs fly 10 s), or again for another time by relight() (`sim_demo
 // view`'s time-of-day keys); the clouds are placed at the field's time 0 (they do not drift).
+#include <cmath>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -17,15 +22,22 @@
 #include <glm/vec3.hpp>
 #include <vtkActor.h>
 #include <vtkLight.h>
+#include <vtkPolyData.h>
+#include <vtkProperty.h>
 #include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
 
+#include "cloudlayer/AerialPerspective.h"
 #include "cloudlayer/Cloud.h"
+#include "cloudlayer/CloudLight.h"
 #include "cloudlayer/FlightPath.h"
 #include "cloudlayer/FlightSegments.h"
 #include "cloudlayer/FloatingOrigin.h"
 #include "cloudlayer/SceneClouds.h"
 #include "cloudlayer/SceneFile.h"
+#include "cloudlayer/GroundHaze.h"
+#include "cloudlayer/SkyDome.h"
+#include "cloudlayer/vtk/SkyBackground.h"
 #include "cloudlayer/vtk/vtkCloudSplatPass.h"
 
 class vtkRenderWindow;
@@ -47,6 +59,9 @@ struct FlownSceneOptions
   /// Seconds of the scene that are flown (a run of fewer frames than the scene's duration): the
   /// clouds are chosen along that part of the path only. Unset: the scene's duration.
   std::optional<double> flownSpanS;
+  /// Meter the exposure from rendered frames (FrameMetering.h; two renders at construction).
+  /// Off: autoExposure alone (the light at the camera), as before the sky work.
+  bool meterExposure = true;
 };
 
 /// The frame is linear (exposure x radiance, clamped, as vtkCloudSplatPass composites it); the
@@ -68,16 +83,18 @@ public:
     glm::dvec3 up;       ///< unit, across forward
   };
 
-  /// Places the camera for simulation time `simTimeS` (seconds from the scene's start).
+  /// Places the camera for simulation time `simTimeS` (seconds from the scene's start), and
+  /// hazes the clouds (and, when the eye has moved far enough, the ground) for it.
   void update(double simTimeS);
   /// The scene's camera (fixed, or on the path) at `simTimeS`; may re-centre a path's render
   /// frame as update() does.
   CameraPose cameraPose(double simTimeS) const { return poseAt(simTimeS); }
-  /// Puts the camera at `pose` (a free-flying camera's), with the view angle and clipping range
-  /// update() uses.
+  /// Puts the camera at `pose` (a free-flying camera's), hazing for it as update() does, with
+  /// update()'s view angle and clipping range.
   void placeCamera(const CameraPose& pose);
-  /// Lights the scene for `utc` instead: sun and moon, the sky gradient, the surfaces, the
-  /// exposure, and pass 1 of every cloud again (shadeSceneClouds: CPU work, lastShadingMs()).
+  /// Lights the scene for `utc` instead: sun and moon, pass 1 of every cloud again
+  /// (shadeSceneClouds: CPU work, lastShadingMs()), the sky and haze (setSkyLights), the
+  /// exposure (autoExposure, then metered from the window when the options meter).
   void relight(const cloudlayer::UtcTime& utc);
   /// The time the scene is lit for.
   const cloudlayer::UtcTime& utc() const { return mUtc; }
@@ -90,10 +107,20 @@ public:
   /// Draws the clouds (default) or not.
   void setCloudsVisible(bool visible);
   bool cloudsVisible() const { return mCloudsVisible; }
-  /// Wall time (ms) of the last lighting (at construction or relight), cloud shading included.
+  /// Wall time (ms) of the last cloud shading (at construction) or re-light (all of relight).
   double lastShadingMs() const { return mShadingMs; }
   /// Seconds the scene's path lasts (0 without a path).
   double pathDurationS() const;
+  /// Renders `window` and sets the exposure from the frame (FrameMetering.h): twice, the second
+  /// at the first's result (a clipped pixel reads as 1). Returns the exposure.
+  double meterExposure(vtkRenderWindow* window);
+  /// New sun and moon for the sky and the haze (a re-light): rebuilds the sky dome and its
+  /// texture, the ground's haze table and the objects' air for the current eye, with `atCamera`
+  /// the light on the ground and objects. Keeps the exposure: call applyExposure or
+  /// meterExposure after, which also re-colours the ground and objects.
+  void setSkyLights(const cloudlayer::SkyDomeLights& lights, const cloudlayer::CloudLight& atCamera);
+  /// Everything that depends on the exposure: the sky texture, the ground, objects, clouds.
+  void applyExposure(double exposure);
   /// The camera position (render frame, metres) at `simTimeS`.
   glm::dvec3 cameraPosition(double simTimeS) const;
   cloudlayer::FlightSegment segmentAt(double simTimeS) const;
@@ -103,20 +130,29 @@ public:
   std::size_t cloudCount() const { return mShaded; }
   std::size_t particleCount() const;
   double exposure() const { return mExposure; }
+  /// autoExposure for the light at the camera (times exposureScale): the metering's start.
+  double lightExposure() const { return mLightExposure; }
+  /// CPU time of the sky update (ms): the dome's table, and the six cube faces' radiance.
+  double skyTableMs() const { return mSkyTableMs; }
+  double skyFacesMs() const { return mSkyFacesMs; }
   double sunElevationDeg() const { return mSunElevationDeg; }
   const std::string& lightSource() const { return mLightSource; }
   bool fliesPath() const { return mPath != nullptr; }
 
 private:
   using Pose = CameraPose;
-  struct Surface
-  {
-    vtkSmartPointer<vtkActor> actor;
-    glm::dvec3 albedo;
-  };
   Pose poseAt(double simTimeS) const;
-  void applyLight(const cloudlayer::UtcTime& utc);
   void addClouds();
+  void hazeClouds(const glm::dvec3& eye);
+  void hazeGround(const glm::dvec3& eye);
+
+  struct HazedObject
+  {
+    vtkSmartPointer<vtkProperty> property;
+    glm::dvec3 albedo;
+    glm::dvec3 centre;
+    cloudlayer::AerialPerspective air;
+  };
 
   cloudlayer::Scene mScene;
   std::unique_ptr<cloudlayer::FlightPath> mPath;
@@ -124,6 +160,22 @@ private:
   vtkSmartPointer<vtkRenderer> mRenderer;
   vtkSmartPointer<vtkCloudSplatPass> mClouds;
   std::vector<cloudlayer::OrientedBox> mBounds;
+  std::vector<cloudlayer::EyeScatteringSettings> mCloudEyes; // as shaded, before the air
+  cloudlayer::SkyDomeLights mLights;
+  cloudlayer::CloudLight mLightAtCamera;
+  std::unique_ptr<cloudlayer::SkyDome> mDome;
+  std::unique_ptr<cloudlayer::vtk::SkyBackground> mSky;
+  vtkSmartPointer<vtkPolyData> mGround;
+  std::unique_ptr<cloudlayer::GroundHaze> mGroundHaze;
+  std::vector<HazedObject> mObjects;
+  glm::dvec3 mEye{ 0.0 };
+  glm::dvec3 mHazedFrom{ std::nan(""), 0.0, 0.0 }; // eye position the ground was hazed for
+  double mGroundHazeRangeM = 0.0;
+  double mCloudGain = 1.0;
+  double mExposureScale = 1.0;
+  double mLightExposure = 1.0;
+  double mSkyTableMs = 0.0;
+  double mSkyFacesMs = 0.0;
   std::size_t mShaded = 0;
   double mExposure = 1.0;
   double mSunElevationDeg = 0.0;
@@ -135,14 +187,12 @@ private:
   cloudlayer::SceneCloudBudget mBudget;
   std::unique_ptr<cloudlayer::FloatingOrigin> mShadeOrigin;
   vtkSmartPointer<vtkLight> mLight;
-  std::vector<Surface> mSurfaces;
+  vtkRenderWindow* mWindow = nullptr;
   cloudlayer::UtcTime mUtc;
-  glm::dvec3 mHorizonDir{ 0.0, 1.0, 0.0 };
   glm::dvec3 mLitSunDir{ 0.0, 0.0, 1.0 };
   double mCameraAltitude = 0.0;
-  double mExposureScale = 1.0;
-  double mCloudGain = 1.0;
   double mShadingMs = 0.0;
+  bool mMeterExposure = true;
   bool mCloudsVisible = true;
 };
 
