@@ -131,19 +131,29 @@ FlownScene::FlownScene(const cloudlayer::Scene& scene,
       scene.origin.latitudeDeg, normalizeLongitudeDeg(scene.origin.longitudeDeg), elevation });
   const SceneSun sun{ sky.sun.enu, sky.moon.enu, sky.moonIlluminatedFraction };
   mSunElevationDeg = sky.sun.elevationDeg;
+  mUtc = utc;
+  mLitSunDir = sky.sun.enu;
 
   // The clouds.
+  const auto shadingStart = std::chrono::steady_clock::now();
   std::vector<CloudField> fields;
   for (const CloudFieldLayer& layer : cloudFieldLayers(scene.weather, elevation, scene.origin))
   {
     fields.emplace_back(layer);
   }
-  const std::vector<SceneCloud> chosen = selectSceneClouds(fields, track, 0.0, options.budget);
-  const std::vector<ShadedCloud> shaded = shadeSceneClouds(chosen, *mOrigin, sun, options.budget);
+  mChosen = selectSceneClouds(fields, track, 0.0, options.budget);
+  mBudget = options.budget;
+  // Clouds are shaded in the render frame as it is now (a path may re-centre mOrigin later).
+  mShadeOrigin = std::make_unique<FloatingOrigin>(*mOrigin);
+  mShadedClouds = shadeSceneClouds(mChosen, *mShadeOrigin, sun, options.budget);
+  const std::vector<ShadedCloud>& shaded = mShadedClouds;
   mShaded = shaded.size();
+  mShadingMs = std::chrono::duration<double, std::milli>(
+    std::chrono::steady_clock::now() - shadingStart).count();
 
   // Exposure from the light at the camera's altitude.
   const double cameraAltitude = track.front().heightM;
+  mCameraAltitude = cameraAltitude;
   const CloudLight atCamera =
     lightForCloud(sun.sunDir, sun.moonDir, sun.moonIlluminatedFraction, cameraAltitude);
   mLightSource = atCamera.source == LightSource::Sun    ? "sun"
@@ -156,7 +166,8 @@ FlownScene::FlownScene(const cloudlayer::Scene& scene,
 
   mRenderer = vtkSmartPointer<vtkRenderer>::New();
   mRenderer->AutomaticLightCreationOff();
-  vtkNew<vtkLight> light;
+  mLight = vtkSmartPointer<vtkLight>::New();
+  vtkLight* light = mLight;
   light->SetLightTypeToSceneLight();
   light->SetPositional(false);
   const glm::dvec3 toLight = atCamera.directionToLight;
@@ -252,6 +263,8 @@ FlownScene::FlownScene(const cloudlayer::Scene& scene,
         (mPath ? mPath->totalLengthM() : 0.0));
   }
   mClouds->InstallInto(mRenderer);
+  mWindow = window;
+  mMeterExposure = options.meterExposure;
   // The far plane: past the farthest cloud and the ground's corner.
   mFarM = std::max(farthest, std::sqrt(2.0) * groundHalf + std::abs(eye0.z)) * 1.05;
   mEye = start.position;
@@ -358,6 +371,10 @@ double FlownScene::meterExposure(vtkRenderWindow* window)
 // particles: EyeScatteringSettings' airTransmittance and airLight).
 void FlownScene::hazeClouds(const glm::dvec3& eye)
 {
+  if (!mCloudsVisible)
+  {
+    return; // no clouds in the pass (setCloudsVisible)
+  }
   const double altitude = mScene.origin.heightM + std::max(0.0, eye.z);
   for (std::size_t k = 0; k < mCloudEyes.size(); ++k)
   {
@@ -413,7 +430,11 @@ void FlownScene::hazeGround(const glm::dvec3& eye)
 
 void FlownScene::update(double simTimeS)
 {
-  const Pose pose = poseAt(simTimeS);
+  placeCamera(poseAt(simTimeS));
+}
+
+void FlownScene::placeCamera(const CameraPose& pose)
+{
   mEye = pose.position;
   hazeClouds(pose.position);
   hazeGround(pose.position);
@@ -424,6 +445,96 @@ void FlownScene::update(double simTimeS)
   camera->SetViewUp(pose.up.x, pose.up.y, pose.up.z);
   camera->SetViewAngle(mPath ? 60.0 : mScene.camera.value_or(cloudlayer::SceneCamera{}).fovDeg);
   camera->SetClippingRange(1.0, mFarM);
+}
+
+void FlownScene::relight(const cloudlayer::UtcTime& utc)
+{
+  using namespace cloudlayer;
+  const auto t0 = std::chrono::steady_clock::now();
+  const double elevation = mScene.origin.heightM;
+  const SunMoonPosition sky = sunAndMoonPosition(utc,
+    GeodeticObserver{
+      mScene.origin.latitudeDeg, normalizeLongitudeDeg(mScene.origin.longitudeDeg), elevation });
+  const SceneSun sun{ sky.sun.enu, sky.moon.enu, sky.moonIlluminatedFraction };
+  mSunElevationDeg = sky.sun.elevationDeg;
+  mUtc = utc;
+  mLitSunDir = sky.sun.enu;
+
+  mShadedClouds = shadeSceneClouds(mChosen, *mShadeOrigin, sun, mBudget);
+  mCloudEyes.clear();
+  for (const ShadedCloud& cloud : mShadedClouds)
+  {
+    mCloudEyes.push_back(cloud.eye);
+  }
+
+  const CloudLight atCamera =
+    lightForCloud(sun.sunDir, sun.moonDir, sun.moonIlluminatedFraction, mCameraAltitude);
+  mLightSource = atCamera.source == LightSource::Sun    ? "sun"
+                 : atCamera.source == LightSource::Moon ? "moon"
+                                                        : "none";
+  mLightExposure =
+    autoExposure(atCamera.direct, atCamera.directionToLight.z, atCamera.sky.fromAbove) *
+    mExposureScale;
+  const glm::dvec3 toLight = atCamera.directionToLight;
+  mLight->SetPosition(toLight.x, toLight.y, toLight.z);
+  mLight->SetIntensity(toLight.z > -0.05 ? 1.0 : 0.0);
+
+  addClouds();
+  setSkyLights(
+    SkyDomeLights{ sun.sunDir, sun.moonDir, sun.moonIlluminatedFraction,
+      elevation + std::max(0.0, mEye.z) },
+    atCamera);
+  applyExposure(mLightExposure);
+  hazeClouds(mEye);
+  hazeGround(mEye);
+  if (mMeterExposure)
+  {
+    meterExposure(mWindow);
+  }
+  mShadingMs =
+    std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+void FlownScene::addClouds()
+{
+  mClouds->RemoveAllClouds();
+  if (!mCloudsVisible)
+  {
+    return;
+  }
+  for (const cloudlayer::ShadedCloud& cloud : mShadedClouds)
+  {
+    const int index = mClouds->AddCloud(cloud.particles,
+      cloud.incident,
+      cloud.eye.phase,
+      cloud.light.directionToLight,
+      glm::dvec3(0.0));
+    mClouds->SetCloudEyeSettings(index, cloud.eye);
+  }
+  hazeClouds(mEye);
+}
+
+void FlownScene::setCloudsVisible(bool visible)
+{
+  if (visible != mCloudsVisible)
+  {
+    mCloudsVisible = visible;
+    addClouds();
+  }
+}
+
+glm::dvec3 FlownScene::sunDirection(const cloudlayer::UtcTime& utc) const
+{
+  using namespace cloudlayer;
+  return sunAndMoonPosition(utc,
+    GeodeticObserver{ mScene.origin.latitudeDeg, normalizeLongitudeDeg(mScene.origin.longitudeDeg),
+      mScene.origin.heightM })
+    .sun.enu;
+}
+
+double FlownScene::pathDurationS() const
+{
+  return mPath ? mPath->endTimeS() - mPath->startTimeS() : 0.0;
 }
 
 cloudlayer::FlightSegment FlownScene::segmentAt(double simTimeS) const

@@ -9,9 +9,9 @@
 // rendered frame (FrameMetering.h), starting from ToneMapping.h's autoExposure for the light at
 // the camera.
 //
-// Lighting is computed once, at the scene's UTC start (the sun moves 0.25 degrees a minute of
-// simulated time; the default runs fly 10 s), and the clouds are placed at the field's time 0
-// (they do not drift during a run).
+// Lighting is computed at the scene's UTC start (the sun moves 0.25 degrees a minute of
+// simulated time; the default runs fly 10 s), or again for another time by relight() (`sim_demo
+// view`'s time-of-day keys); the clouds are placed at the field's time 0 (they do not drift).
 #include <cmath>
 #include <cstdint>
 #include <memory>
@@ -21,6 +21,7 @@
 
 #include <glm/vec3.hpp>
 #include <vtkActor.h>
+#include <vtkLight.h>
 #include <vtkPolyData.h>
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
@@ -76,9 +77,41 @@ public:
     const FlownSceneOptions& options);
   ~FlownScene();
 
+  struct CameraPose
+  {
+    glm::dvec3 position; ///< render frame (metres)
+    glm::dvec3 forward;  ///< unit
+    glm::dvec3 up;       ///< unit, across forward
+  };
+
   /// Places the camera for simulation time `simTimeS` (seconds from the scene's start), and
   /// hazes the clouds (and, when the eye has moved far enough, the ground) for it.
   void update(double simTimeS);
+  /// The scene's camera (fixed, or on the path) at `simTimeS`; may re-centre a path's render
+  /// frame as update() does.
+  CameraPose cameraPose(double simTimeS) const { return poseAt(simTimeS); }
+  /// Puts the camera at `pose` (a free-flying camera's), hazing for it as update() does, with
+  /// update()'s view angle and clipping range.
+  void placeCamera(const CameraPose& pose);
+  /// Lights the scene for `utc` instead: sun and moon, pass 1 of every cloud again
+  /// (shadeSceneClouds: CPU work, lastShadingMs()), the sky and haze (setSkyLights), the
+  /// exposure (autoExposure, then metered from the window when the options meter).
+  void relight(const cloudlayer::UtcTime& utc);
+  /// The time the scene is lit for.
+  const cloudlayer::UtcTime& utc() const { return mUtc; }
+  /// The direction to the sun (local ENU at the scene's origin, unit) at `utc`, and the one the
+  /// scene is lit for: what ReshadeRule.h's needsReshade compares.
+  glm::dvec3 sunDirection(const cloudlayer::UtcTime& utc) const;
+  const glm::dvec3& litSunDirection() const { return mLitSunDir; }
+  /// The scene's time rate (simulated seconds per second of flight, SceneFile.h).
+  double timeRate() const { return mScene.timeRate; }
+  /// Draws the clouds (default) or not.
+  void setCloudsVisible(bool visible);
+  bool cloudsVisible() const { return mCloudsVisible; }
+  /// Wall time (ms) of the last cloud shading (at construction) or re-light (all of relight).
+  double lastShadingMs() const { return mShadingMs; }
+  /// Seconds the scene's path lasts (0 without a path).
+  double pathDurationS() const;
   /// Renders `window` and sets the exposure from the frame (FrameMetering.h): twice, the second
   /// at the first's result (a clipped pixel reads as 1). Returns the exposure.
   double meterExposure(vtkRenderWindow* window);
@@ -108,13 +141,9 @@ public:
   bool fliesPath() const { return mPath != nullptr; }
 
 private:
-  struct Pose
-  {
-    glm::dvec3 position;
-    glm::dvec3 forward;
-    glm::dvec3 up;
-  };
+  using Pose = CameraPose;
   Pose poseAt(double simTimeS) const;
+  void addClouds();
   void hazeClouds(const glm::dvec3& eye);
   void hazeGround(const glm::dvec3& eye);
 
@@ -154,6 +183,19 @@ private:
   double mSunElevationDeg = 0.0;
   double mFarM = 30000.0;
   std::string mLightSource;
+  // Lighting inputs kept for relight().
+  std::vector<cloudlayer::SceneCloud> mChosen;
+  std::vector<cloudlayer::ShadedCloud> mShadedClouds;
+  cloudlayer::SceneCloudBudget mBudget;
+  std::unique_ptr<cloudlayer::FloatingOrigin> mShadeOrigin;
+  vtkSmartPointer<vtkLight> mLight;
+  vtkRenderWindow* mWindow = nullptr;
+  cloudlayer::UtcTime mUtc;
+  glm::dvec3 mLitSunDir{ 0.0, 0.0, 1.0 };
+  double mCameraAltitude = 0.0;
+  double mShadingMs = 0.0;
+  bool mMeterExposure = true;
+  bool mCloudsVisible = true;
 };
 
 } // namespace sim_demo
