@@ -620,14 +620,16 @@ int viewCommand(const Args& args)
   sceneOptions.budget.maxClouds = std::size_t(parsed.intValue("--max-clouds", 24, 1, 10000));
   sceneOptions.budget.particlesPerCloud =
     std::size_t(parsed.intValue("--particles", 600, 1, 100000));
-  const cloudlayer::BackendChoice backend =
-    chooseBackend(parsed, true, sceneFile.render.backend);
+  // The scene's render.backend is not asked: it chooses how `run` renders the scene headless;
+  // a window is X (CONTRACTS.md §2: `auto` is X for window commands).
+  const cloudlayer::BackendChoice backend = chooseBackend(parsed, true);
   for (cloudlayer::BackendKind kind : backend.candidates)
   {
     if (kind != cloudlayer::BackendKind::X)
     {
-      throw cloudlayer::InputError("sim_demo view: --backend " + std::string(backendName(kind)) +
-        ": expected x (an interactive window needs X)");
+      throw cloudlayer::InputError("sim_demo view: " +
+        std::string(cloudlayer::backendSourceName(backend.source)) + " " +
+        std::string(backendName(kind)) + ": expected x (an interactive window needs X)");
     }
   }
   requireXDisplay();

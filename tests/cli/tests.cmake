@@ -68,6 +68,9 @@ if(XVFB_RUN)
 endif()
 set(CLI_DEFS "-DSTDERR_REGEX=^error: sim_demo view: --backend egl: expected x" -DSTDERR_LINES=1)
 cli_test(view_needs_x unit 2 view --backend egl)
+set(CLI_DEFS "-DSTDERR_REGEX=^error: sim_demo view: CLOUDLAYER_BACKEND osmesa: expected x" -DSTDERR_LINES=1
+  -DENV=CLOUDLAYER_BACKEND=osmesa)
+cli_test(view_needs_x_env unit 2 view)
 # sim_demo view: bad input is checked before any window (exit 2), no display is one line (exit 1).
 set(CLI_DEFS "-DSTDERR_REGEX=^error: sim_demo view: no X display \\(DISPLAY is not set\\)" -DSTDERR_LINES=1
   -DUNSET_ENV=DISPLAY)
