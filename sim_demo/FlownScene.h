@@ -189,7 +189,6 @@ private:
   cloudlayer::SceneCloudBudget mBudget;
   std::unique_ptr<cloudlayer::FloatingOrigin> mShadeOrigin;
   vtkSmartPointer<vtkLight> mLight;
-  vtkRenderWindow* mWindow = nullptr;
   cloudlayer::UtcTime mUtc;
   glm::dvec3 mLitSunDir{ 0.0, 0.0, 1.0 };
   double mCameraAltitude = 0.0;
