@@ -1,0 +1,65 @@
+#pragma once
+// Every setting of the cloud pass (vtkCloudLayerPass; DESIGN.md §2 "Impostors", "Fly-through"),
+// its default and its range. validateCloudPassSettings checks them all and throws InputError
+// naming the first bad one: `error: cloud pass: impostorToleranceDeg: expected a finite number
+// > 0 and <= 10, found -1`.
+#include <cstdint>
+#include <optional>
+#include <string_view>
+
+#include "cloudlayer/CloudDrawMode.h"
+#include "cloudlayer/ImpostorPool.h"
+#include "cloudlayer/ImpostorRule.h"
+
+namespace cloudlayer
+{
+
+enum class CloudPassMode
+{
+  Auto,      ///< impostors, splats for the clouds the camera is in or near (CloudDrawMode.h)
+  Splats,    ///< every cloud as splats (the reference)
+  Impostors, ///< every cloud as an impostor, except one whose bounding sphere holds the eye
+};
+
+/// "auto", "splats", "impostors".
+std::string_view cloudPassModeName(CloudPassMode mode);
+/// The mode named `name`, empty for an unknown name.
+std::optional<CloudPassMode> parseCloudPassMode(std::string_view name);
+
+struct CloudPassSettings
+{
+  CloudPassMode mode = CloudPassMode::Auto;
+  /// Angular error tolerance of impostors (degrees), in (0, 10]. Default 0.125 (SkyWorks).
+  double impostorToleranceDeg = DEFAULT_IMPOSTOR_TOLERANCE_DEG;
+  /// Impostor texture sides (texels): powers of two, 4 <= min <= max <= 4096.
+  int minImpostorResolution = 16;
+  int maxImpostorResolution = 512;
+  /// Texture pool cap (bytes), at least one texture of maxImpostorResolution (RGBA8). Default
+  /// 256 MiB.
+  std::uint64_t textureMemoryCapBytes = 256ull << 20;
+  /// Impostor captures per frame by pixel cost (texels, resolution^2), >= 1 (ImpostorBudget.h).
+  /// Default 512^2: one maximal capture or 16 of 128^2 a frame.
+  std::uint64_t regenerationPixelBudget = 512ull * 512ull;
+  /// Fly-through switch distance to a cloud's bounds (metres), in [0, 1e6]. Default 200 m.
+  double switchDistanceM = DEFAULT_SWITCH_DISTANCE_M;
+  /// Hysteresis band above the switch distance (metres), in [0, 1e6]. Default 50 m.
+  double hysteresisM = DEFAULT_SWITCH_HYSTERESIS_M;
+  /// Cross-fade time of an impostor / splats switch (seconds), in [0, 10]. Default 0.5 s.
+  double crossFadeSeconds = DEFAULT_CROSS_FADE_SECONDS;
+  /// Splats within this distance of the camera fade out (metres), in [0, 1e4]; 0 = no fade.
+  /// Default 0 (not yet applied by the pass: NearSplatFade.h).
+  double nearFadeDistanceM = 0.0;
+  /// Resolution scale of the offscreen target near clouds' splats render into: 1 (full
+  /// resolution, the reference), 0.5 or 0.25. Default 1 (only 1 is implemented by the pass yet).
+  double nearOffscreenScale = 1.0;
+  /// Frames out of view after which a cloud returns its impostor texture, in [1, 1e6]. Default
+  /// 100 (SkyWorks).
+  int outOfViewFrames = DEFAULT_OUT_OF_VIEW_FRAMES;
+
+  DrawModeRule drawModeRule() const { return { this->switchDistanceM, this->hysteresisM }; }
+};
+
+/// Throws InputError naming the first setting out of its range.
+void validateCloudPassSettings(const CloudPassSettings& settings);
+
+} // namespace cloudlayer

@@ -1,0 +1,98 @@
+#include <gtest/gtest.h>
+
+#include "cloudlayer/Errors.h"
+#include "cloudlayer/ImpostorPool.h"
+
+using namespace cloudlayer;
+
+TEST(ImpostorPool, NeverExceedsItsCapAndEvictsTheLeastRecentlyUsed)
+{
+  const std::uint64_t cap = 3 * impostorTextureBytes(64);
+  ImpostorPool pool(cap, 100);
+  std::uint64_t frame = 1;
+  for (std::size_t cloud = 0; cloud < 3; ++cloud)
+  {
+    const auto g = pool.acquire(cloud, 64, frame++);
+    ASSERT_TRUE(g);
+    EXPECT_TRUE(g->created);
+    EXPECT_TRUE(g->evicted.empty());
+  }
+  EXPECT_EQ(pool.bytes(), cap);
+  pool.markUsed(0, frame); // cloud 0 recently drawn: cloud 1 is now the least recently used
+  ++frame;
+  const auto g = pool.acquire(3, 64, frame);
+  ASSERT_TRUE(g);
+  EXPECT_EQ(g->evicted, (std::vector<std::size_t>{ 1 }));
+  EXPECT_EQ(g->destroyed.size(), 1u);
+  EXPECT_FALSE(pool.textureOf(1));
+  EXPECT_TRUE(pool.textureOf(0));
+  EXPECT_LE(pool.bytes(), cap);
+
+  // Many clouds, random sizes: never above the cap.
+  for (int i = 0; i < 500; ++i)
+  {
+    ++frame;
+    const int res = 16 << (i * 7 % 3);
+    pool.acquire(std::size_t(i % 17), res, frame);
+    EXPECT_LE(pool.bytes(), cap);
+  }
+}
+
+TEST(ImpostorPool, KeepsASameSizeTextureAndReusesFreeOnes)
+{
+  ImpostorPool pool(impostorTextureBytes(128) * 8, 100);
+  const auto a = pool.acquire(7, 128, 1);
+  ASSERT_TRUE(a);
+  const auto again = pool.acquire(7, 128, 2);
+  ASSERT_TRUE(again);
+  EXPECT_TRUE(again->reused);
+  EXPECT_EQ(again->handle, a->handle);
+  pool.release(7);
+  EXPECT_EQ(pool.freeCount(), 1u);
+  const auto other = pool.acquire(8, 128, 3); // takes the free one, creates nothing
+  ASSERT_TRUE(other);
+  EXPECT_FALSE(other->created);
+  EXPECT_EQ(other->handle, a->handle);
+  EXPECT_EQ(pool.textureCount(), 1u);
+  // Another size: the old one returns to the free list.
+  const auto bigger = pool.acquire(8, 256, 4);
+  ASSERT_TRUE(bigger);
+  EXPECT_TRUE(bigger->created);
+  EXPECT_EQ(pool.freeCount(), 1u);
+  EXPECT_EQ(pool.resolutionOf(bigger->handle), 256);
+}
+
+TEST(ImpostorPool, CloudsDrawnThisFrameAreNeverEvictedAndFailureChangesNothing)
+{
+  ImpostorPool pool(2 * impostorTextureBytes(64), 100);
+  ASSERT_TRUE(pool.acquire(0, 64, 5));
+  ASSERT_TRUE(pool.acquire(1, 64, 5));
+  const auto before = pool.bytes();
+  EXPECT_FALSE(pool.acquire(2, 64, 5)); // both used in frame 5
+  EXPECT_EQ(pool.bytes(), before);
+  EXPECT_TRUE(pool.textureOf(0));
+  EXPECT_TRUE(pool.textureOf(1));
+  EXPECT_FALSE(pool.acquire(2, 128, 6)); // bigger than the cap
+  EXPECT_TRUE(pool.textureOf(0));
+  EXPECT_TRUE(pool.acquire(2, 64, 6)); // frame 6: one can go
+}
+
+TEST(ImpostorPool, OutOfViewCloudsReturnTheirTextures)
+{
+  ImpostorPool pool(impostorTextureBytes(64) * 8, 100);
+  ASSERT_TRUE(pool.acquire(0, 64, 1));
+  ASSERT_TRUE(pool.acquire(1, 64, 1));
+  for (std::uint64_t f = 2; f <= 101; ++f)
+  {
+    pool.markUsed(1, f);
+    EXPECT_TRUE(pool.releaseOutOfView(f).empty()) << f;
+  }
+  EXPECT_EQ(pool.releaseOutOfView(102), (std::vector<std::size_t>{ 0 })); // 101 frames unused
+  EXPECT_FALSE(pool.textureOf(0));
+  EXPECT_TRUE(pool.textureOf(1));
+  EXPECT_EQ(pool.freeCount(), 1u);
+  EXPECT_EQ(pool.clear().size(), 2u);
+  EXPECT_EQ(pool.bytes(), 0u);
+  EXPECT_THROW(ImpostorPool(100, 0), InputError);
+  EXPECT_THROW(pool.acquire(0, 0, 1), InputError);
+}
