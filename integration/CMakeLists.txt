@@ -7,6 +7,7 @@ add_library(cloudlayer_vtk STATIC
   src/XDisplayProbe.cxx
   src/vtkCloudlayerHeadlessRenderWindow.cxx
   src/vtkCloudSplatPass.cxx
+  src/SplatDrawer.cxx
 )
 add_library(cloudlayer::vtk ALIAS cloudlayer_vtk)
 

@@ -11,11 +11,12 @@ flat in float tau;
 flat in vec3 colour;
 
 uniform float exposure;
+uniform float opacityScale; // 1, or a cross-fade weight (colour and alpha alike)
 
 void main()
 {
   float x = tau * exp(-dot(offsetM, offsetM) / (2.0 * sigmaM * sigmaM));
   // 1 - exp(-x) loses its digits in float for tiny x: the series' first terms instead.
   float alpha = x < 1.0e-3 ? x * (1.0 - 0.5 * x) : 1.0 - exp(-x);
-  gl_FragData[0] = vec4(exposure * colour * alpha, alpha);
+  gl_FragData[0] = opacityScale * vec4(exposure * colour * alpha, alpha);
 }

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <exception>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include <glm/geometric.hpp>
@@ -30,8 +31,7 @@
 #include "cloudlayer/FrameExposure.h"
 #include "cloudlayer/SplatInstances.h"
 
-#include "CloudSplatFS.h" // generated from integration/glsl/
-#include "CloudSplatVS.h"
+#include "SplatDrawer.h"
 
 namespace
 {
@@ -56,10 +56,7 @@ struct vtkCloudSplatPass::Internals
   cloudlayer::ResortRule rule;
   std::vector<cloudlayer::SplatInstance> instances;
 
-  vtkSmartPointer<vtkOpenGLBufferObject> corners;
-  vtkSmartPointer<vtkOpenGLBufferObject> instanceBuffer;
-  vtkSmartPointer<vtkOpenGLVertexArrayObject> vao;
-  int attributesForProgram = 0; // GL handle of the program the VAO's attributes were set for
+  cloudlayer::vtk::SplatDrawer drawer;
 };
 
 vtkStandardNewMacro(vtkCloudSplatPass);
@@ -216,23 +213,7 @@ cloudlayer::ResortRule vtkCloudSplatPass::GetResortRule() const
 
 void vtkCloudSplatPass::ReleaseGraphicsResources(vtkWindow* w)
 {
-  Internals& in = *this->Internal;
-  if (in.vao)
-  {
-    in.vao->ReleaseGraphicsResources();
-    in.vao = nullptr;
-  }
-  if (in.corners)
-  {
-    in.corners->ReleaseGraphicsResources();
-    in.corners = nullptr;
-  }
-  if (in.instanceBuffer)
-  {
-    in.instanceBuffer->ReleaseGraphicsResources();
-    in.instanceBuffer = nullptr;
-  }
-  in.attributesForProgram = 0;
+  this->Internal->drawer.releaseGraphicsResources();
   if (this->TranslucentPass)
   {
     this->TranslucentPass->ReleaseGraphicsResources(w);
@@ -298,16 +279,8 @@ void vtkCloudSplatPass::Render(const vtkRenderState* s)
   }
 
   vtkOpenGLState* state = win->GetState();
-  vtkOpenGLShaderCache* cache = win->GetShaderCache();
-  vtkShaderProgram* cacheProgram = cache->GetLastShaderBound();
-  GLint savedProgram = 0;
-  GLint savedVao = 0;
-  GLint savedArrayBuffer = 0;
   GLint savedEquationRgb = GL_FUNC_ADD;
   GLint savedEquationAlpha = GL_FUNC_ADD;
-  state->vtkglGetIntegerv(GL_CURRENT_PROGRAM, &savedProgram);
-  state->vtkglGetIntegerv(GL_VERTEX_ARRAY_BINDING, &savedVao);
-  state->vtkglGetIntegerv(GL_ARRAY_BUFFER_BINDING, &savedArrayBuffer);
   state->vtkglGetIntegerv(GL_BLEND_EQUATION_RGB, &savedEquationRgb);
   state->vtkglGetIntegerv(GL_BLEND_EQUATION_ALPHA, &savedEquationAlpha);
   {
@@ -317,100 +290,30 @@ void vtkCloudSplatPass::Render(const vtkRenderState* s)
     vtkOpenGLState::ScopedglBlendFuncSeparate blendFuncSaver(state);
     vtkOpenGLState::ScopedglDepthMask depthMaskSaver(state);
     vtkOpenGLState::ScopedglDepthFunc depthFuncSaver(state);
-
-    vtkShaderProgram* program =
-      cache->ReadyShaderProgram(CLOUD_SPLAT_VS, CLOUD_SPLAT_FS, "");
-    if (!program)
+    state->vtkglEnable(GL_BLEND);
+    state->vtkglBlendEquation(GL_FUNC_ADD);
+    state->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    state->vtkglEnable(GL_DEPTH_TEST);
+    state->vtkglDepthFunc(GL_LEQUAL);
+    state->vtkglDepthMask(GL_FALSE);
+    state->vtkglDisable(GL_CULL_FACE);
+    vtkMatrix4x4* wcvc = nullptr;
+    vtkMatrix3x3* normals = nullptr;
+    vtkMatrix4x4* vcdc = nullptr;
+    vtkMatrix4x4* wcdc = nullptr;
+    camera->GetKeyMatrices(ren, wcvc, normals, vcdc, wcdc);
+    std::string error;
+    if (in.drawer.draw(win, in.instances, cloudlayer::vtk::SplatDrawer::fromVtkKeyMatrix(wcvc),
+          cloudlayer::vtk::SplatDrawer::fromVtkKeyMatrix(vcdc), float(this->Exposure), 1.0f, error))
     {
-      vtkErrorMacro(<< "the cloud splat shaders failed to compile or link");
+      this->ParticlesSplatted = in.instances.size();
     }
     else
     {
-      if (!in.vao)
-      {
-        in.vao = vtkSmartPointer<vtkOpenGLVertexArrayObject>::New();
-        in.corners = vtkSmartPointer<vtkOpenGLBufferObject>::New();
-        in.instanceBuffer = vtkSmartPointer<vtkOpenGLBufferObject>::New();
-        in.corners->SetType(vtkOpenGLBufferObject::ArrayBuffer);
-        in.instanceBuffer->SetType(vtkOpenGLBufferObject::ArrayBuffer);
-        const float corners[8] = { -1.0f, -1.0f, 1.0f, -1.0f, -1.0f, 1.0f, 1.0f, 1.0f };
-        in.corners->Upload(corners, 8, vtkOpenGLBufferObject::ArrayBuffer);
-        in.attributesForProgram = 0;
-      }
-      const bool newProgram = in.attributesForProgram != program->GetHandle();
-      if (newProgram)
-      {
-        in.vao->ShaderProgramChanged(); // unbinds the VAO: before Bind()
-      }
-      in.vao->Bind();
-      in.instanceBuffer->Upload(reinterpret_cast<const float*>(in.instances.data()),
-        in.instances.size() * sizeof(cloudlayer::SplatInstance) / sizeof(float),
-        vtkOpenGLBufferObject::ArrayBuffer);
-      bool attributesOk = true;
-      if (newProgram)
-      {
-        constexpr std::size_t STRIDE = sizeof(cloudlayer::SplatInstance);
-        attributesOk =
-          in.vao->AddAttributeArrayWithDivisor(program, in.corners, "cornerIn", 0,
-            2 * sizeof(float), VTK_FLOAT, 2, false, 0, false) &&
-          in.vao->AddAttributeArrayWithDivisor(program, in.instanceBuffer, "centreWC",
-            int(offsetof(cloudlayer::SplatInstance, centre)), STRIDE, VTK_FLOAT, 3, false, 1,
-            false) &&
-          in.vao->AddAttributeArrayWithDivisor(program, in.instanceBuffer, "shapeIn",
-            int(offsetof(cloudlayer::SplatInstance, halfSizeM)), STRIDE, VTK_FLOAT, 3, false, 1,
-            false) &&
-          in.vao->AddAttributeArrayWithDivisor(program, in.instanceBuffer, "colourIn",
-            int(offsetof(cloudlayer::SplatInstance, colour)), STRIDE, VTK_FLOAT, 3, false, 1,
-            false);
-        in.attributesForProgram = attributesOk ? program->GetHandle() : 0;
-      }
-      if (!attributesOk)
-      {
-        vtkErrorMacro(<< "could not set the cloud splat vertex attributes");
-      }
-      else
-      {
-        vtkMatrix4x4* wcvc = nullptr;
-        vtkMatrix3x3* normals = nullptr;
-        vtkMatrix4x4* vcdc = nullptr;
-        vtkMatrix4x4* wcdc = nullptr;
-        camera->GetKeyMatrices(ren, wcvc, normals, vcdc, wcdc);
-        program->SetUniformMatrix("WCVCMatrix", wcvc);
-        program->SetUniformMatrix("VCDCMatrix", vcdc);
-        program->SetUniformf("exposure", float(this->Exposure));
-
-        state->vtkglEnable(GL_BLEND);
-        state->vtkglBlendEquation(GL_FUNC_ADD);
-        state->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-        state->vtkglEnable(GL_DEPTH_TEST);
-        state->vtkglDepthFunc(GL_LEQUAL);
-        state->vtkglDepthMask(GL_FALSE);
-        state->vtkglDisable(GL_CULL_FACE);
-        glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, GLsizei(in.instances.size()));
-        this->ParticlesSplatted = in.instances.size();
-      }
-      in.vao->Release();
+      vtkErrorMacro(<< error);
     }
     state->vtkglBlendEquationSeparate(GLenum(savedEquationRgb), GLenum(savedEquationAlpha));
   } // the scoped savers restore blend, depth and culling here
-
-  // Program: the shader cache's idea of the bound program, and the GL's, as they were.
-  if (cacheProgram)
-  {
-    cache->ReadyShaderProgram(cacheProgram);
-  }
-  else
-  {
-    cache->ReleaseCurrentShader();
-  }
-  GLint currentProgram = 0;
-  state->vtkglGetIntegerv(GL_CURRENT_PROGRAM, &currentProgram);
-  if (currentProgram != savedProgram)
-  {
-    glUseProgram(GLuint(savedProgram));
-  }
-  glBindVertexArray(GLuint(savedVao));
-  glBindBuffer(GL_ARRAY_BUFFER, GLuint(savedArrayBuffer));
 
   this->CloudPassMs =
     std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();

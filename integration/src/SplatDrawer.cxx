@@ -1,0 +1,154 @@
+#include "SplatDrawer.h"
+
+#include <cstddef>
+
+#include <glm/gtc/type_ptr.hpp>
+
+#include <vtkMatrix4x4.h>
+#include <vtkOpenGLBufferObject.h>
+#include <vtkOpenGLRenderWindow.h>
+#include <vtkOpenGLShaderCache.h>
+#include <vtkOpenGLState.h>
+#include <vtkOpenGLVertexArrayObject.h>
+#include <vtkShaderProgram.h>
+#include <vtk_glew.h>
+
+#include "CloudSplatFS.h" // generated from integration/glsl/
+#include "CloudSplatVS.h"
+
+namespace cloudlayer::vtk
+{
+
+SplatDrawer::SplatDrawer() = default;
+SplatDrawer::~SplatDrawer() = default;
+
+glm::mat4 SplatDrawer::fromVtkKeyMatrix(vtkMatrix4x4* m)
+{
+  // VTK's key matrix M holds the transpose; uploaded row-major data as column-major gives the
+  // GL the mathematical matrix, so glm's column i is M's row i.
+  glm::mat4 out(1.0f);
+  for (int i = 0; i < 4; ++i)
+  {
+    for (int j = 0; j < 4; ++j)
+    {
+      out[i][j] = float(m->GetElement(i, j));
+    }
+  }
+  return out;
+}
+
+void SplatDrawer::releaseGraphicsResources()
+{
+  if (this->vao)
+  {
+    this->vao->ReleaseGraphicsResources();
+    this->vao = nullptr;
+  }
+  if (this->corners)
+  {
+    this->corners->ReleaseGraphicsResources();
+    this->corners = nullptr;
+  }
+  if (this->instanceBuffer)
+  {
+    this->instanceBuffer->ReleaseGraphicsResources();
+    this->instanceBuffer = nullptr;
+  }
+  this->attributesForProgram = 0;
+}
+
+bool SplatDrawer::draw(vtkOpenGLRenderWindow* win, std::span<const SplatInstance> instances,
+  const glm::mat4& worldToView, const glm::mat4& viewToClip, float exposure, float opacityScale,
+  std::string& error)
+{
+  if (instances.empty())
+  {
+    return true;
+  }
+  vtkOpenGLState* state = win->GetState();
+  vtkOpenGLShaderCache* cache = win->GetShaderCache();
+  vtkShaderProgram* cacheProgram = cache->GetLastShaderBound();
+  GLint savedProgram = 0;
+  GLint savedVao = 0;
+  GLint savedArrayBuffer = 0;
+  state->vtkglGetIntegerv(GL_CURRENT_PROGRAM, &savedProgram);
+  state->vtkglGetIntegerv(GL_VERTEX_ARRAY_BINDING, &savedVao);
+  state->vtkglGetIntegerv(GL_ARRAY_BUFFER_BINDING, &savedArrayBuffer);
+  bool ok = true;
+  vtkShaderProgram* program = cache->ReadyShaderProgram(CLOUD_SPLAT_VS, CLOUD_SPLAT_FS, "");
+  if (!program)
+  {
+    error = "the cloud splat shaders failed to compile or link";
+    ok = false;
+  }
+  else
+  {
+    if (!this->vao)
+    {
+      this->vao = vtkSmartPointer<vtkOpenGLVertexArrayObject>::New();
+      this->corners = vtkSmartPointer<vtkOpenGLBufferObject>::New();
+      this->instanceBuffer = vtkSmartPointer<vtkOpenGLBufferObject>::New();
+      this->corners->SetType(vtkOpenGLBufferObject::ArrayBuffer);
+      this->instanceBuffer->SetType(vtkOpenGLBufferObject::ArrayBuffer);
+      const float cornerData[8] = { -1.0f, -1.0f, 1.0f, -1.0f, -1.0f, 1.0f, 1.0f, 1.0f };
+      this->corners->Upload(cornerData, 8, vtkOpenGLBufferObject::ArrayBuffer);
+      this->attributesForProgram = 0;
+    }
+    const bool newProgram = this->attributesForProgram != program->GetHandle();
+    if (newProgram)
+    {
+      this->vao->ShaderProgramChanged(); // unbinds the VAO: before Bind()
+    }
+    this->vao->Bind();
+    this->instanceBuffer->Upload(reinterpret_cast<const float*>(instances.data()),
+      instances.size() * sizeof(SplatInstance) / sizeof(float), vtkOpenGLBufferObject::ArrayBuffer);
+    if (newProgram)
+    {
+      constexpr std::size_t STRIDE = sizeof(SplatInstance);
+      ok = this->vao->AddAttributeArrayWithDivisor(program, this->corners, "cornerIn", 0,
+             2 * sizeof(float), VTK_FLOAT, 2, false, 0, false) &&
+        this->vao->AddAttributeArrayWithDivisor(program, this->instanceBuffer, "centreWC",
+          int(offsetof(SplatInstance, centre)), STRIDE, VTK_FLOAT, 3, false, 1, false) &&
+        this->vao->AddAttributeArrayWithDivisor(program, this->instanceBuffer, "shapeIn",
+          int(offsetof(SplatInstance, halfSizeM)), STRIDE, VTK_FLOAT, 3, false, 1, false) &&
+        this->vao->AddAttributeArrayWithDivisor(program, this->instanceBuffer, "colourIn",
+          int(offsetof(SplatInstance, colour)), STRIDE, VTK_FLOAT, 3, false, 1, false);
+      this->attributesForProgram = ok ? program->GetHandle() : 0;
+      if (!ok)
+      {
+        error = "could not set the cloud splat vertex attributes";
+      }
+    }
+    if (ok)
+    {
+      glm::mat4 wcvc = worldToView;
+      glm::mat4 vcdc = viewToClip;
+      program->SetUniformMatrix4x4("WCVCMatrix", glm::value_ptr(wcvc));
+      program->SetUniformMatrix4x4("VCDCMatrix", glm::value_ptr(vcdc));
+      program->SetUniformf("exposure", exposure);
+      program->SetUniformf("opacityScale", opacityScale);
+      glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, GLsizei(instances.size()));
+    }
+    this->vao->Release();
+  }
+  // Program: the shader cache's idea of the bound program, and the GL's, as they were.
+  if (cacheProgram)
+  {
+    cache->ReadyShaderProgram(cacheProgram);
+  }
+  else
+  {
+    cache->ReleaseCurrentShader();
+  }
+  GLint currentProgram = 0;
+  state->vtkglGetIntegerv(GL_CURRENT_PROGRAM, &currentProgram);
+  if (currentProgram != savedProgram)
+  {
+    glUseProgram(GLuint(savedProgram));
+  }
+  glBindVertexArray(GLuint(savedVao));
+  glBindBuffer(GL_ARRAY_BUFFER, GLuint(savedArrayBuffer));
+  return ok;
+}
+
+} // namespace cloudlayer::vtk
