@@ -7,6 +7,7 @@ add_library(cloudlayer_vtk STATIC
   src/XDisplayProbe.cxx
   src/vtkCloudlayerHeadlessRenderWindow.cxx
   src/vtkCloudSplatPass.cxx
+  src/vtkCloudLayerPass.cxx
   src/SplatDrawer.cxx
 )
 add_library(cloudlayer::vtk ALIAS cloudlayer_vtk)
@@ -23,6 +24,16 @@ foreach(shader IN ITEMS VS FS)
       -P ${CLOUDLAYER_EMBED}
     DEPENDS ${source} ${CLOUDLAYER_EMBED}
     COMMENT "Embedding vtkCloudSplat${shader}.glsl")
+  list(APPEND CLOUD_SPLAT_SHADERS ${header})
+endforeach()
+foreach(shader IN ITEMS VS FS)
+  set(source ${CMAKE_CURRENT_SOURCE_DIR}/glsl/vtkCloudImpostor${shader}.glsl)
+  set(header ${CLOUDLAYER_VTK_GENERATED}/CloudImpostor${shader}.h)
+  add_custom_command(OUTPUT ${header}
+    COMMAND ${CMAKE_COMMAND} -DINPUT=${source} -DOUTPUT=${header} -DNAME=CLOUD_IMPOSTOR_${shader}
+      -P ${CLOUDLAYER_EMBED}
+    DEPENDS ${source} ${CLOUDLAYER_EMBED}
+    COMMENT "Embedding vtkCloudImpostor${shader}.glsl")
   list(APPEND CLOUD_SPLAT_SHADERS ${header})
 endforeach()
 target_sources(cloudlayer_vtk PRIVATE ${CLOUD_SPLAT_SHADERS})

@@ -51,6 +51,8 @@ ImpostorCapture makeImpostorCapture(const glm::dvec3& eye, const glm::dvec3& cen
   c.eye = eye;
   c.nearPoint = centre - radiusM * dir;
   c.farPoint = centre + radiusM * dir;
+  c.centre = centre;
+  c.radiusM = radiusM;
   c.resolution = resolution;
   c.shadingVersion = shadingVersion;
   return c;
@@ -70,6 +72,58 @@ double impostorAngularErrorDeg(const ImpostorCapture& capture, const glm::dvec3&
   const double s = glm::length(glm::cross(a, b));
   const double c = glm::dot(a, b);
   return std::atan2(s, c) * 180.0 / PI;
+}
+
+namespace
+{
+double angleDeg(const glm::dvec3& a, const glm::dvec3& b)
+{
+  return std::atan2(glm::length(glm::cross(a, b)), glm::dot(a, b)) * 180.0 / PI;
+}
+} // namespace
+
+double impostorParallaxErrorDeg(const ImpostorCapture& capture, const glm::dvec3& eye)
+{
+  const glm::dvec3 axis = capture.farPoint - capture.nearPoint;
+  const double axisLength = glm::length(axis);
+  if (!(axisLength > 0.0) || !(capture.radiusM > 0.0))
+  {
+    return 180.0;
+  }
+  const glm::dvec3 f = axis / axisLength; // capture view direction
+  const glm::dvec3 seed = std::abs(f.z) < 0.9 ? glm::dvec3(0.0, 0.0, 1.0) : glm::dvec3(1.0, 0.0, 0.0);
+  const glm::dvec3 right = glm::normalize(glm::cross(f, seed));
+  const glm::dvec3 up = glm::cross(right, f);
+  const double r = capture.radiusM;
+  const double k = r / std::sqrt(2.0);
+  const glm::dvec3 offsets[10] = { -r * f, r * f, k * (right + f), k * (right - f),
+    k * (-right + f), k * (-right - f), k * (up + f), k * (up - f), k * (-up + f), k * (-up - f) };
+  if (glm::length(eye - capture.centre) <= r)
+  {
+    return 180.0;
+  }
+  double worst = 0.0;
+  for (const glm::dvec3& o : offsets)
+  {
+    const glm::dvec3 p = capture.centre + o;
+    // Where the impostor shows p: its capture ray from the capture eye met with the quad plane.
+    const glm::dvec3 ray = p - capture.eye;
+    const double along = glm::dot(ray, f);
+    if (!(along > 0.0))
+    {
+      return 180.0;
+    }
+    const double t = glm::dot(capture.centre - capture.eye, f) / along;
+    const glm::dvec3 shown = capture.eye + t * ray;
+    const glm::dvec3 a = p - eye;
+    const glm::dvec3 b = shown - eye;
+    if (!(glm::length(a) > 0.0) || !(glm::length(b) > 0.0))
+    {
+      return 180.0;
+    }
+    worst = std::max(worst, angleDeg(a, b));
+  }
+  return worst;
 }
 
 int nextPowerOfTwo(double value)
@@ -148,7 +202,8 @@ ImpostorDecision decideImpostor(const std::optional<ImpostorCapture>& capture,
     d.urgency = std::numeric_limits<double>::infinity();
     return d;
   }
-  d.angularErrorDeg = impostorAngularErrorDeg(*capture, eye);
+  d.angularErrorDeg =
+    std::max(impostorAngularErrorDeg(*capture, eye), impostorParallaxErrorDeg(*capture, eye));
   const bool shading = capture->shadingVersion != shadingVersion;
   const bool rose = requiredResolution > capture->resolution;
   const bool error = d.angularErrorDeg > toleranceDeg;

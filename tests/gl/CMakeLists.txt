@@ -48,3 +48,21 @@ foreach(backend egl osmesa)
     COMMAND gl_cloud_splat_test --backend ${backend} --out ${GL_OUT}/cloud_splat_${backend})
   set_tests_properties(gl_cloud_splat_${backend} PROPERTIES LABELS gl ENVIRONMENT "CLOUDLAYER_BACKEND=")
 endforeach()
+
+# The cloud layer pass (vtkCloudLayerPass): impostors against splats, keep / regenerate, budget
+# and pool, GL state, the fly-through switch, depth.
+add_executable(gl_cloud_layer_test GLCloudLayerTest.cxx)
+target_link_libraries(gl_cloud_layer_test PRIVATE cloudlayer::vtk gl_test_images GTest::gtest
+  VTK::FiltersSources VTK::RenderingCore VTK::RenderingOpenGL2 VTK::glew cloudlayer_warnings)
+vtk_module_autoinit(TARGETS gl_cloud_layer_test MODULES VTK::RenderingOpenGL2)
+foreach(backend egl osmesa)
+  add_test(NAME gl_cloud_layer_${backend}
+    COMMAND gl_cloud_layer_test --backend ${backend} --out ${GL_OUT}/cloud_layer_${backend})
+  set_tests_properties(gl_cloud_layer_${backend} PROPERTIES LABELS gl ENVIRONMENT "CLOUDLAYER_BACKEND=")
+endforeach()
+
+# Not a test: figures for vtkCloudLayerPass (frame time impostors vs splats, PSNR, captures).
+add_executable(cloud_layer_measure CloudLayerMeasure.cxx)
+target_link_libraries(cloud_layer_measure PRIVATE cloudlayer::vtk VTK::RenderingCore
+  VTK::RenderingOpenGL2 cloudlayer_warnings)
+vtk_module_autoinit(TARGETS cloud_layer_measure MODULES VTK::RenderingOpenGL2)

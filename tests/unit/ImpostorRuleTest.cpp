@@ -122,3 +122,35 @@ TEST(ImpostorRule, DecisionNamesTheReason)
   EXPECT_THROW(decideImpostor(c, EYE, 128, 3, std::numeric_limits<double>::infinity()), InputError);
   EXPECT_EQ(impostorReasonName(ImpostorReason::AngularError), "angular_error");
 }
+
+TEST(ImpostorRule, ParallaxErrorSeesAMoveAlongTheLineOfSight)
+{
+  const ImpostorCapture c = makeImpostorCapture(EYE, CENTRE, RADIUS, 128, 0);
+  EXPECT_NEAR(impostorParallaxErrorDeg(c, EYE), 0.0, 1e-9);
+  const glm::dvec3 forward = glm::normalize(CENTRE - EYE);
+  // Straight at the cloud: the near/far angle stays 0, the parallax error grows.
+  double previous = 0.0;
+  for (double move : { 10.0, 50.0, 200.0, 1000.0, 3000.0 })
+  {
+    const glm::dvec3 e = EYE + forward * move;
+    EXPECT_NEAR(impostorAngularErrorDeg(c, e), 0.0, 1e-9);
+    const double p = impostorParallaxErrorDeg(c, e);
+    EXPECT_GT(p, previous) << move;
+    previous = p;
+  }
+  // Sideways it grows too, and stays below the near/far angle (which then decides).
+  for (double move : { 1.0, 10.0, 100.0 })
+  {
+    const glm::dvec3 e = EYE + glm::dvec3(move, 0.0, 0.0);
+    EXPECT_GT(impostorParallaxErrorDeg(c, e), 0.0);
+    EXPECT_LT(impostorParallaxErrorDeg(c, e), impostorAngularErrorDeg(c, e));
+  }
+  // The decision regenerates on a long enough move along the line of sight.
+  EXPECT_FALSE(decideImpostor(c, EYE + forward * 1.0, 128, 0).regenerate);
+  const ImpostorDecision far = decideImpostor(c, EYE + forward * 3000.0, 256, 0);
+  EXPECT_TRUE(far.regenerate);
+  EXPECT_EQ(far.reason, ImpostorReason::ResolutionRose); // 2.6x nearer: 256 texels needed
+  const ImpostorDecision sameRes = decideImpostor(c, EYE + forward * 3000.0, 64, 0);
+  EXPECT_EQ(sameRes.reason, ImpostorReason::AngularError);
+  EXPECT_EQ(impostorParallaxErrorDeg(c, CENTRE), 180.0);
+}

@@ -12,6 +12,16 @@
 //    narrowed), or
 //  - the angular error exceeds the tolerance (default 0.125 degrees, SkyWorks).
 // A resolution that fell is no reason: the captured texture is sharper than needed.
+//
+// The near/far angle alone is blind to a move along the line of sight (the two points stay on
+// one ray, so the error stays 0 while the cloud's front grows faster than its back: flying at a
+// cloud, the impostor captured 80 m further out differed from the splats by 3.9 levels mean at
+// the switch distance, gl_cloud_layer_test). So the angular error used for the decision is the
+// larger of that angle and the parallax error: the largest angle, over points of the bounding
+// sphere (near, far, and eight points at 45 degrees between the view axis and the quad's axes),
+// between where the point is seen from the current eye and where the impostor shows it (the
+// point's capture ray met with the quad's plane through the centre, facing the capture eye).
+// Both are 0 at the capture eye.
 #include <cstdint>
 #include <optional>
 #include <string_view>
@@ -30,6 +40,8 @@ struct ImpostorCapture
   glm::dvec3 eye{ 0.0 };       ///< the capture eye (metres)
   glm::dvec3 nearPoint{ 0.0 }; ///< the bounds' point nearest the eye along eye -> centre
   glm::dvec3 farPoint{ 0.0 };  ///< the bounds' point farthest along that line
+  glm::dvec3 centre{ 0.0 };    ///< the bounding sphere's centre (the quad's centre)
+  double radiusM = 0.0;        ///< the bounding sphere's radius
   int resolution = 0;          ///< texture side (texels)
   std::uint64_t shadingVersion = 0; ///< the cloud's shading version at capture
 };
@@ -45,6 +57,11 @@ ImpostorCapture makeImpostorCapture(const glm::dvec3& eye, const glm::dvec3& cen
 /// `eye`: 0 at the capture eye (and anywhere on the capture line in front of the near point),
 /// growing as the eye moves across it. An eye on one of the points gives 180 (the worst).
 double impostorAngularErrorDeg(const ImpostorCapture& capture, const glm::dvec3& eye);
+
+/// The parallax error (degrees, in [0, 180]) of the impostor seen from `eye`, as described
+/// above: 0 at the capture eye, growing as the eye moves across the capture line or along it.
+/// An eye inside the sphere, or one for which a point lies behind it, gives 180.
+double impostorParallaxErrorDeg(const ImpostorCapture& capture, const glm::dvec3& eye);
 
 /// The texture side a cloud needs: its projected diameter in pixels,
 /// (2 R / d) (H / 2) / tan(fovy / 2), for a bounding radius R (m), a distance d from the eye to
@@ -75,7 +92,9 @@ struct ImpostorDecision
   bool regenerate = false;
   ImpostorReason reason = ImpostorReason::Valid; ///< the first reason that applies, in the order
                                                  ///< of the enum
-  double angularErrorDeg = 0.0; ///< of the capture from the eye (0 without a capture)
+  /// max(impostorAngularErrorDeg, impostorParallaxErrorDeg) of the capture from the eye (0
+  /// without a capture): what is compared with the tolerance.
+  double angularErrorDeg = 0.0;
   /// How far past its limits the impostor is, for the budget (ImpostorBudget.h): 0 when valid,
   /// else the largest of error / tolerance, required / captured resolution and (for a shading
   /// change) 1; +infinity without a capture.

@@ -1,0 +1,131 @@
+#pragma once
+// vtkCloudLayerPass: draws clouds into VTK's frame as impostors (SkyWorks, Harris 2002;
+// DESIGN.md §2), switching per cloud to direct particle splats when the camera is inside or near
+// it (fly-through), all sorted back to front together.
+//
+// A translucent render pass like vtkCloudSplatPass (same cloud API): it renders its delegate
+// (VTK's translucent pass), then the clouds on top of the opaque scene, depth-tested against it
+// (GL_LEQUAL, no depth writes), and puts back the GL state it changed.
+//  - Impostor: the cloud's own particles rendered, sorted back to front, into a texture
+//    (premultiplied RGBA8) with a projection framing its bounding sphere from the current eye,
+//    with the eye colours for that eye and the pass's exposure; then drawn for many frames on a
+//    quad through the cloud's centre facing the capture eye. It is captured again only when
+//    ImpostorRule.h says so (angular error above the tolerance, resolution rose, shading
+//    changed), within the per-frame pixel budget (ImpostorBudget.h, most urgent first), with
+//    textures from a pool under a memory cap (ImpostorPool.h). A cloud with no impostor that is
+//    not served by the budget (or for which the pool has no room) is drawn as splats that frame.
+//  - Splats: when the camera is within the switch distance of the cloud's own bounds
+//    (CloudDrawMode.h, with hysteresis), the particles are drawn directly as vtkCloudSplatPass
+//    draws them (colours for the current eye every frame). A switch is cross-faded over
+//    crossFadeSeconds (the outgoing form's weight falls as the incoming one's rises).
+//  - Order: impostor quads and splat clouds back to front by the distance of the cloud's centre
+//    from the eye; consecutive splat clouds are merged and their particles sorted together.
+// Settings: cloudlayer::CloudPassSettings (mode auto | splats | impostors, ...). Counters of the
+// last frame: GetCounters() (CONTRACTS.md §7).
+//
+//   vtkNew<vtkCloudLayerPass> clouds;
+//   clouds->AddCloud(particles, shading.incident, phase, directionToSun, originM);
+//   clouds->InstallInto(renderer);
+#include <cstddef>
+#include <memory>
+#include <span>
+
+#include <glm/vec3.hpp>
+#include <vtkRenderPass.h>
+
+#include "cloudlayer/Cloud.h"
+#include "cloudlayer/CloudDrawMode.h"
+#include "cloudlayer/CloudPassCounters.h"
+#include "cloudlayer/CloudPassSettings.h"
+#include "cloudlayer/EyeScattering.h"
+#include "cloudlayer/PhaseFunction.h"
+#include "cloudlayer/SplatOrder.h"
+
+class vtkRenderer;
+
+class vtkCloudLayerPass : public vtkRenderPass
+{
+public:
+  static vtkCloudLayerPass* New();
+  vtkTypeMacro(vtkCloudLayerPass, vtkRenderPass);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// Renders the delegate, then the clouds. Reports GL failures with vtkErrorMacro.
+  void Render(const vtkRenderState* s) override;
+  void ReleaseGraphicsResources(vtkWindow* w) override;
+
+  ///@{
+  /// The pass rendered before the clouds (VTK's translucent pass). Default nullptr.
+  vtkGetObjectMacro(TranslucentPass, vtkRenderPass);
+  virtual void SetTranslucentPass(vtkRenderPass* pass);
+  ///@}
+
+  /// Makes this pass the translucent step of `renderer`'s vtkRenderStepsPass, as
+  /// vtkCloudSplatPass::InstallInto does.
+  void InstallInto(vtkRenderer* renderer);
+
+  ///@{
+  /// Factor from linear radiance (sun irradiance 1) to the frame's [0, 1] values, clamped to
+  /// [0, 1e6]. Default 1. A change invalidates every impostor (its shading changed).
+  void SetExposure(double exposure);
+  double GetExposure() const { return this->Exposure; }
+  ///@}
+
+  /// As vtkCloudSplatPass::AddCloud. Returns the cloud's index.
+  int AddCloud(const cloudlayer::Particles& particles, std::span<const glm::vec3> incident,
+    const cloudlayer::PhaseFunction& phase, const glm::dvec3& directionToSun,
+    const glm::dvec3& originM = glm::dvec3(0.0));
+  /// As vtkCloudSplatPass::SetCloudEyeSettings; invalidates the cloud's impostor.
+  void SetCloudEyeSettings(int index, const cloudlayer::EyeScatteringSettings& settings);
+  /// Replaces cloud `index`'s pass 1 light (one per particle) after a re-shade; invalidates its
+  /// impostor and counts a reshade. Throws cloudlayer::InputError for a bad index or size.
+  void SetCloudIncident(int index, std::span<const glm::vec3> incident);
+  /// The cloud's shading changed some other way: its impostor is captured again. Counts a
+  /// reshade. Throws cloudlayer::InputError for a bad index.
+  void MarkCloudShadingChanged(int index);
+  void RemoveAllClouds();
+  int GetNumberOfClouds() const;
+  std::size_t GetNumberOfParticles() const;
+
+  ///@{
+  /// Every setting of the pass (validated: throws cloudlayer::InputError, nothing changed).
+  void SetSettings(const cloudlayer::CloudPassSettings& settings);
+  cloudlayer::CloudPassSettings GetSettings() const;
+  ///@}
+
+  ///@{
+  /// When a kept particle order of splat clouds goes stale. Default: cloudlayer::ResortRule{}.
+  void SetResortRule(const cloudlayer::ResortRule& rule);
+  cloudlayer::ResortRule GetResortRule() const;
+  ///@}
+
+  ///@{
+  /// The time step of one Render for the cross-fades (seconds, >= 0): 0 (the default) uses the
+  /// wall clock between Renders; a fixed step makes a run reproducible (benchmarks, tests).
+  vtkSetClampMacro(FrameSeconds, double, 0.0, 10.0);
+  vtkGetMacro(FrameSeconds, double);
+  ///@}
+
+  /// What the last Render did (CONTRACTS.md §7).
+  cloudlayer::CloudPassCounters GetCounters() const;
+  /// How cloud `index` was drawn by the last Render (its mode after the fly-through rule; during
+  /// a cross-fade the incoming mode). Throws cloudlayer::InputError for a bad index.
+  cloudlayer::CloudDrawMode GetCloudDrawMode(int index) const;
+  /// The side of cloud `index`'s impostor texture (0 for none).
+  int GetCloudImpostorResolution(int index) const;
+
+protected:
+  vtkCloudLayerPass();
+  ~vtkCloudLayerPass() override;
+
+  vtkRenderPass* TranslucentPass = nullptr;
+  double Exposure = 1.0;
+  double FrameSeconds = 0.0;
+
+private:
+  vtkCloudLayerPass(const vtkCloudLayerPass&) = delete;
+  void operator=(const vtkCloudLayerPass&) = delete;
+
+  struct Internals;
+  std::unique_ptr<Internals> Internal;
+};

@@ -1,0 +1,978 @@
+#include "cloudlayer/vtk/vtkCloudLayerPass.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <exception>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/type_ptr.hpp>
+
+#include <vtkCamera.h>
+#include <vtkMatrix3x3.h>
+#include <vtkMatrix4x4.h>
+#include <vtkObjectFactory.h>
+#include <vtkOpenGLBufferObject.h>
+#include <vtkOpenGLCamera.h>
+#include <vtkOpenGLError.h>
+#include <vtkOpenGLRenderWindow.h>
+#include <vtkOpenGLRenderer.h>
+#include <vtkOpenGLShaderCache.h>
+#include <vtkOpenGLState.h>
+#include <vtkOpenGLVertexArrayObject.h>
+#include <vtkRenderState.h>
+#include <vtkRenderStepsPass.h>
+#include <vtkShaderProgram.h>
+#include <vtkSmartPointer.h>
+#include <vtkTextureUnitManager.h>
+#include <vtk_glew.h>
+
+#include "cloudlayer/Errors.h"
+#include "cloudlayer/FrameExposure.h"
+#include "cloudlayer/ImpostorBudget.h"
+#include "cloudlayer/ImpostorPool.h"
+#include "cloudlayer/ImpostorRule.h"
+#include "cloudlayer/SplatInstances.h"
+
+#include "CloudImpostorFS.h" // generated from integration/glsl/
+#include "CloudImpostorVS.h"
+#include "SplatDrawer.h"
+
+namespace
+{
+using Clock = std::chrono::steady_clock;
+
+double msSince(Clock::time_point t)
+{
+  return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
+}
+
+// Where an impostor's quad lies: through the cloud's centre, facing the capture eye.
+struct ImpostorQuad
+{
+  glm::dvec3 centre{ 0.0 };
+  glm::dvec3 right{ 1.0, 0.0, 0.0 };
+  glm::dvec3 up{ 0.0, 0.0, 1.0 };
+  double halfSizeM = 0.0;
+};
+
+struct LayerCloud
+{
+  cloudlayer::Particles particles; // cloud frame
+  std::vector<glm::vec3> incident;
+  cloudlayer::EyeScatteringSettings eye;
+  glm::dvec3 directionToSun{ 0.0, 0.0, 1.0 };
+  glm::dvec3 originM{ 0.0 };
+  cloudlayer::OrientedBox boundsWorld; // fitBounds, moved to the world frame
+  glm::dvec3 centreWorld{ 0.0 };       // of the sphere holding every splat quad's disc
+  double radiusM = 1.0;
+  std::vector<glm::vec3> centresWorld; // particle centres, world frame (for sorting)
+  std::uint64_t shadingVersion = 0;
+
+  std::optional<cloudlayer::ImpostorCapture> capture;
+  ImpostorQuad quad;
+  GLuint texture = 0; // the GL texture behind the pool's handle (0: none)
+
+  cloudlayer::CloudDrawMode mode = cloudlayer::CloudDrawMode::Impostor;
+  bool modeKnown = false;
+  double switchTime = -1.0e9; // pass clock (s) of the last switch
+};
+
+// A splat run's kept order (clouds drawn as splats next to each other in the back-to-front
+// order, their particles sorted together).
+struct RunOrder
+{
+  std::vector<std::uint32_t> order; // indices into the run's merged particles
+  cloudlayer::SortViewpoint viewpoint;
+  bool used = false;
+};
+
+struct DrawItem
+{
+  std::size_t cloud = 0;
+  double distance = 0.0;
+  float splatWeight = 0.0f;    // 0: no splats
+  float impostorWeight = 0.0f; // 0: no impostor
+};
+
+bool finiteVec(const glm::dvec3& v)
+{
+  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
+} // namespace
+
+struct vtkCloudLayerPass::Internals
+{
+  std::vector<LayerCloud> clouds;
+  std::size_t particleCount = 0;
+  cloudlayer::CloudPassSettings settings;
+  cloudlayer::ResortRule rule;
+  cloudlayer::ImpostorPool pool{ cloudlayer::CloudPassSettings{}.textureMemoryCapBytes,
+    cloudlayer::CloudPassSettings{}.outOfViewFrames };
+  std::map<cloudlayer::ImpostorPool::Handle, GLuint> glTextures;
+  std::map<std::vector<std::size_t>, RunOrder> runOrders;
+  cloudlayer::CloudPassCounters counters;
+  std::uint64_t reshades = 0;
+  std::uint64_t frame = 0;
+  double clock = 0.0;
+  std::optional<Clock::time_point> lastRender;
+
+  cloudlayer::vtk::SplatDrawer drawer;
+  GLuint fbo = 0;
+  vtkSmartPointer<vtkOpenGLBufferObject> quadBuffer;
+  vtkSmartPointer<vtkOpenGLVertexArrayObject> quadVao;
+  int quadAttributesForProgram = 0;
+  std::vector<float> quadVertices;
+
+  void checkIndex(int index) const
+  {
+    if (index < 0 || std::size_t(index) >= this->clouds.size())
+    {
+      throw cloudlayer::InputError("cloud layer: cloud index " + std::to_string(index) +
+        ": expected one in [0, " + std::to_string(this->clouds.size()) + ")");
+    }
+  }
+
+  void dropTexture(LayerCloud& cloud)
+  {
+    cloud.capture.reset();
+    cloud.texture = 0;
+  }
+
+  void deleteGlTextures(const std::vector<cloudlayer::ImpostorPool::Handle>& handles)
+  {
+    for (const auto h : handles)
+    {
+      auto it = this->glTextures.find(h);
+      if (it != this->glTextures.end())
+      {
+        glDeleteTextures(1, &it->second);
+        this->glTextures.erase(it);
+      }
+    }
+  }
+};
+
+vtkStandardNewMacro(vtkCloudLayerPass);
+
+vtkCloudLayerPass::vtkCloudLayerPass()
+  : Internal(std::make_unique<Internals>())
+{
+  this->Exposure = cloudlayer::DEFAULT_EXPOSURE;
+}
+
+vtkCloudLayerPass::~vtkCloudLayerPass()
+{
+  this->SetTranslucentPass(nullptr);
+}
+
+vtkCxxSetObjectMacro(vtkCloudLayerPass, TranslucentPass, vtkRenderPass);
+
+void vtkCloudLayerPass::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "TranslucentPass: " << (this->TranslucentPass ? this->TranslucentPass->GetClassName() : "(none)")
+     << "\n";
+  os << indent << "Exposure: " << this->Exposure << "\n";
+  os << indent << "Mode: " << cloudlayer::cloudPassModeName(this->Internal->settings.mode) << "\n";
+  os << indent << "Clouds: " << this->Internal->clouds.size() << "\n";
+  os << indent << "Particles: " << this->Internal->particleCount << "\n";
+  os << indent << "TextureBytes: " << this->Internal->pool.bytes() << "\n";
+}
+
+void vtkCloudLayerPass::InstallInto(vtkRenderer* renderer)
+{
+  if (!renderer)
+  {
+    vtkErrorMacro(<< "InstallInto: no renderer");
+    return;
+  }
+  vtkRenderStepsPass* steps = vtkRenderStepsPass::SafeDownCast(renderer->GetPass());
+  if (!steps && renderer->GetPass())
+  {
+    vtkErrorMacro(<< "InstallInto: the renderer's pass is a " << renderer->GetPass()->GetClassName()
+                  << ", not a vtkRenderStepsPass: install the cloud pass as its translucent step "
+                     "by hand");
+    return;
+  }
+  if (!steps)
+  {
+    vtkNew<vtkRenderStepsPass> created;
+    renderer->SetPass(created);
+    steps = created;
+  }
+  if (steps->GetTranslucentPass() != this)
+  {
+    this->SetTranslucentPass(steps->GetTranslucentPass());
+    steps->SetTranslucentPass(this);
+  }
+}
+
+void vtkCloudLayerPass::SetExposure(double exposure)
+{
+  exposure = std::clamp(std::isnan(exposure) ? 0.0 : exposure, 0.0, 1.0e6);
+  if (exposure == this->Exposure)
+  {
+    return;
+  }
+  this->Exposure = exposure;
+  for (LayerCloud& c : this->Internal->clouds)
+  {
+    ++c.shadingVersion; // impostors hold the exposed colours
+  }
+  this->Modified();
+}
+
+int vtkCloudLayerPass::AddCloud(const cloudlayer::Particles& particles,
+  std::span<const glm::vec3> incident, const cloudlayer::PhaseFunction& phase,
+  const glm::dvec3& directionToSun, const glm::dvec3& originM)
+{
+  cloudlayer::validateParticles(particles);
+  if (incident.size() != particles.size())
+  {
+    throw cloudlayer::InputError("cloud layer: expected one incident light per particle (" +
+      std::to_string(particles.size()) + "), found " + std::to_string(incident.size()));
+  }
+  const double length = glm::length(directionToSun);
+  if (!(length > 0.0 && std::isfinite(length)) || !finiteVec(originM))
+  {
+    throw cloudlayer::InputError(
+      "cloud layer: expected a finite non-zero sun direction and a finite origin");
+  }
+  if (particles.empty())
+  {
+    throw cloudlayer::InputError("cloud layer: expected a cloud with at least one particle");
+  }
+  Internals& in = *this->Internal;
+  LayerCloud cloud;
+  cloud.particles = particles;
+  cloud.incident.assign(incident.begin(), incident.end());
+  cloud.eye.phase = phase;
+  cloud.directionToSun = directionToSun;
+  cloud.originM = originM;
+  cloud.boundsWorld = cloudlayer::fitBounds(particles);
+  cloud.boundsWorld.centre += originM;
+  cloud.centreWorld = cloud.boundsWorld.centre;
+  // The sphere must hold every splat quad's disc (the opacity falls below 1/512 at its edge),
+  // which reaches past the particle's own radius.
+  double radius = 0.0;
+  cloud.centresWorld.reserve(particles.size());
+  for (std::size_t k = 0; k < particles.size(); ++k)
+  {
+    const cloudlayer::SplatInstance s =
+      cloudlayer::makeSplatInstance(particles, k, glm::vec3(0.0f), originM);
+    cloud.centresWorld.push_back(s.centre);
+    radius = std::max(radius, glm::length(glm::dvec3(s.centre) - cloud.centreWorld) + s.halfSizeM);
+  }
+  cloud.radiusM = std::max(radius, 1.0e-3);
+  in.particleCount += particles.size();
+  in.clouds.push_back(std::move(cloud));
+  in.runOrders.clear();
+  this->Modified();
+  return int(in.clouds.size()) - 1;
+}
+
+void vtkCloudLayerPass::SetCloudEyeSettings(
+  int index, const cloudlayer::EyeScatteringSettings& settings)
+{
+  Internals& in = *this->Internal;
+  in.checkIndex(index);
+  (void)cloudlayer::computeEyeScatteringForDirection(cloudlayer::Particles{},
+    std::span<const glm::vec3>{}, glm::dvec3(0, 0, 1), glm::dvec3(0, 0, 1), settings);
+  in.clouds[std::size_t(index)].eye = settings;
+  ++in.clouds[std::size_t(index)].shadingVersion;
+  this->Modified();
+}
+
+void vtkCloudLayerPass::SetCloudIncident(int index, std::span<const glm::vec3> incident)
+{
+  Internals& in = *this->Internal;
+  in.checkIndex(index);
+  LayerCloud& c = in.clouds[std::size_t(index)];
+  if (incident.size() != c.particles.size())
+  {
+    throw cloudlayer::InputError("cloud layer: cloud " + std::to_string(index) +
+      ": expected one incident light per particle (" + std::to_string(c.particles.size()) +
+      "), found " + std::to_string(incident.size()));
+  }
+  c.incident.assign(incident.begin(), incident.end());
+  ++c.shadingVersion;
+  ++in.reshades;
+  this->Modified();
+}
+
+void vtkCloudLayerPass::MarkCloudShadingChanged(int index)
+{
+  Internals& in = *this->Internal;
+  in.checkIndex(index);
+  ++in.clouds[std::size_t(index)].shadingVersion;
+  ++in.reshades;
+  this->Modified();
+}
+
+void vtkCloudLayerPass::RemoveAllClouds()
+{
+  Internals& in = *this->Internal;
+  // The GL textures are deleted at the next Render or ReleaseGraphicsResources (a context is
+  // current there); the pool forgets its handles now.
+  for (const auto h : in.pool.clear())
+  {
+    (void)h;
+  }
+  in.clouds.clear();
+  in.particleCount = 0;
+  in.runOrders.clear();
+  this->Modified();
+}
+
+int vtkCloudLayerPass::GetNumberOfClouds() const
+{
+  return int(this->Internal->clouds.size());
+}
+
+std::size_t vtkCloudLayerPass::GetNumberOfParticles() const
+{
+  return this->Internal->particleCount;
+}
+
+void vtkCloudLayerPass::SetSettings(const cloudlayer::CloudPassSettings& settings)
+{
+  cloudlayer::validateCloudPassSettings(settings);
+  Internals& in = *this->Internal;
+  const bool poolChanged = settings.textureMemoryCapBytes != in.settings.textureMemoryCapBytes ||
+    settings.outOfViewFrames != in.settings.outOfViewFrames;
+  in.settings = settings;
+  if (poolChanged)
+  {
+    // A new pool: every impostor is captured again (its GL textures deleted at the next Render).
+    in.pool.clear();
+    in.pool = cloudlayer::ImpostorPool(settings.textureMemoryCapBytes, settings.outOfViewFrames);
+    for (LayerCloud& c : in.clouds)
+    {
+      in.dropTexture(c);
+    }
+  }
+  this->Modified();
+}
+
+cloudlayer::CloudPassSettings vtkCloudLayerPass::GetSettings() const
+{
+  return this->Internal->settings;
+}
+
+void vtkCloudLayerPass::SetResortRule(const cloudlayer::ResortRule& rule)
+{
+  this->Internal->rule = rule;
+  this->Internal->runOrders.clear();
+  this->Modified();
+}
+
+cloudlayer::ResortRule vtkCloudLayerPass::GetResortRule() const
+{
+  return this->Internal->rule;
+}
+
+cloudlayer::CloudPassCounters vtkCloudLayerPass::GetCounters() const
+{
+  return this->Internal->counters;
+}
+
+cloudlayer::CloudDrawMode vtkCloudLayerPass::GetCloudDrawMode(int index) const
+{
+  this->Internal->checkIndex(index);
+  return this->Internal->clouds[std::size_t(index)].mode;
+}
+
+int vtkCloudLayerPass::GetCloudImpostorResolution(int index) const
+{
+  this->Internal->checkIndex(index);
+  const LayerCloud& c = this->Internal->clouds[std::size_t(index)];
+  return c.capture ? c.capture->resolution : 0;
+}
+
+void vtkCloudLayerPass::ReleaseGraphicsResources(vtkWindow* w)
+{
+  Internals& in = *this->Internal;
+  in.drawer.releaseGraphicsResources();
+  if (in.quadVao)
+  {
+    in.quadVao->ReleaseGraphicsResources();
+    in.quadVao = nullptr;
+  }
+  if (in.quadBuffer)
+  {
+    in.quadBuffer->ReleaseGraphicsResources();
+    in.quadBuffer = nullptr;
+  }
+  in.quadAttributesForProgram = 0;
+  for (auto& [handle, texture] : in.glTextures)
+  {
+    glDeleteTextures(1, &texture);
+  }
+  in.glTextures.clear();
+  in.pool.clear();
+  for (LayerCloud& c : in.clouds)
+  {
+    in.dropTexture(c);
+  }
+  if (in.fbo)
+  {
+    glDeleteFramebuffers(1, &in.fbo);
+    in.fbo = 0;
+  }
+  if (this->TranslucentPass)
+  {
+    this->TranslucentPass->ReleaseGraphicsResources(w);
+  }
+}
+
+namespace
+{
+// The six planes of clip = m * world, as (n, d) with n.x + d >= 0 inside (not normalised).
+std::array<glm::dvec4, 6> frustumPlanes(const glm::dmat4& m)
+{
+  const glm::dvec4 r0(m[0][0], m[1][0], m[2][0], m[3][0]);
+  const glm::dvec4 r1(m[0][1], m[1][1], m[2][1], m[3][1]);
+  const glm::dvec4 r2(m[0][2], m[1][2], m[2][2], m[3][2]);
+  const glm::dvec4 r3(m[0][3], m[1][3], m[2][3], m[3][3]);
+  return { r3 + r0, r3 - r0, r3 + r1, r3 - r1, r3 + r2, r3 - r2 };
+}
+
+bool sphereVisible(const std::array<glm::dvec4, 6>& planes, const glm::dvec3& c, double r)
+{
+  for (const glm::dvec4& p : planes)
+  {
+    const double n = glm::length(glm::dvec3(p));
+    if (n > 0.0 && (glm::dot(glm::dvec3(p), c) + p.w) / n < -r)
+    {
+      return false;
+    }
+  }
+  return true;
+}
+} // namespace
+
+void vtkCloudLayerPass::Render(const vtkRenderState* s)
+{
+  vtkOpenGLClearErrorMacro();
+  this->NumberOfRenderedProps = 0;
+  if (this->TranslucentPass)
+  {
+    this->TranslucentPass->Render(s);
+    this->NumberOfRenderedProps += this->TranslucentPass->GetNumberOfRenderedProps();
+  }
+  Internals& in = *this->Internal;
+  cloudlayer::CloudPassCounters counters;
+  counters.reshades = in.reshades;
+  const auto start = Clock::now();
+  // Textures the pool no longer knows (RemoveAllClouds, a new pool): delete them now.
+  {
+    std::vector<cloudlayer::ImpostorPool::Handle> stale;
+    for (const auto& [handle, texture] : in.glTextures)
+    {
+      if (in.pool.resolutionOf(handle) == 0)
+      {
+        stale.push_back(handle);
+      }
+    }
+    in.deleteGlTextures(stale);
+  }
+  if (in.clouds.empty())
+  {
+    counters.texture_bytes = in.pool.bytes();
+    in.counters = counters;
+    return;
+  }
+  vtkOpenGLRenderer* ren = vtkOpenGLRenderer::SafeDownCast(s->GetRenderer());
+  vtkOpenGLRenderWindow* win =
+    ren ? vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow()) : nullptr;
+  vtkOpenGLCamera* camera = ren ? vtkOpenGLCamera::SafeDownCast(ren->GetActiveCamera()) : nullptr;
+  if (!win || !camera)
+  {
+    vtkErrorMacro(<< "needs a vtkOpenGLRenderer in a vtkOpenGLRenderWindow with a camera");
+    return;
+  }
+  ++in.frame;
+  const auto now = Clock::now();
+  if (this->FrameSeconds > 0.0)
+  {
+    in.clock += this->FrameSeconds;
+  }
+  else if (in.lastRender)
+  {
+    in.clock += std::chrono::duration<double>(now - *in.lastRender).count();
+  }
+  in.lastRender = now;
+  const cloudlayer::CloudPassSettings& set = in.settings;
+
+  vtkMatrix4x4* wcvcKey = nullptr;
+  vtkMatrix3x3* normals = nullptr;
+  vtkMatrix4x4* vcdcKey = nullptr;
+  vtkMatrix4x4* wcdcKey = nullptr;
+  camera->GetKeyMatrices(ren, wcvcKey, normals, vcdcKey, wcdcKey);
+  const glm::mat4 worldToView = cloudlayer::vtk::SplatDrawer::fromVtkKeyMatrix(wcvcKey);
+  const glm::mat4 viewToClip = cloudlayer::vtk::SplatDrawer::fromVtkKeyMatrix(vcdcKey);
+  const auto planes = frustumPlanes(glm::dmat4(viewToClip) * glm::dmat4(worldToView));
+  int viewW = 0, viewH = 0, viewX = 0, viewY = 0;
+  ren->GetTiledSizeAndOrigin(&viewW, &viewH, &viewX, &viewY);
+  double position[3];
+  double direction[3];
+  double viewUp[3];
+  camera->GetPosition(position);
+  camera->GetDirectionOfProjection(direction);
+  camera->GetViewUp(viewUp);
+  const glm::dvec3 eye(position[0], position[1], position[2]);
+  const glm::dvec3 upHint(viewUp[0], viewUp[1], viewUp[2]);
+  const cloudlayer::SortViewpoint viewpoint{ eye, { direction[0], direction[1], direction[2] } };
+  const double fovy = camera->GetParallelProjection() ? 30.0 : camera->GetViewAngle();
+  double shadingMs = 0.0;
+
+  std::vector<DrawItem> items;
+  std::vector<cloudlayer::ImpostorRequest> requests;
+  try
+  {
+    // 1. Per cloud: the mode (fly-through), visibility, the impostor's state.
+    for (std::size_t i = 0; i < in.clouds.size(); ++i)
+    {
+      LayerCloud& c = in.clouds[i];
+      const double d = glm::length(c.centreWorld - eye);
+      cloudlayer::CloudDrawMode mode = cloudlayer::CloudDrawMode::Impostor;
+      if (set.mode == cloudlayer::CloudPassMode::Splats)
+      {
+        mode = cloudlayer::CloudDrawMode::Splats;
+      }
+      else if (set.mode == cloudlayer::CloudPassMode::Auto)
+      {
+        mode = cloudlayer::chooseCloudDrawMode(
+          c.boundsWorld.signedDistance(eye), c.modeKnown ? c.mode : mode, set.drawModeRule());
+      }
+      // An eye (nearly) inside the bounding sphere cannot frame it: splats.
+      const bool impostorPossible = d > 1.05 * c.radiusM;
+      if (!impostorPossible)
+      {
+        mode = cloudlayer::CloudDrawMode::Splats;
+      }
+      if (!c.modeKnown)
+      {
+        c.mode = mode;
+        c.modeKnown = true;
+      }
+      else if (mode != c.mode)
+      {
+        c.mode = mode;
+        c.switchTime = in.clock;
+      }
+      if (!sphereVisible(planes, c.centreWorld, c.radiusM))
+      {
+        continue; // not drawn: its texture ages in the pool
+      }
+      DrawItem item;
+      item.cloud = i;
+      item.distance = d;
+      const double w = cloudlayer::crossFadeWeight(in.clock - c.switchTime, set.crossFadeSeconds);
+      if (c.mode == cloudlayer::CloudDrawMode::Splats)
+      {
+        item.splatWeight = float(w);
+        item.impostorWeight = (c.capture && impostorPossible && w < 1.0) ? float(1.0 - w) : 0.0f;
+        if (item.impostorWeight == 0.0f)
+        {
+          item.splatWeight = 1.0f; // nothing to fade from
+        }
+      }
+      else
+      {
+        item.impostorWeight = float(w);
+        item.splatWeight = w < 1.0 ? float(1.0 - w) : 0.0f;
+        const int res = cloudlayer::requiredImpostorResolution(c.radiusM, d, std::max(1, viewH),
+          fovy, set.minImpostorResolution, set.maxImpostorResolution);
+        const cloudlayer::ImpostorDecision decision = cloudlayer::decideImpostor(
+          c.capture, eye, res, c.shadingVersion, set.impostorToleranceDeg);
+        if (decision.regenerate)
+        {
+          requests.push_back({ i, res, decision.urgency, c.capture.has_value() });
+        }
+      }
+      if (c.capture)
+      {
+        in.pool.markUsed(i, in.frame);
+      }
+      items.push_back(item);
+    }
+    // 2. Out-of-view clouds return their textures; the budget picks the captures.
+    for (const std::size_t i : in.pool.releaseOutOfView(in.frame))
+    {
+      in.dropTexture(in.clouds[i]);
+    }
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro(<< e.what());
+    return;
+  }
+  const std::vector<std::size_t> served =
+    cloudlayer::chooseImpostorRegenerations(requests, set.regenerationPixelBudget);
+
+  vtkOpenGLState* state = win->GetState();
+  GLint savedEquationRgb = GL_FUNC_ADD;
+  GLint savedEquationAlpha = GL_FUNC_ADD;
+  GLint savedTexture = 0;
+  state->vtkglGetIntegerv(GL_BLEND_EQUATION_RGB, &savedEquationRgb);
+  state->vtkglGetIntegerv(GL_BLEND_EQUATION_ALPHA, &savedEquationAlpha);
+  vtkTextureUnitManager* units = win->GetTextureUnitManager();
+  const int unit = units->Allocate();
+  if (unit < 0)
+  {
+    vtkErrorMacro(<< "no free texture unit for the cloud impostors");
+    return;
+  }
+  {
+    vtkOpenGLState::ScopedglEnableDisable blendSaver(state, GL_BLEND);
+    vtkOpenGLState::ScopedglEnableDisable depthTestSaver(state, GL_DEPTH_TEST);
+    vtkOpenGLState::ScopedglEnableDisable cullSaver(state, GL_CULL_FACE);
+    vtkOpenGLState::ScopedglEnableDisable scissorSaver(state, GL_SCISSOR_TEST);
+    vtkOpenGLState::ScopedglBlendFuncSeparate blendFuncSaver(state);
+    vtkOpenGLState::ScopedglDepthMask depthMaskSaver(state);
+    vtkOpenGLState::ScopedglDepthFunc depthFuncSaver(state);
+    vtkOpenGLState::ScopedglActiveTexture activeTextureSaver(state);
+    state->vtkglActiveTexture(GL_TEXTURE0 + GLenum(unit));
+    glGetIntegerv(GL_TEXTURE_BINDING_2D, &savedTexture);
+    state->vtkglEnable(GL_BLEND);
+    state->vtkglBlendEquation(GL_FUNC_ADD);
+    state->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    state->vtkglDisable(GL_CULL_FACE);
+    std::string error;
+
+    // 3. Captures, most urgent first: the cloud's particles into its texture, from this eye.
+    try
+    {
+    for (const std::size_t r : served)
+    {
+      const cloudlayer::ImpostorRequest& request = requests[r];
+      LayerCloud& c = in.clouds[request.cloud];
+      const auto grant = in.pool.acquire(request.cloud, request.resolution, in.frame);
+      if (!grant)
+      {
+        continue; // no room: stale impostor or splats this frame
+      }
+      in.deleteGlTextures(grant->destroyed);
+      for (const std::size_t evicted : grant->evicted)
+      {
+        in.dropTexture(in.clouds[evicted]);
+      }
+      GLuint texture = 0;
+      if (grant->created || !in.glTextures.count(grant->handle))
+      {
+        glGenTextures(1, &texture);
+        glBindTexture(GL_TEXTURE_2D, texture);
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, request.resolution, request.resolution, 0,
+          GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+        in.glTextures[grant->handle] = texture;
+      }
+      texture = in.glTextures[grant->handle];
+      if (!in.fbo)
+      {
+        glGenFramebuffers(1, &in.fbo);
+      }
+      // The view from this eye framing the sphere: a symmetric frustum tangent to it.
+      const glm::dvec3 toCentre = c.centreWorld - eye;
+      const double d = glm::length(toCentre);
+      const glm::dvec3 f = toCentre / d;
+      glm::dvec3 hint = upHint;
+      if (glm::length(glm::cross(f, hint)) < 1.0e-3 * glm::length(hint) || !finiteVec(hint))
+      {
+        hint = std::abs(f.z) < 0.9 ? glm::dvec3(0, 0, 1) : glm::dvec3(0, 1, 0);
+      }
+      ImpostorQuad quad;
+      quad.centre = c.centreWorld;
+      quad.right = glm::normalize(glm::cross(f, hint));
+      quad.up = glm::cross(quad.right, f);
+      const double sinHalf = c.radiusM / d;
+      const double tanHalf = sinHalf / std::sqrt(std::max(1.0e-12, 1.0 - sinHalf * sinHalf));
+      quad.halfSizeM = d * tanHalf;
+      const double nearM = std::max(d - c.radiusM, 1.0e-3 * d);
+      const double farM = d + c.radiusM;
+      // View frame centred on the eye, in doubles; the float matrices see world - eye offsets.
+      const glm::dmat4 view = glm::lookAt(eye, c.centreWorld, quad.up);
+      const glm::dmat4 proj = glm::frustum(-tanHalf * nearM, tanHalf * nearM, -tanHalf * nearM,
+        tanHalf * nearM, nearM, farM);
+      const auto shadeStart = Clock::now();
+      const std::vector<glm::vec3> colours = cloudlayer::computeEyeScattering(
+        c.particles, c.incident, c.directionToSun, eye - c.originM, c.eye);
+      shadingMs += msSince(shadeStart);
+      const std::vector<std::uint32_t> order = cloudlayer::backToFrontOrder(c.centresWorld, eye);
+      ++counters.sorts;
+      std::vector<cloudlayer::SplatInstance> instances;
+      cloudlayer::appendSplatInstances(c.particles, colours, order, c.originM, instances);
+
+      state->PushFramebufferBindings();
+      state->vtkglBindFramebuffer(GL_FRAMEBUFFER, in.fbo);
+      glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, texture, 0);
+      const GLenum drawBuffer = GL_COLOR_ATTACHMENT0;
+      glDrawBuffers(1, &drawBuffer);
+      bool ok = glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
+      if (ok)
+      {
+        vtkOpenGLState::ScopedglViewport viewportSaver(state);
+        vtkOpenGLState::ScopedglClearColor clearSaver(state);
+        vtkOpenGLState::ScopedglColorMask colorMaskSaver(state);
+        state->vtkglViewport(0, 0, request.resolution, request.resolution);
+        state->vtkglDisable(GL_SCISSOR_TEST);
+        state->vtkglDisable(GL_DEPTH_TEST);
+        state->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+        state->vtkglClearColor(0.0f, 0.0f, 0.0f, 0.0f);
+        state->vtkglClear(GL_COLOR_BUFFER_BIT);
+        ok = in.drawer.draw(win, instances, glm::mat4(view), glm::mat4(proj),
+          float(this->Exposure), 1.0f, error);
+      }
+      else
+      {
+        error = "the impostor framebuffer is incomplete";
+      }
+      glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, 0, 0);
+      state->PopFramebufferBindings();
+      if (!ok)
+      {
+        vtkErrorMacro(<< error);
+        in.pool.release(request.cloud);
+        in.dropTexture(c);
+        continue;
+      }
+      c.capture = cloudlayer::makeImpostorCapture(
+        eye, c.centreWorld, c.radiusM, request.resolution, c.shadingVersion);
+      c.quad = quad;
+      c.texture = texture;
+      ++counters.impostors_regenerated;
+    }
+    }
+    catch (const std::exception& e)
+    {
+      vtkErrorMacro(<< e.what());
+    }
+
+    // 4. Items back to front; a cloud whose impostor is missing draws as splats.
+    for (DrawItem& item : items)
+    {
+      LayerCloud& c = in.clouds[item.cloud];
+      if (item.impostorWeight > 0.0f && !c.capture)
+      {
+        item.impostorWeight = 0.0f;
+        item.splatWeight = 1.0f;
+      }
+      if (c.mode == cloudlayer::CloudDrawMode::Impostor && !c.capture)
+      {
+        c.switchTime = in.clock; // the fade from splats starts when the impostor exists
+      }
+    }
+    std::sort(items.begin(), items.end(), [](const DrawItem& a, const DrawItem& b) {
+      return a.distance > b.distance || (a.distance == b.distance && a.cloud < b.cloud);
+    });
+
+    state->vtkglEnable(GL_DEPTH_TEST);
+    state->vtkglDepthFunc(GL_LEQUAL);
+    state->vtkglDepthMask(GL_FALSE);
+    std::vector<cloudlayer::SplatInstance> runInstances;
+    std::vector<std::size_t> run;
+    float runWeight = 0.0f;
+    auto flushRun = [&]() {
+      if (run.empty())
+      {
+        return;
+      }
+      // Colours for this eye; one order for the run's particles together (kept until stale).
+      cloudlayer::Particles merged;
+      std::vector<glm::vec3> colours;
+      std::vector<glm::vec3> centres;
+      for (const std::size_t i : run)
+      {
+        const LayerCloud& c = in.clouds[i];
+        const auto shadeStart = Clock::now();
+        const std::vector<glm::vec3> shaded = cloudlayer::computeEyeScattering(
+          c.particles, c.incident, c.directionToSun, eye - c.originM, c.eye);
+        shadingMs += msSince(shadeStart);
+        colours.insert(colours.end(), shaded.begin(), shaded.end());
+        centres.insert(centres.end(), c.centresWorld.begin(), c.centresWorld.end());
+      }
+      RunOrder& kept = in.runOrders[run];
+      if (kept.order.size() != centres.size() ||
+        cloudlayer::needsResort(
+          kept.order.empty() ? std::nullopt : std::optional(kept.viewpoint), viewpoint, in.rule))
+      {
+        kept.order = cloudlayer::backToFrontOrder(centres, eye);
+        kept.viewpoint = viewpoint;
+        ++counters.sorts;
+      }
+      kept.used = true;
+      // Map merged indices to (cloud, particle).
+      std::vector<std::size_t> firsts;
+      std::size_t total = 0;
+      for (const std::size_t i : run)
+      {
+        firsts.push_back(total);
+        total += in.clouds[i].particles.size();
+      }
+      runInstances.clear();
+      runInstances.reserve(total);
+      for (const std::uint32_t k : kept.order)
+      {
+        const std::size_t r =
+          std::size_t(std::upper_bound(firsts.begin(), firsts.end(), std::size_t(k)) - firsts.begin()) - 1;
+        const LayerCloud& c = in.clouds[run[r]];
+        runInstances.push_back(
+          cloudlayer::makeSplatInstance(c.particles, k - firsts[r], colours[k], c.originM));
+      }
+      if (in.drawer.draw(win, runInstances, worldToView, viewToClip, float(this->Exposure),
+            runWeight, error))
+      {
+        counters.particles_splatted += runInstances.size();
+      }
+      else
+      {
+        vtkErrorMacro(<< error);
+      }
+      run.clear();
+    };
+
+    vtkOpenGLShaderCache* cache = win->GetShaderCache();
+    try
+    {
+    for (const DrawItem& item : items)
+    {
+      LayerCloud& c = in.clouds[item.cloud];
+      if (item.splatWeight > 0.0f)
+      {
+        if (!run.empty() && runWeight != item.splatWeight)
+        {
+          flushRun();
+        }
+        runWeight = item.splatWeight;
+        run.push_back(item.cloud);
+        ++counters.splat_clouds;
+      }
+      if (item.impostorWeight > 0.0f && c.capture)
+      {
+        flushRun();
+        // The quad, from the capture: corners with texture coordinates.
+        const ImpostorQuad& q = c.quad;
+        const glm::dvec3 r = q.right * q.halfSizeM;
+        const glm::dvec3 u = q.up * q.halfSizeM;
+        const glm::dvec3 corners[4] = { q.centre - r - u, q.centre + r - u, q.centre - r + u,
+          q.centre + r + u };
+        const float tex[4][2] = { { 0, 0 }, { 1, 0 }, { 0, 1 }, { 1, 1 } };
+        in.quadVertices.clear();
+        for (int k = 0; k < 4; ++k)
+        {
+          in.quadVertices.push_back(float(corners[k].x));
+          in.quadVertices.push_back(float(corners[k].y));
+          in.quadVertices.push_back(float(corners[k].z));
+          in.quadVertices.push_back(tex[k][0]);
+          in.quadVertices.push_back(tex[k][1]);
+        }
+        vtkShaderProgram* cacheProgram = cache->GetLastShaderBound();
+        GLint savedProgram = 0, savedVao = 0, savedArrayBuffer = 0;
+        state->vtkglGetIntegerv(GL_CURRENT_PROGRAM, &savedProgram);
+        state->vtkglGetIntegerv(GL_VERTEX_ARRAY_BINDING, &savedVao);
+        state->vtkglGetIntegerv(GL_ARRAY_BUFFER_BINDING, &savedArrayBuffer);
+        vtkShaderProgram* program =
+          cache->ReadyShaderProgram(CLOUD_IMPOSTOR_VS, CLOUD_IMPOSTOR_FS, "");
+        if (!program)
+        {
+          vtkErrorMacro(<< "the cloud impostor shaders failed to compile or link");
+        }
+        else
+        {
+          if (!in.quadVao)
+          {
+            in.quadVao = vtkSmartPointer<vtkOpenGLVertexArrayObject>::New();
+            in.quadBuffer = vtkSmartPointer<vtkOpenGLBufferObject>::New();
+            in.quadBuffer->SetType(vtkOpenGLBufferObject::ArrayBuffer);
+            in.quadAttributesForProgram = 0;
+          }
+          const bool newProgram = in.quadAttributesForProgram != program->GetHandle();
+          if (newProgram)
+          {
+            in.quadVao->ShaderProgramChanged();
+          }
+          in.quadVao->Bind();
+          in.quadBuffer->Upload(in.quadVertices, vtkOpenGLBufferObject::ArrayBuffer);
+          bool ok = true;
+          if (newProgram)
+          {
+            ok = in.quadVao->AddAttributeArray(program, in.quadBuffer, "positionWC", 0,
+                   5 * sizeof(float), VTK_FLOAT, 3, false) &&
+              in.quadVao->AddAttributeArray(program, in.quadBuffer, "texCoordIn",
+                3 * sizeof(float), 5 * sizeof(float), VTK_FLOAT, 2, false);
+            in.quadAttributesForProgram = ok ? program->GetHandle() : 0;
+          }
+          if (!ok)
+          {
+            vtkErrorMacro(<< "could not set the cloud impostor vertex attributes");
+          }
+          else
+          {
+            glm::mat4 wcvc = worldToView;
+            glm::mat4 vcdc = viewToClip;
+            program->SetUniformMatrix4x4("WCVCMatrix", glm::value_ptr(wcvc));
+            program->SetUniformMatrix4x4("VCDCMatrix", glm::value_ptr(vcdc));
+            program->SetUniformi("impostor", unit);
+            program->SetUniformf("weight", item.impostorWeight);
+            glBindTexture(GL_TEXTURE_2D, c.texture);
+            glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+            ++counters.impostors_drawn;
+          }
+          in.quadVao->Release();
+        }
+        if (cacheProgram)
+        {
+          cache->ReadyShaderProgram(cacheProgram);
+        }
+        else
+        {
+          cache->ReleaseCurrentShader();
+        }
+        GLint currentProgram = 0;
+        state->vtkglGetIntegerv(GL_CURRENT_PROGRAM, &currentProgram);
+        if (currentProgram != savedProgram)
+        {
+          glUseProgram(GLuint(savedProgram));
+        }
+        glBindVertexArray(GLuint(savedVao));
+        glBindBuffer(GL_ARRAY_BUFFER, GLuint(savedArrayBuffer));
+      }
+    }
+      flushRun();
+    }
+    catch (const std::exception& e)
+    {
+      vtkErrorMacro(<< e.what());
+    }
+    glBindTexture(GL_TEXTURE_2D, GLuint(savedTexture));
+    state->vtkglBlendEquationSeparate(GLenum(savedEquationRgb), GLenum(savedEquationAlpha));
+  } // the scoped savers restore blend, depth, culling, scissor and the active texture unit
+  units->Free(unit);
+  for (auto it = in.runOrders.begin(); it != in.runOrders.end();)
+  {
+    if (!it->second.used)
+    {
+      it = in.runOrders.erase(it);
+    }
+    else
+    {
+      it->second.used = false;
+      ++it;
+    }
+  }
+  counters.texture_bytes = in.pool.bytes();
+  counters.shading_ms = shadingMs;
+  counters.cloud_pass_ms = msSince(start);
+  in.counters = counters;
+  vtkOpenGLCheckErrorMacro("failed after Render");
+}

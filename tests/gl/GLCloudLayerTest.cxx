@@ -1,0 +1,743 @@
+// GL test of vtkCloudLayerPass (impostors and fly-through splats in VTK's frame), through one
+// headless backend forced to llvmpipe. Settings are pinned in each test (CloudPassSettings):
+//  (a) an impostor rendering agrees with the splat rendering of the same frame (PSNR);
+//  (b) an impostor is kept while the eye does not move and captured again when the eye moves
+//      past the angular tolerance (counters);
+//  (c) the budget and the pool: a cloud without an impostor that the budget does not serve is
+//      drawn as splats that frame; texture bytes never exceed the cap;
+//  (d) the GL state around the pass is left as found;
+//  (e) a path across the switch distance: no frame-to-frame jump above a stated bound at the
+//      switch, and the hysteresis holds;
+//  (f) depth: an opaque plate in front of an impostor cloud hides it, one behind is covered.
+//
+//   gl_cloud_layer_test --backend egl|osmesa [--out DIR]
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <string>
+
+#include <glm/geometric.hpp>
+#include <gtest/gtest.h>
+
+#include <vtkActor.h>
+#include <vtkCamera.h>
+#include <vtkCubeSource.h>
+#include <vtkNew.h>
+#include <vtkObjectFactory.h>
+#include <vtkOpenGLRenderWindow.h>
+#include <vtkOpenGLShaderCache.h>
+#include <vtkOpenGLState.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
+#include <vtkRenderState.h>
+#include <vtkRenderStepsPass.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+#include <vtk_glew.h>
+
+#include "cloudlayer/CloudBuilder.h"
+#include "cloudlayer/Errors.h"
+#include "cloudlayer/ForwardScattering.h"
+#include "cloudlayer/ImageMetrics.h"
+#include "cloudlayer/ImpostorRule.h"
+#include "cloudlayer/SplatImage.h"
+#include "cloudlayer/vtk/RenderContext.h"
+#include "cloudlayer/vtk/vtkCloudLayerPass.h"
+
+#include "GLTestImages.h"
+
+namespace
+{
+constexpr int SIZE = 256;
+
+cloudlayer::vtk::RenderContext* gContext = nullptr;
+std::filesystem::path gOut;
+
+struct TestCloud
+{
+  cloudlayer::Particles particles;
+  std::vector<glm::vec3> incident;
+  cloudlayer::PhaseFunction phase = cloudlayer::PhaseFunction::cloudDroplets();
+  glm::dvec3 toSun{ 0.5, 1.0, 0.8 };
+  cloudlayer::OrientedBox bounds;
+  cloudlayer::PinholeCamera camera;
+};
+
+const TestCloud& testCloud()
+{
+  static const TestCloud cloud = [] {
+    TestCloud c;
+    cloudlayer::CloudBuildOptions options;
+    options.type = cloudlayer::CloudType::CumulusHumilis;
+    options.seed = 7;
+    options.particleCount = 1500;
+    c.particles = cloudlayer::buildCloud(options);
+    cloudlayer::ForwardScatteringSettings settings;
+    settings.phase = c.phase;
+    c.incident = cloudlayer::computeForwardScattering(c.particles, c.toSun, settings).incident;
+    c.bounds = cloudlayer::fitBounds(c.particles);
+    c.camera = cloudlayer::framingCamera(c.bounds, { 0.2, -1.0, 0.15 }, 40.0, SIZE, SIZE);
+    return c;
+  }();
+  return cloud;
+}
+
+double cameraDistance(const cloudlayer::PinholeCamera& c)
+{
+  return glm::length(c.target - c.eye);
+}
+
+void applyCamera(vtkRenderer* renderer, const cloudlayer::PinholeCamera& c, double nearM, double farM)
+{
+  vtkCamera* camera = renderer->GetActiveCamera();
+  camera->SetPosition(c.eye.x, c.eye.y, c.eye.z);
+  camera->SetFocalPoint(c.target.x, c.target.y, c.target.z);
+  camera->SetViewUp(c.up.x, c.up.y, c.up.z);
+  camera->SetViewAngle(c.fovYDeg);
+  camera->SetClippingRange(nearM, farM);
+}
+
+cloudlayer::CloudPassSettings pinned(cloudlayer::CloudPassMode mode)
+{
+  cloudlayer::CloudPassSettings s; // the defaults, written out so that a change shows here
+  s.mode = mode;
+  s.impostorToleranceDeg = 0.125;
+  s.minImpostorResolution = 16;
+  s.maxImpostorResolution = 512;
+  s.textureMemoryCapBytes = 64ull << 20;
+  s.regenerationPixelBudget = 512ull * 512ull;
+  s.switchDistanceM = 200.0;
+  s.hysteresisM = 50.0;
+  s.crossFadeSeconds = 0.0;
+  s.nearFadeDistanceM = 0.0;
+  s.nearOffscreenScale = 1.0;
+  s.outOfViewFrames = 100;
+  return s;
+}
+
+struct Scene
+{
+  vtkNew<vtkRenderer> renderer;
+  vtkNew<vtkCloudLayerPass> clouds;
+
+  explicit Scene(cloudlayer::CloudPassMode mode)
+  {
+    renderer->SetBackground(0.0, 0.0, 0.0);
+    gContext->renderWindow()->AddRenderer(renderer);
+    clouds->InstallInto(renderer);
+    clouds->SetSettings(pinned(mode));
+    clouds->SetFrameSeconds(1.0 / 30.0);
+  }
+  ~Scene() { gContext->renderWindow()->RemoveRenderer(renderer); }
+  Scene(const Scene&) = delete;
+  Scene& operator=(const Scene&) = delete;
+
+  gltest::Image render()
+  {
+    gContext->renderWindow()->Render();
+    gContext->finish();
+    return cloudlayer::vtk::readFrame(gContext->renderWindow());
+  }
+};
+
+void save(const gltest::Image& image, const std::string& name)
+{
+  if (!gOut.empty())
+  {
+    cloudlayer::vtk::writePng(image, gOut / name);
+  }
+}
+
+double meanAbs(const gltest::Image& a, const gltest::Image& b)
+{
+  return cloudlayer::compareImages(a.view(), b.view(), 0).meanAbs;
+}
+
+const double EXPOSURE = 30.0; // the cloud's brightest parts near 0.9 on black (splat test)
+} // namespace
+
+// (a) Measured on llvmpipe (Mesa 22.3.6): see the printed PSNR. The impostor differs from the
+// splats by the texture's resampling (bilinear, texels no larger than pixels) and one more 8-bit
+// rounding of the premultiplied colour; the bound below is the measured value less a margin.
+constexpr double MIN_PSNR_IMPOSTOR_VS_SPLATS_DB = 35.0;
+
+TEST(CloudLayerPass, ImpostorAgreesWithTheSplatsOfTheSameFrame)
+{
+  const TestCloud& c = testCloud();
+  const double d = cameraDistance(c.camera);
+  gltest::Image splats, impostor;
+  {
+    Scene scene(cloudlayer::CloudPassMode::Splats);
+    scene.clouds->SetExposure(EXPOSURE);
+    scene.clouds->AddCloud(c.particles, c.incident, c.phase, c.toSun);
+    applyCamera(scene.renderer, c.camera, 0.05 * d, 3.0 * d);
+    splats = scene.render();
+    const auto k = scene.clouds->GetCounters();
+    EXPECT_EQ(k.splat_clouds, 1u);
+    EXPECT_EQ(k.impostors_drawn, 0u);
+    EXPECT_EQ(k.particles_splatted, c.particles.size());
+  }
+  {
+    Scene scene(cloudlayer::CloudPassMode::Impostors);
+    scene.clouds->SetExposure(EXPOSURE);
+    scene.clouds->AddCloud(c.particles, c.incident, c.phase, c.toSun);
+    applyCamera(scene.renderer, c.camera, 0.05 * d, 3.0 * d);
+    impostor = scene.render();
+    const auto k = scene.clouds->GetCounters();
+    EXPECT_EQ(k.impostors_drawn, 1u);
+    EXPECT_EQ(k.impostors_regenerated, 1u);
+    EXPECT_EQ(k.splat_clouds, 0u);
+    EXPECT_EQ(k.particles_splatted, 0u);
+    const int res = scene.clouds->GetCloudImpostorResolution(0);
+    EXPECT_GE(res, 16);
+    EXPECT_EQ(k.texture_bytes, std::uint64_t(res) * std::uint64_t(res) * 4u);
+  }
+  save(splats, "cloud_layer_splats.png");
+  save(impostor, "cloud_layer_impostor.png");
+  const std::uint8_t black[3] = { 0, 0, 0 };
+  EXPECT_GT(cloudlayer::nonBackgroundFraction(splats.view(), black, 2), 0.10);
+  const double psnr = cloudlayer::psnrDb(impostor.view(), splats.view());
+  const auto diff = cloudlayer::compareImages(impostor.view(), splats.view(), 2);
+  std::cout << "impostor vs splats: PSNR " << psnr << " dB, max " << diff.maxAbs << ", mean "
+            << diff.meanAbs << "\n";
+  EXPECT_GE(psnr, MIN_PSNR_IMPOSTOR_VS_SPLATS_DB);
+}
+
+TEST(CloudLayerPass, KeepsTheImpostorUntilTheEyeMovesPastTheTolerance)
+{
+  const TestCloud& c = testCloud();
+  const double d = cameraDistance(c.camera);
+  Scene scene(cloudlayer::CloudPassMode::Impostors);
+  scene.clouds->SetExposure(EXPOSURE);
+  scene.clouds->AddCloud(c.particles, c.incident, c.phase, c.toSun);
+  applyCamera(scene.renderer, c.camera, 0.05 * d, 3.0 * d);
+  scene.render();
+  EXPECT_EQ(scene.clouds->GetCounters().impostors_regenerated, 1u);
+  for (int i = 0; i < 3; ++i)
+  {
+    scene.render();
+    const auto k = scene.clouds->GetCounters();
+    EXPECT_EQ(k.impostors_regenerated, 0u);
+    EXPECT_EQ(k.impostors_drawn, 1u);
+  }
+  // A sideways move: the error grows about as move * (1/d_near - 1/d_far) (ImpostorRule.h);
+  // find moves giving half and twice the tolerance with the rule itself.
+  const cloudlayer::CameraBasis basis = cloudlayer::cameraBasis(c.camera);
+  // The pass's bounding sphere is not known here: bracket by the rule's own error on the capture
+  // of a sphere around the box (its radius does not change the linear small-move law much), and
+  // check the counters on both sides with a factor 4 between them.
+  const double radius = c.bounds.boundingRadiusM();
+  const cloudlayer::ImpostorCapture capture =
+    cloudlayer::makeImpostorCapture(c.camera.eye, c.bounds.centre, radius, 64, 0);
+  double move = 0.01;
+  while (cloudlayer::impostorAngularErrorDeg(capture, c.camera.eye + basis.right * move) < 0.125)
+  {
+    move *= 1.05;
+  }
+  vtkCamera* camera = scene.renderer->GetActiveCamera();
+  auto moveTo = [&](double m) {
+    const glm::dvec3 e = c.camera.eye + basis.right * m;
+    const glm::dvec3 t = c.camera.target + basis.right * m;
+    camera->SetPosition(e.x, e.y, e.z);
+    camera->SetFocalPoint(t.x, t.y, t.z);
+  };
+  moveTo(0.25 * move);
+  scene.render();
+  EXPECT_EQ(scene.clouds->GetCounters().impostors_regenerated, 0u) << "move " << 0.25 * move;
+  moveTo(4.0 * move);
+  scene.render();
+  EXPECT_EQ(scene.clouds->GetCounters().impostors_regenerated, 1u) << "move " << 4.0 * move;
+  scene.render();
+  EXPECT_EQ(scene.clouds->GetCounters().impostors_regenerated, 0u);
+  // A shading change regenerates it, and counts a reshade.
+  scene.clouds->MarkCloudShadingChanged(0);
+  scene.render();
+  EXPECT_EQ(scene.clouds->GetCounters().impostors_regenerated, 1u);
+  EXPECT_EQ(scene.clouds->GetCounters().reshades, 1u);
+  EXPECT_THROW(scene.clouds->MarkCloudShadingChanged(1), cloudlayer::InputError);
+}
+
+TEST(CloudLayerPass, BudgetAndPoolLimitsDrawTheRestAsSplats)
+{
+  const TestCloud& c = testCloud();
+  const double d = cameraDistance(c.camera);
+  Scene scene(cloudlayer::CloudPassMode::Impostors);
+  cloudlayer::CloudPassSettings s = pinned(cloudlayer::CloudPassMode::Impostors);
+  s.regenerationPixelBudget = 1; // one capture a frame (the progress rule)
+  scene.clouds->SetSettings(s);
+  scene.clouds->SetExposure(EXPOSURE);
+  scene.clouds->AddCloud(c.particles, c.incident, c.phase, c.toSun);
+  scene.clouds->AddCloud(c.particles, c.incident, c.phase, c.toSun, { 150.0, 250.0, 60.0 });
+  applyCamera(scene.renderer, c.camera, 0.05 * d, 3.0 * d);
+  scene.render();
+  auto k = scene.clouds->GetCounters();
+  EXPECT_EQ(k.impostors_regenerated, 1u);
+  EXPECT_EQ(k.impostors_drawn, 1u);
+  EXPECT_EQ(k.splat_clouds, 1u); // no impostor yet, not in the budget: splats this frame
+  EXPECT_EQ(k.particles_splatted, c.particles.size());
+  scene.render();
+  k = scene.clouds->GetCounters();
+  EXPECT_EQ(k.impostors_regenerated, 1u);
+  EXPECT_EQ(k.impostors_drawn, 2u);
+  EXPECT_EQ(k.splat_clouds, 0u);
+  scene.render();
+  k = scene.clouds->GetCounters();
+  EXPECT_EQ(k.impostors_regenerated, 0u);
+  EXPECT_EQ(k.impostors_drawn, 2u);
+
+  // A pool with room for one 64-texel texture: the other cloud stays splats, bytes <= cap.
+  s.regenerationPixelBudget = 512 * 512;
+  s.minImpostorResolution = s.maxImpostorResolution = 64;
+  s.textureMemoryCapBytes = 64 * 64 * 4;
+  scene.clouds->SetSettings(s);
+  for (int frame = 0; frame < 3; ++frame)
+  {
+    scene.render();
+    k = scene.clouds->GetCounters();
+    EXPECT_EQ(k.impostors_drawn, 1u);
+    EXPECT_EQ(k.splat_clouds, 1u);
+    EXPECT_LE(k.texture_bytes, s.textureMemoryCapBytes);
+  }
+  cloudlayer::CloudPassSettings bad = s;
+  bad.impostorToleranceDeg = -1.0;
+  EXPECT_THROW(scene.clouds->SetSettings(bad), cloudlayer::InputError);
+  EXPECT_EQ(scene.clouds->GetSettings().impostorToleranceDeg, s.impostorToleranceDeg);
+}
+
+namespace
+{
+struct GLStateSnapshot
+{
+  GLboolean blend = 0, depthTest = 0, cull = 0, depthMask = 0, scissor = 0;
+  GLint depthFunc = 0, srcRgb = 0, dstRgb = 0, srcAlpha = 0, dstAlpha = 0, eqRgb = 0, eqAlpha = 0;
+  GLint program = 0, vao = 0, arrayBuffer = 0, drawFbo = 0, readFbo = 0, activeTexture = 0;
+  GLint viewport[4] = { 0, 0, 0, 0 };
+  GLfloat clear[4] = { 0, 0, 0, 0 };
+  bool cacheBlend = false, cacheDepthTest = false, cacheCull = false;
+  vtkShaderProgram* cacheProgram = nullptr;
+
+  static GLStateSnapshot take(vtkOpenGLRenderWindow* win)
+  {
+    GLStateSnapshot s;
+    s.blend = glIsEnabled(GL_BLEND);
+    s.depthTest = glIsEnabled(GL_DEPTH_TEST);
+    s.cull = glIsEnabled(GL_CULL_FACE);
+    s.scissor = glIsEnabled(GL_SCISSOR_TEST);
+    glGetBooleanv(GL_DEPTH_WRITEMASK, &s.depthMask);
+    glGetIntegerv(GL_DEPTH_FUNC, &s.depthFunc);
+    glGetIntegerv(GL_BLEND_SRC_RGB, &s.srcRgb);
+    glGetIntegerv(GL_BLEND_DST_RGB, &s.dstRgb);
+    glGetIntegerv(GL_BLEND_SRC_ALPHA, &s.srcAlpha);
+    glGetIntegerv(GL_BLEND_DST_ALPHA, &s.dstAlpha);
+    glGetIntegerv(GL_BLEND_EQUATION_RGB, &s.eqRgb);
+    glGetIntegerv(GL_BLEND_EQUATION_ALPHA, &s.eqAlpha);
+    glGetIntegerv(GL_CURRENT_PROGRAM, &s.program);
+    glGetIntegerv(GL_VERTEX_ARRAY_BINDING, &s.vao);
+    glGetIntegerv(GL_ARRAY_BUFFER_BINDING, &s.arrayBuffer);
+    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &s.drawFbo);
+    glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &s.readFbo);
+    glGetIntegerv(GL_ACTIVE_TEXTURE, &s.activeTexture);
+    glGetIntegerv(GL_VIEWPORT, s.viewport);
+    glGetFloatv(GL_COLOR_CLEAR_VALUE, s.clear);
+    s.cacheBlend = win->GetState()->GetEnumState(GL_BLEND);
+    s.cacheDepthTest = win->GetState()->GetEnumState(GL_DEPTH_TEST);
+    s.cacheCull = win->GetState()->GetEnumState(GL_CULL_FACE);
+    s.cacheProgram = win->GetShaderCache()->GetLastShaderBound();
+    return s;
+  }
+};
+
+class StateProbePass : public vtkRenderPass
+{
+public:
+  static StateProbePass* New();
+  vtkTypeMacro(StateProbePass, vtkRenderPass);
+
+  vtkSmartPointer<vtkRenderPass> delegate;
+  GLStateSnapshot before;
+  GLStateSnapshot after;
+  int renders = 0;
+
+  void Render(const vtkRenderState* s) override
+  {
+    auto* win = vtkOpenGLRenderWindow::SafeDownCast(s->GetRenderer()->GetRenderWindow());
+    vtkOpenGLState* state = win->GetState();
+    vtkOpenGLState::ScopedglEnableDisable blendSaver(state, GL_BLEND);
+    vtkOpenGLState::ScopedglEnableDisable depthSaver(state, GL_DEPTH_TEST);
+    vtkOpenGLState::ScopedglEnableDisable cullSaver(state, GL_CULL_FACE);
+    vtkOpenGLState::ScopedglBlendFuncSeparate blendFuncSaver(state);
+    vtkOpenGLState::ScopedglDepthMask depthMaskSaver(state);
+    vtkOpenGLState::ScopedglDepthFunc depthFuncSaver(state);
+    state->vtkglDisable(GL_BLEND);
+    state->vtkglBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
+    state->vtkglEnable(GL_DEPTH_TEST);
+    state->vtkglDepthMask(GL_TRUE);
+    state->vtkglDepthFunc(GL_LESS);
+    state->vtkglEnable(GL_CULL_FACE);
+    before = GLStateSnapshot::take(win);
+    delegate->Render(s);
+    after = GLStateSnapshot::take(win);
+    ++renders;
+  }
+
+protected:
+  StateProbePass() = default;
+  ~StateProbePass() override = default;
+};
+vtkStandardNewMacro(StateProbePass);
+
+vtkSmartPointer<vtkActor> plate(const glm::dvec3& centre, double width, double height)
+{
+  vtkNew<vtkCubeSource> cube;
+  cube->SetCenter(centre.x, centre.y, centre.z);
+  cube->SetXLength(width);
+  cube->SetYLength(1.0);
+  cube->SetZLength(height);
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputConnection(cube->GetOutputPort());
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  actor->GetProperty()->LightingOff();
+  actor->GetProperty()->SetColor(0.2, 0.4, 0.8);
+  return actor;
+}
+} // namespace
+
+TEST(CloudLayerPass, LeavesTheGLStateAsFound)
+{
+  const TestCloud& c = testCloud();
+  vtkNew<vtkRenderer> renderer;
+  gContext->renderWindow()->AddRenderer(renderer);
+  vtkNew<vtkRenderStepsPass> steps;
+  vtkNew<vtkCloudLayerPass> clouds;
+  clouds->SetSettings(pinned(cloudlayer::CloudPassMode::Impostors));
+  clouds->SetTranslucentPass(steps->GetTranslucentPass());
+  vtkNew<StateProbePass> probe;
+  probe->delegate = clouds.Get();
+  steps->SetTranslucentPass(probe);
+  renderer->SetPass(steps);
+  const double d = cameraDistance(c.camera);
+  renderer->AddActor(plate(c.camera.eye + glm::normalize(c.camera.target - c.camera.eye) * (2.0 * d), d, d));
+  clouds->AddCloud(c.particles, c.incident, c.phase, c.toSun);
+  // A second cloud the camera is inside: drawn as splats (the eye within its sphere).
+  clouds->AddCloud(c.particles, c.incident, c.phase, c.toSun, c.camera.eye - c.bounds.centre);
+  applyCamera(renderer, c.camera, 0.05 * d, 3.0 * d);
+  for (int frame = 0; frame < 3; ++frame) // a capture frame, then kept impostors
+  {
+    gContext->renderWindow()->Render();
+    gContext->finish();
+    ASSERT_EQ(probe->renders, frame + 1);
+    const auto k = clouds->GetCounters();
+    EXPECT_EQ(k.impostors_drawn, 1u);
+    EXPECT_EQ(k.splat_clouds, 1u);
+    EXPECT_EQ(k.impostors_regenerated, frame == 0 ? 1u : 0u);
+    const GLStateSnapshot& b = probe->before;
+    const GLStateSnapshot& a = probe->after;
+    EXPECT_EQ(a.blend, b.blend);
+    EXPECT_EQ(a.depthTest, b.depthTest);
+    EXPECT_EQ(a.cull, b.cull);
+    EXPECT_EQ(a.scissor, b.scissor);
+    EXPECT_EQ(a.depthMask, b.depthMask);
+    EXPECT_EQ(a.depthFunc, b.depthFunc);
+    EXPECT_EQ(a.srcRgb, b.srcRgb);
+    EXPECT_EQ(a.dstRgb, b.dstRgb);
+    EXPECT_EQ(a.srcAlpha, b.srcAlpha);
+    EXPECT_EQ(a.dstAlpha, b.dstAlpha);
+    EXPECT_EQ(a.eqRgb, b.eqRgb);
+    EXPECT_EQ(a.eqAlpha, b.eqAlpha);
+    EXPECT_EQ(a.program, b.program);
+    EXPECT_EQ(a.vao, b.vao);
+    EXPECT_EQ(a.arrayBuffer, b.arrayBuffer);
+    EXPECT_EQ(a.drawFbo, b.drawFbo);
+    EXPECT_EQ(a.readFbo, b.readFbo);
+    EXPECT_EQ(a.activeTexture, b.activeTexture);
+    for (int i = 0; i < 4; ++i)
+    {
+      EXPECT_EQ(a.viewport[i], b.viewport[i]);
+      EXPECT_EQ(a.clear[i], b.clear[i]);
+    }
+    EXPECT_EQ(a.cacheProgram, b.cacheProgram);
+    EXPECT_EQ(a.cacheBlend, a.blend == GL_TRUE);
+    EXPECT_EQ(a.cacheDepthTest, a.depthTest == GL_TRUE);
+    EXPECT_EQ(a.cacheCull, a.cull == GL_TRUE);
+    EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+  }
+  gContext->renderWindow()->RemoveRenderer(renderer);
+}
+
+// (e) The camera flies straight at the cloud (2.67 m a frame: 80 m/s at 30 frames/s) from 400 m
+// to 100 m from its bounds, then back out into the hysteresis band and about in it. Measured on
+// llvmpipe (Mesa 22.3.6), EGL: the frame at the switch changes by 0.71 levels mean against the
+// one before, the largest change within 3 frames before and 20 after it 0.80, while the motion
+// alone changes frames by up to 0.59 before and 0.68 after the switch (splats follow the motion
+// every frame, an impostor only at a capture); an impostor captured 80 m further out (before the
+// parallax term of ImpostorRule.h) jumped 3.9. The bound: the largest motion-only change plus
+// half as much again (a switch may add about as much as half a frame's motion).
+constexpr double MAX_SWITCH_JUMP_MEAN_LEVELS = 1.0; // mean |frame - previous frame| at the switch
+
+TEST(CloudLayerPass, CrossingTheSwitchDistanceDoesNotPopAndHysteresisHolds)
+{
+  const TestCloud& c = testCloud();
+  Scene scene(cloudlayer::CloudPassMode::Auto);
+  scene.clouds->SetExposure(EXPOSURE);
+  scene.clouds->AddCloud(c.particles, c.incident, c.phase, c.toSun);
+  const glm::dvec3 centre = c.bounds.centre;
+  const glm::dvec3 back = glm::normalize(c.camera.eye - c.camera.target);
+  vtkCamera* camera = scene.renderer->GetActiveCamera();
+  camera->SetViewAngle(60.0);
+  camera->SetViewUp(0.0, 0.0, 1.0);
+  // The distance along `back` from the centre at which the eye is `sd` metres from the bounds.
+  auto alongFor = [&](double sd) {
+    double lo = 0.0, hi = 1.0e5;
+    for (int i = 0; i < 100; ++i)
+    {
+      const double mid = 0.5 * (lo + hi);
+      (c.bounds.signedDistance(centre + back * mid) < sd ? lo : hi) = mid;
+    }
+    return 0.5 * (lo + hi);
+  };
+  auto place = [&](double along) {
+    const glm::dvec3 e = centre + back * along;
+    camera->SetPosition(e.x, e.y, e.z);
+    camera->SetFocalPoint(centre.x, centre.y, centre.z);
+    camera->SetClippingRange(1.0, along + 4.0 * c.bounds.boundingRadiusM());
+  };
+  const double step = 80.0 / 30.0;
+  gltest::Image previous;
+  std::vector<double> diffs;
+  std::vector<cloudlayer::CloudDrawMode> modes;
+  double switchAlong = 0.0;
+  int switchFrame = -1;
+  const double start = alongFor(400.0), end = alongFor(100.0);
+  int frame = 0;
+  for (double along = start; along >= end; along -= step, ++frame)
+  {
+    place(along);
+    const gltest::Image image = scene.render();
+    modes.push_back(scene.clouds->GetCloudDrawMode(0));
+    if (frame > 0)
+    {
+      diffs.push_back(meanAbs(image, previous));
+      if (switchFrame < 0 && modes.back() == cloudlayer::CloudDrawMode::Splats)
+      {
+        switchFrame = frame;
+        switchAlong = along;
+        save(previous, "cloud_layer_switch_before.png");
+        save(image, "cloud_layer_switch_after.png");
+      }
+    }
+    previous = image;
+  }
+  ASSERT_GT(switchFrame, 0) << "never switched to splats";
+  EXPECT_NEAR(c.bounds.signedDistance(centre + back * switchAlong), 200.0, step + 1.0);
+  // The pop an instant switch would make: impostor vs splats at the switch eye.
+  gltest::Image popSplats, popImpostor;
+  gContext->renderWindow()->RemoveRenderer(scene.renderer);
+  {
+    Scene s2(cloudlayer::CloudPassMode::Splats);
+    s2.clouds->SetExposure(EXPOSURE);
+    s2.clouds->AddCloud(c.particles, c.incident, c.phase, c.toSun);
+    place(switchAlong);
+    s2.renderer->GetActiveCamera()->DeepCopy(camera);
+    popSplats = s2.render();
+  }
+  {
+    Scene s3(cloudlayer::CloudPassMode::Impostors);
+    s3.clouds->SetExposure(EXPOSURE);
+    s3.clouds->AddCloud(c.particles, c.incident, c.phase, c.toSun);
+    s3.renderer->GetActiveCamera()->DeepCopy(camera);
+    popImpostor = s3.render();
+  }
+  gContext->renderWindow()->AddRenderer(scene.renderer);
+  const double pop = meanAbs(popSplats, popImpostor);
+  const std::size_t from = std::size_t(std::max(0, switchFrame - 3));
+  const std::size_t to = std::min(diffs.size(), std::size_t(switchFrame + 20)); // 0.5 s fade = 15 frames
+  double jump = 0.0;
+  for (std::size_t i = from; i < to; ++i)
+  {
+    jump = std::max(jump, diffs[i]);
+  }
+  if (std::getenv("CLOUDLAYER_TEST_VERBOSE"))
+  {
+    for (std::size_t i = 0; i < diffs.size(); ++i)
+    {
+      std::cout << "frame " << i + 1 << " diff " << diffs[i] << " mode "
+                << cloudlayer::cloudDrawModeName(modes[i + 1]) << "\n";
+    }
+  }
+  double motion = 0.0; // the largest change of a frame away from the switch (the motion itself)
+  for (std::size_t i = 0; i + 5 < from; ++i)
+  {
+    motion = std::max(motion, diffs[i]);
+  }
+  std::cout << "switch at frame " << switchFrame << ": mean jump around it " << jump
+            << " levels (motion alone up to " << motion << "), instant switch would be " << pop
+            << " (PSNR " << cloudlayer::psnrDb(popImpostor.view(), popSplats.view()) << " dB)\n";
+  EXPECT_LE(jump, MAX_SWITCH_JUMP_MEAN_LEVELS);
+
+  // Hysteresis: back out into the band (225 m) and about in it: stays splats; past 250 m back.
+  for (int i = 0; i < 40; ++i)
+  {
+    place(alongFor(225.0 + 20.0 * std::sin(0.7 * i)));
+    scene.render();
+    EXPECT_EQ(scene.clouds->GetCloudDrawMode(0), cloudlayer::CloudDrawMode::Splats) << i;
+  }
+  place(alongFor(260.0));
+  scene.render();
+  EXPECT_EQ(scene.clouds->GetCloudDrawMode(0), cloudlayer::CloudDrawMode::Impostor);
+  for (int i = 0; i < 40; ++i)
+  {
+    place(alongFor(225.0 + 20.0 * std::sin(0.7 * i)));
+    scene.render();
+    EXPECT_EQ(scene.clouds->GetCloudDrawMode(0), cloudlayer::CloudDrawMode::Impostor) << i;
+  }
+}
+
+namespace
+{
+struct DepthImages
+{
+  gltest::Image plateOnly;
+  gltest::Image cloudOnly;
+  gltest::Image both;
+};
+
+DepthImages renderWithPlate(double alongView)
+{
+  const TestCloud& c = testCloud();
+  const double d = cameraDistance(c.camera);
+  const glm::dvec3 forward = glm::normalize(c.camera.target - c.camera.eye);
+  const cloudlayer::CameraBasis basis = cloudlayer::cameraBasis(c.camera);
+  DepthImages images;
+  const glm::dvec3 centre = c.camera.eye + forward * (alongView * d) - basis.right * (0.5 * d);
+  auto actor = plate(centre, 1.0 * d, 2.0 * d);
+  {
+    Scene scene(cloudlayer::CloudPassMode::Impostors);
+    scene.clouds->SetExposure(EXPOSURE);
+    scene.renderer->AddActor(actor);
+    applyCamera(scene.renderer, c.camera, 0.05 * d, 3.0 * d);
+    images.plateOnly = scene.render();
+    scene.clouds->AddCloud(c.particles, c.incident, c.phase, c.toSun);
+    images.both = scene.render();
+    EXPECT_EQ(scene.clouds->GetCounters().impostors_drawn, 1u);
+  }
+  {
+    Scene scene(cloudlayer::CloudPassMode::Impostors);
+    scene.clouds->SetExposure(EXPOSURE);
+    scene.clouds->AddCloud(c.particles, c.incident, c.phase, c.toSun);
+    applyCamera(scene.renderer, c.camera, 0.05 * d, 3.0 * d);
+    images.cloudOnly = scene.render();
+  }
+  return images;
+}
+
+bool isPlate(const gltest::Image& image, std::size_t p)
+{
+  return image.rgb[p + 2] > 100;
+}
+} // namespace
+
+TEST(CloudLayerPass, OpaqueObjectInFrontHidesTheImpostor)
+{
+  const DepthImages im = renderWithPlate(0.5);
+  save(im.both, "cloud_layer_plate_front.png");
+  int platePixels = 0, changedUnderPlate = 0, cloudBesidePlate = 0;
+  for (std::size_t p = 0; p < im.both.rgb.size(); p += 3)
+  {
+    const bool cloud = im.cloudOnly.rgb[p] > 10 || im.cloudOnly.rgb[p + 1] > 10;
+    if (isPlate(im.plateOnly, p))
+    {
+      ++platePixels;
+      changedUnderPlate += cloud && (im.both.rgb[p] != im.plateOnly.rgb[p] ||
+        im.both.rgb[p + 1] != im.plateOnly.rgb[p + 1] || im.both.rgb[p + 2] != im.plateOnly.rgb[p + 2]);
+    }
+    else if (cloud && im.both.rgb[p] == im.cloudOnly.rgb[p])
+    {
+      ++cloudBesidePlate;
+    }
+  }
+  EXPECT_GT(platePixels, SIZE * SIZE / 4);
+  EXPECT_EQ(changedUnderPlate, 0);
+  EXPECT_GT(cloudBesidePlate, SIZE * SIZE / 20);
+}
+
+TEST(CloudLayerPass, ImpostorCoversAnOpaqueObjectBehindIt)
+{
+  const DepthImages im = renderWithPlate(2.0);
+  save(im.both, "cloud_layer_plate_behind.png");
+  int overlap = 0, covered = 0;
+  for (std::size_t p = 0; p < im.both.rgb.size(); p += 3)
+  {
+    const bool cloud = im.cloudOnly.rgb[p] > 20 || im.cloudOnly.rgb[p + 1] > 20;
+    if (isPlate(im.plateOnly, p) && cloud)
+    {
+      ++overlap;
+      bool changed = false;
+      for (std::size_t k = 0; k < 3; ++k)
+      {
+        changed = changed || std::abs(int(im.both.rgb[p + k]) - int(im.plateOnly.rgb[p + k])) > 3;
+      }
+      covered += changed;
+    }
+  }
+  EXPECT_GT(overlap, SIZE * SIZE / 40);
+  EXPECT_GT(covered, overlap * 9 / 10);
+}
+
+TEST(CloudLayerPass, InstallIntoChainsVtksTranslucentPassOnce)
+{
+  vtkNew<vtkRenderer> renderer;
+  vtkNew<vtkCloudLayerPass> clouds;
+  clouds->InstallInto(renderer);
+  auto* steps = vtkRenderStepsPass::SafeDownCast(renderer->GetPass());
+  ASSERT_NE(steps, nullptr);
+  EXPECT_EQ(steps->GetTranslucentPass(), clouds.Get());
+  vtkRenderPass* delegate = clouds->GetTranslucentPass();
+  ASSERT_NE(delegate, nullptr);
+  clouds->InstallInto(renderer);
+  EXPECT_EQ(steps->GetTranslucentPass(), clouds.Get());
+  EXPECT_EQ(clouds->GetTranslucentPass(), delegate);
+}
+
+int main(int argc, char** argv)
+{
+  testing::InitGoogleTest(&argc, argv);
+  for (int i = 1; i < argc; ++i)
+  {
+    if (std::string(argv[i]) == "--out" && i + 1 < argc)
+    {
+      gOut = argv[i + 1];
+    }
+  }
+  std::unique_ptr<cloudlayer::vtk::RenderContext> context;
+  try
+  {
+    const cloudlayer::BackendChoice choice = cloudlayer::vtk::selectBackend(argc, argv);
+    if (choice.candidates.size() != 1)
+    {
+      std::cerr << "gl_cloud_layer_test: pass --backend egl or --backend osmesa\n";
+      return 2;
+    }
+    cloudlayer::vtk::RenderContextOptions options;
+    options.width = SIZE;
+    options.height = SIZE;
+    options.forceSoftware = true;
+    context = cloudlayer::vtk::RenderContext::open(choice, options);
+    std::cout << "renderer: " << context->glInfo().renderer << "\n";
+  }
+  catch (const std::exception& e)
+  {
+    std::cerr << e.what() << "\n";
+    return 1;
+  }
+  if (!gOut.empty())
+  {
+    std::filesystem::create_directories(gOut);
+  }
+  gContext = context.get();
+  const int result = RUN_ALL_TESTS();
+  gContext = nullptr;
+  return result;
+}
