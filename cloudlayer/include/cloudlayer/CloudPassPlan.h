@@ -1,0 +1,102 @@
+#pragma once
+// The effect plan (EffectPlan.h) turned into what the cloud pass (vtkCloudLayerPass) and its
+// caller do, so that an effect the plan leaves out does zero work (issue #8 part 3), and which
+// counter of CONTRACTS.md §7 (CloudPassCounters.h) proves it.
+//
+// Only switches OFF: an effect the plan keeps leaves the base settings as they are (a user's
+// `mode = splats`, the reference, stays splats even where the plan would allow impostors).
+//  - impostors off                  -> mode Splats (every cloud as splats; impostors_drawn and
+//                                      impostors_regenerated 0, texture_bytes 0).
+//  - impostors on, fly_through_splats off, base mode Auto
+//                                   -> mode Impostors (the fly-through rule never runs; the
+//                                      switch distance and hysteresis no longer matter). Only
+//                                      when the plan was made with a switch distance at least
+//                                      the pass's (thresholds.switchDistanceM >=
+//                                      base.switchDistanceM): otherwise the plan's "no camera
+//                                      sample within the switch distance" does not cover the
+//                                      pass's larger distance and the mode stays Auto.
+//  - reshading off                  -> ReshadePolicy disabled: shouldReshade is always false, so
+//                                      the caller calls neither pass 1 nor SetCloudIncident and
+//                                      the `reshades` counter does not grow. On: needsReshade
+//                                      (ReshadeRule.h) at the policy's threshold.
+//
+// What the pass itself cannot switch off (no setting for it; the integrator's list):
+//  - fly_through_splats off does not make splat_clouds 0 in every case: in mode Impostors the
+//    pass still draws splats for a cloud whose bounding sphere (times 1.05) holds the eye, and
+//    for a cloud with no impostor yet that the regeneration budget or the texture pool does not
+//    serve that frame. The plan's slab test keeps the eye 200 m from the layer's band, which
+//    keeps it out of the spheres only for clouds whose sphere pokes out of the band by less.
+//  - split_impostors: not implemented by the pass (split_clouds is always 0; CloudSplit.h lands
+//    with passrules); nothing to switch.
+//  - far_field_impostors, sheet_fog, inter_cloud_shadows: not implemented by the pass (no
+//    setting, no counter).
+//  - multiple_forward_scattering (pass 1), moonlight, sky_ambient, eye_phase_anisotropy,
+//    wind_motion: the caller's work before the pass (computeForwardScattering's incident light,
+//    EyeScatteringSettings' phase, octaves and ambient radiance via SetCloudEyeSettings, the
+//    clouds' positions); no pass setting and no counter (shading_ms times the eye pass only).
+//  - clouds out of view: decided per frame by the pass's frustum test, not by the plan; the
+//    counters show it (no capture, no quad for a cloud outside the frustum).
+#include <string_view>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "cloudlayer/CloudPassSettings.h"
+#include "cloudlayer/EffectPlan.h"
+#include "cloudlayer/ReshadeRule.h"
+
+namespace cloudlayer
+{
+
+/// The pass's settings for `plan` (rules above), from `base`. `thresholds` are the ones the plan
+/// was made with. Throws InputError when `base` is invalid (validateCloudPassSettings) or when
+/// the plan lacks one of the effects it reads (EffectPlan::at).
+CloudPassSettings cloudPassSettingsForPlan(
+  const EffectPlan& plan, CloudPassSettings base, const EffectThresholds& thresholds = {});
+
+/// Whether re-shading runs at all, and at which threshold (degrees, as needsReshade's).
+struct ReshadePolicy
+{
+  bool enabled = true;
+  double thresholdDeg = DEFAULT_RESHADE_THRESHOLD_DEG;
+};
+
+/// The plan's `reshading` decision as a policy at `thresholdDeg` (in (0, 180]; throws InputError
+/// otherwise). Make the plan with the same threshold (EffectThresholds::reshadeAngleDeg) so that
+/// "off" means the sun never moves that far: the plan compares every sample with the first, as
+/// the rule compares with the last shaded direction.
+ReshadePolicy reshadePolicyForPlan(
+  const EffectPlan& plan, double thresholdDeg = DEFAULT_RESHADE_THRESHOLD_DEG);
+
+/// False when the policy is disabled; else needsReshade(lastShadedSunDir, currentSunDir,
+/// policy.thresholdDeg). Throws as needsReshade does (checked even when disabled).
+bool shouldReshade(
+  const ReshadePolicy& policy, const glm::dvec3& lastShadedSunDir, const glm::dvec3& currentSunDir);
+
+/// How an effect of the plan is honoured.
+enum class EffectHonouredBy
+{
+  PassSettings,   ///< cloudPassSettingsForPlan switches the pass
+  ReshadePolicy,  ///< reshadePolicyForPlan switches the caller's re-shades
+  Caller,         ///< work the caller does before the pass (no pass setting)
+  NotImplemented, ///< the pass does not do it yet
+};
+
+/// "pass settings", "re-shade policy", "caller", "not implemented".
+std::string_view effectHonouredByName(EffectHonouredBy how);
+
+/// Per effect: how it is honoured and the counters (CONTRACTS.md §7 names) that prove it, empty
+/// when none does.
+struct EffectCounterProof
+{
+  std::string_view effect;
+  EffectHonouredBy how = EffectHonouredBy::NotImplemented;
+  std::string_view counters; ///< e.g. "splat_clouds, particles_splatted"; empty: none
+};
+
+/// One entry per effectNames() name, in that order.
+const std::vector<EffectCounterProof>& effectCounterProofs();
+/// The entry for `effect`; throws InputError for an unknown name.
+const EffectCounterProof& effectCounterProof(std::string_view effect);
+
+} // namespace cloudlayer

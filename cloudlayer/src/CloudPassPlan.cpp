@@ -1,0 +1,95 @@
+#include "cloudlayer/CloudPassPlan.h"
+
+#include <string>
+
+#include "cloudlayer/ConfigReader.h"
+#include "cloudlayer/Errors.h"
+
+namespace cloudlayer
+{
+
+CloudPassSettings cloudPassSettingsForPlan(
+  const EffectPlan& plan, CloudPassSettings base, const EffectThresholds& thresholds)
+{
+  validateCloudPassSettings(base);
+  const bool impostors = plan.on("impostors");
+  const bool flyThrough = plan.on("fly_through_splats");
+  if (!impostors)
+  {
+    base.mode = CloudPassMode::Splats;
+  }
+  else if (!flyThrough && base.mode == CloudPassMode::Auto &&
+    thresholds.switchDistanceM >= base.switchDistanceM)
+  {
+    base.mode = CloudPassMode::Impostors;
+  }
+  return base;
+}
+
+ReshadePolicy reshadePolicyForPlan(const EffectPlan& plan, double thresholdDeg)
+{
+  if (!(thresholdDeg > 0.0 && thresholdDeg <= 180.0))
+  {
+    throw InputError("re-shade policy: threshold: expected (0, 180] degrees, found " +
+      formatNumber(thresholdDeg));
+  }
+  return { plan.on("reshading"), thresholdDeg };
+}
+
+bool shouldReshade(
+  const ReshadePolicy& policy, const glm::dvec3& lastShadedSunDir, const glm::dvec3& currentSunDir)
+{
+  // Evaluated first so that bad directions are refused whether or not the policy is enabled.
+  const bool needed = needsReshade(lastShadedSunDir, currentSunDir, policy.thresholdDeg);
+  return policy.enabled && needed;
+}
+
+std::string_view effectHonouredByName(EffectHonouredBy how)
+{
+  switch (how)
+  {
+    case EffectHonouredBy::PassSettings:
+      return "pass settings";
+    case EffectHonouredBy::ReshadePolicy:
+      return "re-shade policy";
+    case EffectHonouredBy::Caller:
+      return "caller";
+    case EffectHonouredBy::NotImplemented:
+      break;
+  }
+  return "not implemented";
+}
+
+const std::vector<EffectCounterProof>& effectCounterProofs()
+{
+  using H = EffectHonouredBy;
+  static const std::vector<EffectCounterProof> proofs = {
+    { "multiple_forward_scattering", H::Caller, "" },
+    { "eye_phase_anisotropy", H::Caller, "" },
+    { "reshading", H::ReshadePolicy, "reshades" },
+    { "impostors", H::PassSettings, "impostors_drawn, impostors_regenerated, texture_bytes" },
+    { "fly_through_splats", H::PassSettings, "splat_clouds, particles_splatted" },
+    { "split_impostors", H::NotImplemented, "split_clouds" },
+    { "sheet_fog", H::NotImplemented, "" },
+    { "far_field_impostors", H::NotImplemented, "" },
+    { "inter_cloud_shadows", H::NotImplemented, "" },
+    { "moonlight", H::Caller, "" },
+    { "sky_ambient", H::Caller, "" },
+    { "wind_motion", H::Caller, "" },
+  };
+  return proofs;
+}
+
+const EffectCounterProof& effectCounterProof(std::string_view effect)
+{
+  for (const EffectCounterProof& p : effectCounterProofs())
+  {
+    if (p.effect == effect)
+    {
+      return p;
+    }
+  }
+  throw InputError("effect counter proof: unknown effect '" + escapeForMessage(effect) + "'");
+}
+
+} // namespace cloudlayer
