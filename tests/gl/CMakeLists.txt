@@ -66,3 +66,15 @@ add_executable(cloud_layer_measure CloudLayerMeasure.cxx)
 target_link_libraries(cloud_layer_measure PRIVATE cloudlayer::vtk VTK::RenderingCore
   VTK::RenderingOpenGL2 cloudlayer_warnings)
 vtk_module_autoinit(TARGETS cloud_layer_measure MODULES VTK::RenderingOpenGL2)
+
+# Issue #8 part 3: the effect plan's decisions as zero / non-zero counters of vtkCloudLayerPass.
+add_executable(gl_cloud_layer_effects_test GLCloudLayerEffectsTest.cxx)
+target_link_libraries(gl_cloud_layer_effects_test PRIVATE cloudlayer::vtk gl_test_images
+  GTest::gtest VTK::RenderingCore VTK::RenderingOpenGL2 cloudlayer_warnings)
+vtk_module_autoinit(TARGETS gl_cloud_layer_effects_test MODULES VTK::RenderingOpenGL2)
+foreach(backend egl osmesa)
+  add_test(NAME gl_cloud_layer_effects_${backend}
+    COMMAND gl_cloud_layer_effects_test --backend ${backend})
+  set_tests_properties(gl_cloud_layer_effects_${backend} PROPERTIES LABELS gl
+    ENVIRONMENT "CLOUDLAYER_BACKEND=")
+endforeach()
