@@ -5,9 +5,12 @@
 #include <filesystem>
 #include <iostream>
 #include <string>
+#include <string_view>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "cloudlayer/CloudPassPlan.h"
 #include "cloudlayer/EffectPlan.h"
 #include "cloudlayer/Errors.h"
 #include "cloudlayer/SceneFile.h"
@@ -25,8 +28,12 @@ CommandSpec explainSpec()
 {
   return { "explain", "sim_demo explain SCENE [--json]",
     "The effect plan of a scene: which effects are simulated, each with the reason (the numbers\n"
-    "that decided it). SCENE is a scene file, or a bare NAME for config/scenes/NAME.toml.",
-    { { "--json", "", "print the plan as JSON: {\"scene\", \"effects\": [{\"name\", \"on\", \"reason\"}],\n"
+    "that decided it), and the cloud pass counter (CONTRACTS.md §7) that is 0 while the effect is\n"
+    "off (split_clouds stays 0 until the pass splits clouds; '-': none, the effect is the\n"
+    "caller's work before the pass or not implemented by it: cloudlayer/CloudPassPlan.h).\n"
+    "SCENE is a scene file, or a bare NAME for config/scenes/NAME.toml.",
+    { { "--json", "", "print the plan as JSON: {\"scene\", \"effects\": [{\"name\", \"on\", \"reason\",\n"
+      "                          \"honoured_by\", \"counters\"}],\n"
       "                          \"layers\": [{\"index\", \"sun_lit\", \"moon_lit\"}]}" } },
     1, "SCENE" };
 }
@@ -41,6 +48,30 @@ fs::path resolveScene(const std::string& scene)
       "scene '" + scene + "': no such file (looked for " + path.string() + ")");
   }
   return path;
+}
+// The counters an effect is proved by, as a list ("a, b" -> ["a", "b"]).
+std::vector<std::string> counterList(std::string_view counters)
+{
+  std::vector<std::string> list;
+  while (!counters.empty())
+  {
+    const auto comma = counters.find(',');
+    std::string_view part = counters.substr(0, comma);
+    while (!part.empty() && part.front() == ' ')
+    {
+      part.remove_prefix(1);
+    }
+    list.emplace_back(part);
+    counters = comma == std::string_view::npos ? std::string_view{} : counters.substr(comma + 1);
+  }
+  return list;
+}
+
+// The first counter that proves `effect`, "-" for none.
+std::string primaryCounter(const std::string& effect)
+{
+  const std::vector<std::string> list = counterList(cloudlayer::effectCounterProof(effect).counters);
+  return list.empty() ? std::string("-") : list.front();
 }
 } // namespace
 
@@ -69,7 +100,10 @@ int explainCommand(const Args& args)
     j["effects"] = nlohmann::ordered_json::array();
     for (const cloudlayer::EffectDecision& e : plan.effects)
     {
-      j["effects"].push_back({ { "name", e.name }, { "on", e.on }, { "reason", e.reason } });
+      const cloudlayer::EffectCounterProof& proof = cloudlayer::effectCounterProof(e.name);
+      j["effects"].push_back({ { "name", e.name }, { "on", e.on }, { "reason", e.reason },
+        { "honoured_by", cloudlayer::effectHonouredByName(proof.how) },
+        { "counters", counterList(proof.counters) } });
     }
     j["layers"] = nlohmann::ordered_json::array();
     for (std::size_t i = 0; i < plan.layers.size(); ++i)
@@ -86,11 +120,18 @@ int explainCommand(const Args& args)
     width = std::max(width, e.name.size());
   }
   std::cout << "effect plan for " << cloudlayer::escapeForMessage(path.string()) << "\n\n";
-  std::cout << "effect" << std::string(width - 6 + 2, ' ') << "on   reason\n";
+  std::size_t counterWidth = 7;
   for (const cloudlayer::EffectDecision& e : plan.effects)
   {
+    counterWidth = std::max(counterWidth, primaryCounter(e.name).size());
+  }
+  std::cout << "effect" << std::string(width - 6 + 2, ' ') << "on   counter"
+            << std::string(counterWidth - 7 + 2, ' ') << "reason\n";
+  for (const cloudlayer::EffectDecision& e : plan.effects)
+  {
+    const std::string counter = primaryCounter(e.name);
     std::cout << e.name << std::string(width - e.name.size() + 2, ' ') << (e.on ? "on   " : "off  ")
-              << e.reason << "\n";
+              << counter << std::string(counterWidth - counter.size() + 2, ' ') << e.reason << "\n";
   }
   return 0;
 }
