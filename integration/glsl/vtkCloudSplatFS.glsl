@@ -9,6 +9,7 @@ in vec2 offsetM;
 flat in float sigmaM;
 flat in float tau;
 flat in vec3 colour;
+flat in float weight; // near fade: blends between no particle (0) and the particle (1)
 
 uniform float exposure;
 uniform float opacityScale; // 1, or a cross-fade weight (colour and alpha alike)
@@ -18,5 +19,5 @@ void main()
   float x = tau * exp(-dot(offsetM, offsetM) / (2.0 * sigmaM * sigmaM));
   // 1 - exp(-x) loses its digits in float for tiny x: the series' first terms instead.
   float alpha = x < 1.0e-3 ? x * (1.0 - 0.5 * x) : 1.0 - exp(-x);
-  gl_FragData[0] = opacityScale * vec4(exposure * colour * alpha, alpha);
+  gl_FragData[0] = (opacityScale * weight) * vec4(exposure * colour * alpha, alpha);
 }

@@ -8,6 +8,7 @@ in vec2 cornerIn;     // per vertex: (-1, -1), (1, -1), (-1, 1), (1, 1)
 in vec3 centreWC;     // per instance: particle centre, world coordinates (metres)
 in vec3 shapeIn;      // per instance: quad half-size (m), sigma (m), tau
 in vec3 colourIn;     // per instance: S_k, linear radiance for a sun of irradiance 1
+in float weightIn;    // per instance: near fade weight (NearSplatFade.h), 1 for none
 
 uniform mat4 WCVCMatrix;
 uniform mat4 VCDCMatrix;
@@ -16,6 +17,7 @@ out vec2 offsetM;     // metres from the centre, in the image plane
 flat out float sigmaM;
 flat out float tau;
 flat out vec3 colour;
+flat out float weight;
 
 void main()
 {
@@ -25,4 +27,5 @@ void main()
   sigmaM = shapeIn.y;
   tau = shapeIn.z;
   colour = colourIn;
+  weight = weightIn;
 }

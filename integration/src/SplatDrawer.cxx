@@ -54,16 +54,34 @@ void SplatDrawer::releaseGraphicsResources()
     this->instanceBuffer->ReleaseGraphicsResources();
     this->instanceBuffer = nullptr;
   }
+  if (this->weightBuffer)
+  {
+    this->weightBuffer->ReleaseGraphicsResources();
+    this->weightBuffer = nullptr;
+  }
   this->attributesForProgram = 0;
 }
 
 bool SplatDrawer::draw(vtkOpenGLRenderWindow* win, std::span<const SplatInstance> instances,
-  const glm::mat4& worldToView, const glm::mat4& viewToClip, float exposure, float opacityScale,
+  std::span<const float> weights, const glm::mat4& worldToView, const glm::mat4& viewToClip, float exposure, float opacityScale,
   std::string& error)
 {
   if (instances.empty())
   {
     return true;
+  }
+  if (!weights.empty() && weights.size() != instances.size())
+  {
+    error = "splat weights: expected one per instance";
+    return false;
+  }
+  if (weights.empty())
+  {
+    if (this->ones.size() < instances.size())
+    {
+      this->ones.assign(instances.size(), 1.0f);
+    }
+    weights = std::span<const float>(this->ones.data(), instances.size());
   }
   vtkOpenGLState* state = win->GetState();
   vtkOpenGLShaderCache* cache = win->GetShaderCache();
@@ -90,6 +108,8 @@ bool SplatDrawer::draw(vtkOpenGLRenderWindow* win, std::span<const SplatInstance
       this->instanceBuffer = vtkSmartPointer<vtkOpenGLBufferObject>::New();
       this->corners->SetType(vtkOpenGLBufferObject::ArrayBuffer);
       this->instanceBuffer->SetType(vtkOpenGLBufferObject::ArrayBuffer);
+      this->weightBuffer = vtkSmartPointer<vtkOpenGLBufferObject>::New();
+      this->weightBuffer->SetType(vtkOpenGLBufferObject::ArrayBuffer);
       const float cornerData[8] = { -1.0f, -1.0f, 1.0f, -1.0f, -1.0f, 1.0f, 1.0f, 1.0f };
       this->corners->Upload(cornerData, 8, vtkOpenGLBufferObject::ArrayBuffer);
       this->attributesForProgram = 0;
@@ -102,6 +122,7 @@ bool SplatDrawer::draw(vtkOpenGLRenderWindow* win, std::span<const SplatInstance
     this->vao->Bind();
     this->instanceBuffer->Upload(reinterpret_cast<const float*>(instances.data()),
       instances.size() * sizeof(SplatInstance) / sizeof(float), vtkOpenGLBufferObject::ArrayBuffer);
+    this->weightBuffer->Upload(weights.data(), weights.size(), vtkOpenGLBufferObject::ArrayBuffer);
     if (newProgram)
     {
       constexpr std::size_t STRIDE = sizeof(SplatInstance);
@@ -112,7 +133,9 @@ bool SplatDrawer::draw(vtkOpenGLRenderWindow* win, std::span<const SplatInstance
         this->vao->AddAttributeArrayWithDivisor(program, this->instanceBuffer, "shapeIn",
           int(offsetof(SplatInstance, halfSizeM)), STRIDE, VTK_FLOAT, 3, false, 1, false) &&
         this->vao->AddAttributeArrayWithDivisor(program, this->instanceBuffer, "colourIn",
-          int(offsetof(SplatInstance, colour)), STRIDE, VTK_FLOAT, 3, false, 1, false);
+          int(offsetof(SplatInstance, colour)), STRIDE, VTK_FLOAT, 3, false, 1, false) &&
+        this->vao->AddAttributeArrayWithDivisor(program, this->weightBuffer, "weightIn", 0,
+          sizeof(float), VTK_FLOAT, 1, false, 1, false);
       this->attributesForProgram = ok ? program->GetHandle() : 0;
       if (!ok)
       {

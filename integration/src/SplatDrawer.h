@@ -8,6 +8,7 @@
 // cache) it changes.
 #include <span>
 #include <string>
+#include <vector>
 
 #include <glm/mat4x4.hpp>
 #include <vtkSmartPointer.h>
@@ -30,13 +31,14 @@ public:
   SplatDrawer(const SplatDrawer&) = delete;
   SplatDrawer& operator=(const SplatDrawer&) = delete;
 
-  /// Draws `instances` in their order. `worldToView` and `viewToClip` are the mathematical
+  /// Draws `instances` in their order, each with its weight in `weights` (one per instance, in
+  /// [0, 1]: NearSplatFade.h; empty: every weight 1). `worldToView` and `viewToClip` are the mathematical
   /// matrices (column vectors: clip = viewToClip * worldToView * world). The fragment output is
   /// multiplied by `exposure` (colour only) and by `opacityScale` (colour and alpha: a cross-fade
   /// weight; 1 draws the splats as they are). Returns false with `error` set when the shaders or
   /// attributes fail; an empty list draws nothing and succeeds.
   bool draw(vtkOpenGLRenderWindow* window, std::span<const SplatInstance> instances,
-    const glm::mat4& worldToView, const glm::mat4& viewToClip, float exposure, float opacityScale,
+    std::span<const float> weights, const glm::mat4& worldToView, const glm::mat4& viewToClip, float exposure, float opacityScale,
     std::string& error);
 
   /// VTK's key matrices (vtkOpenGLCamera::GetKeyMatrices: transposed, as VTK uploads them) as
@@ -48,6 +50,8 @@ public:
 private:
   vtkSmartPointer<vtkOpenGLBufferObject> corners;
   vtkSmartPointer<vtkOpenGLBufferObject> instanceBuffer;
+  vtkSmartPointer<vtkOpenGLBufferObject> weightBuffer;
+  std::vector<float> ones;
   vtkSmartPointer<vtkOpenGLVertexArrayObject> vao;
   int attributesForProgram = 0; // GL handle of the program the VAO's attributes were set for
 };

@@ -37,6 +37,7 @@
 #include "cloudlayer/ImpostorBudget.h"
 #include "cloudlayer/ImpostorPool.h"
 #include "cloudlayer/ImpostorRule.h"
+#include "cloudlayer/NearSplatFade.h"
 #include "cloudlayer/SplatInstances.h"
 
 #include "CloudImpostorFS.h" // generated from integration/glsl/
@@ -395,6 +396,11 @@ int vtkCloudLayerPass::GetCloudImpostorResolution(int index) const
   return c.capture ? c.capture->resolution : 0;
 }
 
+std::size_t vtkCloudLayerPass::GetNumberOfTextures() const
+{
+  return this->Internal->glTextures.size();
+}
+
 void vtkCloudLayerPass::ReleaseGraphicsResources(vtkWindow* w)
 {
   Internals& in = *this->Internal;
@@ -730,7 +736,7 @@ void vtkCloudLayerPass::Render(const vtkRenderState* s)
         state->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
         state->vtkglClearColor(0.0f, 0.0f, 0.0f, 0.0f);
         state->vtkglClear(GL_COLOR_BUFFER_BIT);
-        ok = in.drawer.draw(win, instances, glm::mat4(view), glm::mat4(proj),
+        ok = in.drawer.draw(win, instances, {}, glm::mat4(view), glm::mat4(proj),
           float(this->Exposure), 1.0f, error);
       }
       else
@@ -780,6 +786,10 @@ void vtkCloudLayerPass::Render(const vtkRenderState* s)
     state->vtkglDepthFunc(GL_LEQUAL);
     state->vtkglDepthMask(GL_FALSE);
     std::vector<cloudlayer::SplatInstance> runInstances;
+    std::vector<float> runWeights;
+    cloudlayer::NearSplatFadeSettings nearFade;
+    nearFade.nearDistanceM = set.nearFadeDistanceM;
+    const double tanHalfFovy = std::tan(0.5 * fovy * 3.14159265358979323846 / 180.0);
     std::vector<std::size_t> run;
     float runWeight = 0.0f;
     auto flushRun = [&]() {
@@ -821,15 +831,28 @@ void vtkCloudLayerPass::Render(const vtkRenderState* s)
       }
       runInstances.clear();
       runInstances.reserve(total);
+      runWeights.clear();
+      const bool fade = set.nearFadeDistanceM > 0.0;
       for (const std::uint32_t k : kept.order)
       {
         const std::size_t r =
           std::size_t(std::upper_bound(firsts.begin(), firsts.end(), std::size_t(k)) - firsts.begin()) - 1;
         const LayerCloud& c = in.clouds[run[r]];
-        runInstances.push_back(
-          cloudlayer::makeSplatInstance(c.particles, k - firsts[r], colours[k], c.originM));
+        const cloudlayer::SplatInstance instance =
+          cloudlayer::makeSplatInstance(c.particles, k - firsts[r], colours[k], c.originM);
+        if (fade)
+        {
+          const double w = cloudlayer::nearSplatFadeWeight(
+            glm::length(glm::dvec3(instance.centre) - eye), instance.halfSizeM, tanHalfFovy, nearFade);
+          if (w <= 0.0)
+          {
+            continue; // not drawn: the fill saved
+          }
+          runWeights.push_back(float(w));
+        }
+        runInstances.push_back(instance);
       }
-      if (in.drawer.draw(win, runInstances, worldToView, viewToClip, float(this->Exposure),
+      if (in.drawer.draw(win, runInstances, runWeights, worldToView, viewToClip, float(this->Exposure),
             runWeight, error))
       {
         counters.particles_splatted += runInstances.size();

@@ -303,7 +303,7 @@ void vtkCloudSplatPass::Render(const vtkRenderState* s)
     vtkMatrix4x4* wcdc = nullptr;
     camera->GetKeyMatrices(ren, wcvc, normals, vcdc, wcdc);
     std::string error;
-    if (in.drawer.draw(win, in.instances, cloudlayer::vtk::SplatDrawer::fromVtkKeyMatrix(wcvc),
+    if (in.drawer.draw(win, in.instances, {}, cloudlayer::vtk::SplatDrawer::fromVtkKeyMatrix(wcvc),
           cloudlayer::vtk::SplatDrawer::fromVtkKeyMatrix(vcdc), float(this->Exposure), 1.0f, error))
     {
       this->ParticlesSplatted = in.instances.size();

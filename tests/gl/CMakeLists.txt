@@ -57,8 +57,14 @@ target_link_libraries(gl_cloud_layer_test PRIVATE cloudlayer::vtk gl_test_images
 vtk_module_autoinit(TARGETS gl_cloud_layer_test MODULES VTK::RenderingOpenGL2)
 foreach(backend egl osmesa)
   add_test(NAME gl_cloud_layer_${backend}
-    COMMAND gl_cloud_layer_test --backend ${backend} --out ${GL_OUT}/cloud_layer_${backend})
+    COMMAND gl_cloud_layer_test --backend ${backend} --out ${GL_OUT}/cloud_layer_${backend}
+      --gtest_filter=-CloudLayerPassSlow.*)
   set_tests_properties(gl_cloud_layer_${backend} PROPERTIES LABELS gl ENVIRONMENT "CLOUDLAYER_BACKEND=")
+  # 5,000 frames: no growth in GL textures or memory (slow tier).
+  add_test(NAME gl_cloud_layer_soak_${backend}
+    COMMAND gl_cloud_layer_test --backend ${backend} --gtest_filter=CloudLayerPassSlow.*)
+  set_tests_properties(gl_cloud_layer_soak_${backend} PROPERTIES LABELS "gl;slow"
+    ENVIRONMENT "CLOUDLAYER_BACKEND=")
 endforeach()
 
 # Not a test: figures for vtkCloudLayerPass (frame time impostors vs splats, PSNR, captures).

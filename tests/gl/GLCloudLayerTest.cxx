@@ -15,8 +15,11 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <string>
+
+#include <unistd.h>
 
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
@@ -684,6 +687,125 @@ TEST(CloudLayerPass, ImpostorCoversAnOpaqueObjectBehindIt)
   }
   EXPECT_GT(overlap, SIZE * SIZE / 40);
   EXPECT_GT(covered, overlap * 9 / 10);
+}
+
+// The near fade (NearSplatFade.h): with the camera inside the cloud, particles near it are
+// skipped or faded (fewer drawn, a darker veil in front); off (0, the default) all are drawn.
+TEST(CloudLayerPass, NearFadeSkipsTheParticlesAtTheCamera)
+{
+  const TestCloud& c = testCloud();
+  Scene scene(cloudlayer::CloudPassMode::Auto);
+  scene.clouds->SetExposure(EXPOSURE);
+  scene.clouds->AddCloud(c.particles, c.incident, c.phase, c.toSun);
+  vtkCamera* camera = scene.renderer->GetActiveCamera();
+  const glm::dvec3 e = c.bounds.centre;
+  const glm::dvec3 t = e + glm::normalize(c.camera.target - c.camera.eye) * 100.0;
+  camera->SetPosition(e.x, e.y, e.z);
+  camera->SetFocalPoint(t.x, t.y, t.z);
+  camera->SetViewUp(0, 0, 1);
+  camera->SetViewAngle(60.0);
+  camera->SetClippingRange(1.0, 5000.0);
+  const gltest::Image full = scene.render();
+  const auto all = scene.clouds->GetCounters();
+  EXPECT_EQ(all.splat_clouds, 1u);
+  EXPECT_EQ(all.particles_splatted, c.particles.size());
+  cloudlayer::CloudPassSettings s = pinned(cloudlayer::CloudPassMode::Auto);
+  s.nearFadeDistanceM = 100.0;
+  scene.clouds->SetSettings(s);
+  const gltest::Image faded = scene.render();
+  const auto some = scene.clouds->GetCounters();
+  std::cout << "inside, near fade 100 m: " << some.particles_splatted << " of "
+            << c.particles.size() << " particles drawn, PSNR against no fade "
+            << cloudlayer::psnrDb(faded.view(), full.view()) << " dB\n";
+  save(full, "cloud_layer_inside_full.png");
+  save(faded, "cloud_layer_inside_faded.png");
+  EXPECT_LT(some.particles_splatted, all.particles_splatted);
+  EXPECT_GT(some.particles_splatted, 0u);
+  EXPECT_LT(cloudlayer::psnrDb(faded.view(), full.view()), cloudlayer::PSNR_CAP_DB);
+}
+
+namespace
+{
+std::size_t residentBytes()
+{
+  std::ifstream statm("/proc/self/statm");
+  std::size_t size = 0, resident = 0;
+  statm >> size >> resident;
+  return resident * std::size_t(sysconf(_SC_PAGESIZE));
+}
+} // namespace
+
+// Slow tier (gl_cloud_layer_soak_*): 5,000 frames of a camera circling a ring of clouds, so that
+// clouds leave and re-enter the view, with a pool cap that forces evictions and a camera that
+// crosses clouds' switch distance: the GL textures stay within the cap and the resident memory
+// does not grow (after 500 frames of warm-up, at most 4 MiB more: allocator noise; a leak of one
+// capture's instances a frame would add 180 MiB).
+TEST(CloudLayerPassSlow, FiveThousandFramesDoNotGrow)
+{
+  // A small cloud (300 particles) keeps the 5,000 frames to a few minutes on llvmpipe.
+  TestCloud c = testCloud();
+  {
+    cloudlayer::CloudBuildOptions options;
+    options.type = cloudlayer::CloudType::CumulusHumilis;
+    options.seed = 11;
+    options.particleCount = 300;
+    c.particles = cloudlayer::buildCloud(options);
+    cloudlayer::ForwardScatteringSettings settings;
+    settings.phase = c.phase;
+    c.incident = cloudlayer::computeForwardScattering(c.particles, c.toSun, settings).incident;
+  }
+  Scene scene(cloudlayer::CloudPassMode::Auto);
+  cloudlayer::CloudPassSettings s = pinned(cloudlayer::CloudPassMode::Auto);
+  s.textureMemoryCapBytes = 6 * 128 * 128 * 4;
+  s.maxImpostorResolution = 128;
+  s.outOfViewFrames = 20;
+  scene.clouds->SetSettings(s);
+  scene.clouds->SetExposure(EXPOSURE);
+  const int ring = 12;
+  const double radius = 3000.0;
+  for (int k = 0; k < ring; ++k)
+  {
+    const double a = 2.0 * 3.14159265358979323846 * k / ring;
+    scene.clouds->AddCloud(c.particles, c.incident, c.phase, c.toSun,
+      { radius * std::cos(a), radius * std::sin(a), 0.0 });
+  }
+  vtkCamera* camera = scene.renderer->GetActiveCamera();
+  camera->SetViewAngle(50.0);
+  camera->SetViewUp(0, 0, 1);
+  std::size_t baseline = 0;
+  std::size_t maxTextures = 0;
+  std::uint64_t regenerated = 0, splatFrames = 0;
+  for (int frame = 0; frame < 5000; ++frame)
+  {
+    // On the ring's circle (through the clouds), looking along it: clouds approach, are crossed
+    // and pass behind.
+    const double a = 2.0 * 3.14159265358979323846 * frame / 900.0;
+    const glm::dvec3 e{ radius * std::cos(a), radius * std::sin(a), 300.0 };
+    const glm::dvec3 t{ radius * std::cos(a + 0.3), radius * std::sin(a + 0.3), 300.0 };
+    camera->SetPosition(e.x, e.y, e.z);
+    camera->SetFocalPoint(t.x, t.y, t.z);
+    camera->SetClippingRange(1.0, 10000.0);
+    gContext->renderWindow()->Render();
+    const auto k = scene.clouds->GetCounters();
+    ASSERT_LE(k.texture_bytes, s.textureMemoryCapBytes) << frame;
+    maxTextures = std::max(maxTextures, scene.clouds->GetNumberOfTextures());
+    regenerated += k.impostors_regenerated;
+    splatFrames += k.splat_clouds > 0;
+    if (frame == 500)
+    {
+      gContext->finish();
+      baseline = residentBytes();
+    }
+  }
+  gContext->finish();
+  const std::size_t end = residentBytes();
+  std::cout << "5000 frames: " << regenerated << " captures, " << splatFrames
+            << " frames with splat clouds, at most " << maxTextures << " textures, resident "
+            << baseline / 1024 << " KiB at frame 500, " << end / 1024 << " KiB at the end\n";
+  EXPECT_LE(maxTextures, 6u);
+  EXPECT_GT(regenerated, 100u); // the pool and the rule did work
+  EXPECT_GT(splatFrames, 100u); // and the fly-through switch
+  EXPECT_LE(end, baseline + (4u << 20));
 }
 
 TEST(CloudLayerPass, InstallIntoChainsVtksTranslucentPassOnce)

@@ -47,8 +47,8 @@ struct CloudPassSettings
   /// Cross-fade time of an impostor / splats switch (seconds), in [0, 10]. Default 0 (an
   /// instant switch, which measured smoother than a fade: CloudDrawMode.h).
   double crossFadeSeconds = DEFAULT_CROSS_FADE_SECONDS;
-  /// Splats within this distance of the camera fade out (metres), in [0, 1e4]; 0 = no fade.
-  /// Default 0 (not yet applied by the pass: NearSplatFade.h).
+  /// Near fade of splats (NearSplatFade.h: its nearDistanceM, the other settings its defaults),
+  /// metres in [0, 1e4]; 0 = no fade. Default 0: the splats are the full-resolution reference.
   double nearFadeDistanceM = 0.0;
   /// Resolution scale of the offscreen target near clouds' splats render into: 1 (full
   /// resolution, the reference), 0.5 or 0.25. Default 1 (only 1 is implemented by the pass yet).

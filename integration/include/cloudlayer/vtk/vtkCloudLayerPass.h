@@ -113,6 +113,8 @@ public:
   cloudlayer::CloudDrawMode GetCloudDrawMode(int index) const;
   /// The side of cloud `index`'s impostor texture (0 for none).
   int GetCloudImpostorResolution(int index) const;
+  /// GL textures the pass holds now (impostors, held and free): bounded by the pool's cap.
+  std::size_t GetNumberOfTextures() const;
 
 protected:
   vtkCloudLayerPass();
