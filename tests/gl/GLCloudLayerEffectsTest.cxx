@@ -455,12 +455,14 @@ TEST(CloudLayerEffects, CloudsOutOfViewAreNeitherCapturedNorDrawn)
   {
     EXPECT_EQ(scene.clouds->GetCloudImpostorResolution(c), 0) << "cloud " << c;
   }
+  EXPECT_EQ(scene.clouds->GetNumberOfTextures(), 0u);
   // Turned to the field: now they are captured and drawn (the counters can show work).
   const CloudPassCounters k = scene.render(highTrack(1).front());
   print("back in view", 0, k);
   EXPECT_GT(k.impostors_drawn, 0u);
   EXPECT_EQ(k.impostors_regenerated, k.impostors_drawn);
   EXPECT_GT(k.texture_bytes, 0u);
+  EXPECT_EQ(scene.clouds->GetNumberOfTextures(), k.impostors_drawn);
 }
 
 int main(int argc, char** argv)
