@@ -1,9 +1,14 @@
 #include "cloudlayer/CloudPassPlan.h"
 
+#include <algorithm>
+#include <cmath>
 #include <string>
+
+#include <glm/geometric.hpp>
 
 #include "cloudlayer/ConfigReader.h"
 #include "cloudlayer/Errors.h"
+#include "cloudlayer/SplatInstances.h"
 
 namespace cloudlayer
 {
@@ -24,6 +29,39 @@ CloudPassSettings cloudPassSettingsForPlan(
     base.mode = CloudPassMode::Impostors;
   }
   return base;
+}
+
+double impostorFramingRadiusM(const Particles& particles)
+{
+  if (particles.empty())
+  {
+    throw InputError("impostor framing radius: expected at least one particle");
+  }
+  const glm::dvec3 centre = fitBounds(particles).centre;
+  double radius = 0.0;
+  for (std::size_t k = 0; k < particles.size(); ++k)
+  {
+    const SplatInstance s = makeSplatInstance(particles, k, glm::vec3(0.0f), glm::dvec3(0.0));
+    radius = std::max(radius, glm::length(glm::dvec3(s.centre) - centre) + double(s.halfSizeM));
+  }
+  return radius;
+}
+
+double splatReachBeyondBoundsM(const OrientedBox& bounds, double framingRadiusM, double factor)
+{
+  if (!(framingRadiusM >= 0.0 && std::isfinite(framingRadiusM)))
+  {
+    throw InputError("splat reach: framing radius: expected a finite number >= 0, found " +
+      formatNumber(framingRadiusM));
+  }
+  if (!(factor >= 0.0 && std::isfinite(factor)))
+  {
+    throw InputError(
+      "splat reach: factor: expected a finite number >= 0, found " + formatNumber(factor));
+  }
+  const double nearestSurface =
+    std::min({ bounds.halfExtentsM.x, bounds.halfExtentsM.y, bounds.halfExtentsM.z });
+  return std::max(0.0, factor * framingRadiusM - nearestSurface);
 }
 
 ReshadePolicy reshadePolicyForPlan(const EffectPlan& plan, double thresholdDeg)

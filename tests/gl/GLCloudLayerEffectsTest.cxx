@@ -15,7 +15,11 @@
 //  (e) a sun moving less than the re-shade threshold over the span: plan reshading off -> no
 //      SetCloudIncident -> reshades 0 and no capture; more: re-shades > 0, each followed by the
 //      clouds' captures;
-//  (f) clouds out of view: no capture, no quad, no texture for them; in view again: captured.
+//  (f) clouds out of view: no capture, no quad, no texture for them; in view again: captured;
+//  (g) a plan made with the pass's splat reach (splatReachBeyondBoundsM: the sphere the pass
+//      cannot frame an impostor from reaches past the bounds) as its switch distance: "off"
+//      means zero splats; between 200 m and the reach the plan keeps the fly-through and the
+//      pass does splat.
 //
 //   gl_cloud_layer_effects_test --backend egl|osmesa
 #include <algorithm>
@@ -67,7 +71,7 @@ struct Field
   OrientedBox localBounds;
   std::vector<glm::dvec3> origins;
   std::vector<OrientedBox> bounds; // world
-  double radiusM = 0.0;            // the pass's bounding sphere radius is at most this
+  double radiusM = 0.0;            // of the box's bounding sphere
   double bandBaseM = 0.0, bandTopM = 0.0;
 };
 
@@ -463,6 +467,66 @@ TEST(CloudLayerEffects, CloudsOutOfViewAreNeitherCapturedNorDrawn)
   EXPECT_EQ(k.impostors_regenerated, k.impostors_drawn);
   EXPECT_GT(k.texture_bytes, 0u);
   EXPECT_EQ(scene.clouds->GetNumberOfTextures(), k.impostors_drawn);
+}
+
+TEST(CloudLayerEffects, PlanMadeWithTheSplatReachMeansZeroSplats)
+{
+  // How far beyond its bounds the pass may splat a cloud whatever its mode (CloudPassPlan.h).
+  const double reach =
+    splatReachBeyondBoundsM(field().localBounds, impostorFramingRadiusM(field().particles));
+  const double planDistance = std::max(DEFAULT_SWITCH_DISTANCE_M, reach);
+  std::cout << "splat reach beyond the bounds: " << reach << " m (framing radius "
+            << impostorFramingRadiusM(field().particles) << " m, box half height "
+            << field().localBounds.halfExtentsM.z << " m)\n";
+  // Level over cloud 0 at `gap` above the band, looking ahead and down.
+  auto overTrack = [](double gap) {
+    std::vector<Frame> frames;
+    for (int i = 0; i < 5; ++i)
+    {
+      const glm::dvec3 eye(-100.0 + 50.0 * i, 0.0, field().bandTopM + gap);
+      frames.push_back({ eye, eye + glm::dvec3(1000.0, 0.0, -300.0) });
+    }
+    return frames;
+  };
+  auto splatFrames = [](const CloudPassSettings& s, const std::vector<Frame>& frames) {
+    PassScene scene(s);
+    int n = 0;
+    for (const Frame& f : frames)
+    {
+      const CloudPassCounters k = scene.render(f);
+      n += k.splat_clouds > 0 ? 1 : 0;
+      EXPECT_GT(k.impostors_drawn + k.splat_clouds, 0u);
+    }
+    return n;
+  };
+  // Above the reach: the widened plan leaves the fly-through out, and the pass splats nothing.
+  {
+    const std::vector<Frame> frames = overTrack(reach + 50.0);
+    EffectPlanInputs in = planInputs(frames);
+    in.thresholds.switchDistanceM = planDistance;
+    const EffectPlan plan = planEffects(in);
+    ASSERT_FALSE(plan.on("fly_through_splats")) << plan.at("fly_through_splats").reason;
+    const CloudPassSettings s = cloudPassSettingsForPlan(plan, CloudPassSettings{}, in.thresholds);
+    ASSERT_EQ(s.mode, CloudPassMode::Impostors);
+    EXPECT_EQ(splatFrames(s, frames), 0);
+  }
+  // Between the default 200 m and the reach: the widened plan keeps the fly-through, and the
+  // pass does splat there (the eye is in cloud 0's framing sphere).
+  ASSERT_GT(reach, 260.0) << "the track below needs a reach past 250 m";
+  {
+    const std::vector<Frame> frames = overTrack(250.0);
+    EffectPlanInputs in = planInputs(frames);
+    const bool defaultPlanOn = planEffects(in).on("fly_through_splats");
+    in.thresholds.switchDistanceM = planDistance;
+    const EffectPlan plan = planEffects(in);
+    EXPECT_TRUE(plan.on("fly_through_splats")) << plan.at("fly_through_splats").reason;
+    const CloudPassSettings s = cloudPassSettingsForPlan(plan, CloudPassSettings{}, in.thresholds);
+    const int n = splatFrames(s, frames);
+    EXPECT_GT(n, 0);
+    std::cout << "250 m above the band: the plan at 200 m says fly_through_splats "
+              << (defaultPlanOn ? "on" : "off") << ", at " << planDistance << " m on; the pass splats on "
+              << n << " of " << frames.size() << " frames\n";
+  }
 }
 
 int main(int argc, char** argv)

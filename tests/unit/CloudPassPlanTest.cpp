@@ -1,16 +1,19 @@
 // The effect plan turned into the cloud pass's settings and the re-shade policy (CloudPassPlan.h):
 // each plan decision built with planEffects from a constructed scene, then the settings or the
 // policy's decisions it leads to.
+#include <algorithm>
 #include <cmath>
 #include <set>
 #include <sstream>
 #include <string>
 
+#include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
 #include "cloudlayer/CloudPassCounters.h"
 #include "cloudlayer/CloudPassPlan.h"
 #include "cloudlayer/Errors.h"
+#include "cloudlayer/Splat.h"
 
 using namespace cloudlayer;
 
@@ -210,4 +213,36 @@ TEST(CloudPassPlan, EveryEffectHasAnEntryAndItsCountersExist)
   EXPECT_EQ(effectCounterProof("reshading").how, EffectHonouredBy::ReshadePolicy);
   EXPECT_EQ(effectHonouredByName(EffectHonouredBy::NotImplemented), "not implemented");
   EXPECT_THROW(effectCounterProof("bloom"), InputError);
+}
+
+TEST(CloudPassPlan, FramingRadiusHoldsEverySplatQuad)
+{
+  // Two particles on the x axis: the box holds their spheres, x in [-10, 120], so its centre is
+  // at x = 55; the sphere reaches each quad's far edge (splatHalfSize, Splat.h; s = r / 2).
+  Particles p;
+  p.push_back({ { 0.0f, 0.0f, 0.0f }, 10.0f, 1.0f, 0.9f, glm::vec3(1.0f) });
+  p.push_back({ { 100.0f, 0.0f, 0.0f }, 20.0f, 4.0f, 0.9f, glm::vec3(1.0f) });
+  const OrientedBox box = fitBounds(p);
+  ASSERT_NEAR(box.centre.x, 55.0, 1e-3);
+  const double expected = std::max(55.0 + splatHalfSize(5.0, 1.0), 45.0 + splatHalfSize(10.0, 4.0));
+  // float particle centres and quad sizes: 1e-4 relative.
+  EXPECT_NEAR(impostorFramingRadiusM(p), expected, 1e-4 * expected);
+  EXPECT_GT(impostorFramingRadiusM(p), 65.0); // past the far particle's own sphere (45 + 20)
+  EXPECT_THROW(impostorFramingRadiusM(Particles{}), InputError);
+}
+
+TEST(CloudPassPlan, SplatReachIsTheSpherePastTheNearestFace)
+{
+  OrientedBox box;
+  box.centre = { 10.0, 20.0, 1500.0 };
+  box.halfExtentsM = { 400.0, 300.0, 200.0 };
+  // 1.05 * 600 - 200 = 430.
+  EXPECT_NEAR(splatReachBeyondBoundsM(box, 600.0), 430.0, 1e-9);
+  // An eye just beyond the reach from the box (above it, the nearest face) is outside the sphere
+  // the pass cannot frame from; a sphere inside the box reaches nothing.
+  const glm::dvec3 eye = box.centre + glm::dvec3(0.0, 0.0, 200.0 + 430.0 + 1e-6);
+  EXPECT_GT(glm::length(eye - box.centre), IMPOSTOR_FRAMING_FACTOR * 600.0);
+  EXPECT_EQ(splatReachBeyondBoundsM(box, 100.0), 0.0);
+  EXPECT_THROW(splatReachBeyondBoundsM(box, -1.0), InputError);
+  EXPECT_THROW(splatReachBeyondBoundsM(box, 600.0, std::nan("")), InputError);
 }

@@ -22,10 +22,15 @@
 //
 // What the pass itself cannot switch off (no setting for it; the integrator's list):
 //  - fly_through_splats off does not make splat_clouds 0 in every case: in mode Impostors the
-//    pass still draws splats for a cloud whose bounding sphere (times 1.05) holds the eye, and
-//    for a cloud with no impostor yet that the regeneration budget or the texture pool does not
-//    serve that frame. The plan's slab test keeps the eye 200 m from the layer's band, which
-//    keeps it out of the spheres only for clouds whose sphere pokes out of the band by less.
+//    pass still draws splats for a cloud whose framing sphere (times IMPOSTOR_FRAMING_FACTOR)
+//    holds the eye, and for a cloud with no impostor yet that the regeneration budget or the
+//    texture pool does not serve that frame. The plan's slab test keeps the eye switchDistanceM
+//    from the layer's band, which keeps it out of the spheres only for clouds whose sphere
+//    reaches less than that beyond their bounds: splatReachBeyondBoundsM says how far it
+//    reaches (a 1,500-particle cumulus humilis: 324 m, so a plan at the default 200 m says
+//    "off" for a track 210 to 300 m above its band where the pass does draw splats). Make the
+//    plan with thresholds.switchDistanceM >= max(pass switch distance, the largest reach) for
+//    "off" to mean zero splats (the budget fallback aside).
 //  - split_impostors: not implemented by the pass (split_clouds is always 0; CloudSplit.h lands
 //    with passrules); nothing to switch.
 //  - far_field_impostors, sheet_fog, inter_cloud_shadows: not implemented by the pass (no
@@ -41,6 +46,7 @@
 
 #include <glm/vec3.hpp>
 
+#include "cloudlayer/Cloud.h"
 #include "cloudlayer/CloudPassSettings.h"
 #include "cloudlayer/EffectPlan.h"
 #include "cloudlayer/ReshadeRule.h"
@@ -53,6 +59,24 @@ namespace cloudlayer
 /// the plan lacks one of the effects it reads (EffectPlan::at).
 CloudPassSettings cloudPassSettingsForPlan(
   const EffectPlan& plan, CloudPassSettings base, const EffectThresholds& thresholds = {});
+
+/// vtkCloudLayerPass draws a cloud as splats, whatever its mode, while the eye is within this
+/// factor times the cloud's framing sphere radius of its centre (an impostor cannot frame the
+/// sphere from there). The same constant as the pass's (integration/src/vtkCloudLayerPass.cxx);
+/// to be shared with it.
+inline constexpr double IMPOSTOR_FRAMING_FACTOR = 1.05;
+
+/// The radius (metres) of the sphere around fitBounds(particles).centre that holds every
+/// particle's splat quad (SplatInstances.h: the quad's half size, beyond the particle's radius),
+/// as vtkCloudLayerPass computes it. Throws InputError for no particles.
+double impostorFramingRadiusM(const Particles& particles);
+
+/// How far beyond its bounds (metres, >= 0) the pass may draw the cloud as splats in mode
+/// Impostors: factor * framingRadiusM less the smallest half extent of `bounds` (the nearest the
+/// bounds' surface comes to the centre), at least 0. An eye farther than this from the bounds is
+/// outside the sphere. Throws InputError for a negative or non-finite radius or factor.
+double splatReachBeyondBoundsM(const OrientedBox& bounds, double framingRadiusM,
+  double factor = IMPOSTOR_FRAMING_FACTOR);
 
 /// Whether re-shading runs at all, and at which threshold (degrees, as needsReshade's).
 struct ReshadePolicy
