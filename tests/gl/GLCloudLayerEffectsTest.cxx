@@ -186,7 +186,8 @@ void print(const char* what, int frame, const CloudPassCounters& k)
             << ", splat_clouds " << k.splat_clouds << ", split_clouds " << k.split_clouds
             << ", impostors_regenerated " << k.impostors_regenerated << ", particles_splatted "
             << k.particles_splatted << ", texture_bytes " << k.texture_bytes << ", sorts "
-            << k.sorts << ", reshades " << k.reshades << "\n";
+            << k.sorts << ", reshades " << k.reshades << ", cloud_pass_ms " << k.cloud_pass_ms
+            << ", shading_ms " << k.shading_ms << "\n";
 }
 
 // A level pass 2R + 300 m above the clouds' tops, 3 km south of the field, looking at its
@@ -354,6 +355,10 @@ TEST(CloudLayerEffects, StaticCameraAndSunDoNoRepeatedWork)
       }
       EXPECT_EQ(k.sorts, 0u) << "frame " << i;
       EXPECT_EQ(k.impostors_regenerated, 0u) << "frame " << i;
+      if (i + 1 == frames.size())
+      {
+        print("static inside", int(i), k); // the eye colours are computed again every frame
+      }
     }
   }
 }
