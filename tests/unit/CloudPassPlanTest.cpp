@@ -12,6 +12,7 @@
 
 #include "cloudlayer/CloudPassCounters.h"
 #include "cloudlayer/CloudPassPlan.h"
+#include "cloudlayer/CloudSplit.h"
 #include "cloudlayer/Errors.h"
 #include "cloudlayer/Splat.h"
 
@@ -245,4 +246,44 @@ TEST(CloudPassPlan, SplatReachIsTheSpherePastTheNearestFace)
   EXPECT_EQ(splatReachBeyondBoundsM(box, 100.0), 0.0);
   EXPECT_THROW(splatReachBeyondBoundsM(box, -1.0), InputError);
   EXPECT_THROW(splatReachBeyondBoundsM(box, 600.0, std::nan("")), InputError);
+}
+
+TEST(CloudPassPlan, SplitLeftOutMeansNoCloudHoldsTheObject)
+{
+  // The pass does not split yet (split_clouds stays 0); the split decision it will count is
+  // CloudSplit.h's. Clouds as boxes inside the layer's band (1,200-2,100 m), one object (an
+  // aircraft 40 x 40 x 10 m) below, between and inside them.
+  std::vector<OrientedBox> clouds;
+  for (const glm::dvec3 at : { glm::dvec3(0, 0, 1650), glm::dvec3(1500, 400, 1500),
+         glm::dvec3(-1200, 900, 1800) })
+  {
+    OrientedBox b;
+    b.centre = at;
+    b.halfExtentsM = { 450.0, 320.0, 200.0 };
+    clouds.push_back(b);
+  }
+  auto planFor = [](const glm::dvec3& at) {
+    EffectPlanInputs in = scene(4000.0);
+    in.origin.heightM = 0.0; // ENU z is then the height MSL (within 0.3 m over 2 km)
+    in.objects = { { "aircraft", at, { 20.0, 20.0, 5.0 } } };
+    return planEffects(in);
+  };
+  auto holding = [&](const glm::dvec3& at) {
+    OrientedBox object;
+    object.centre = at;
+    object.halfExtentsM = { 20.0, 20.0, 5.0 };
+    return cloudsHoldingObject(object, clouds).size();
+  };
+  // Below the band: the plan leaves the split out, and indeed no cloud holds the object.
+  const glm::dvec3 below(0.0, 0.0, 900.0);
+  EXPECT_FALSE(planFor(below).on("split_impostors")) << planFor(below).at("split_impostors").reason;
+  EXPECT_EQ(holding(below), 0u);
+  // In cloud 0: kept, and one cloud is split.
+  const glm::dvec3 inside(0.0, 0.0, 1650.0);
+  EXPECT_TRUE(planFor(inside).on("split_impostors"));
+  EXPECT_EQ(holding(inside), 1u);
+  // In the band between clouds: kept (the plan's slab is conservative), no cloud to split.
+  const glm::dvec3 between(700.0, -800.0, 1650.0);
+  EXPECT_TRUE(planFor(between).on("split_impostors"));
+  EXPECT_EQ(holding(between), 0u);
 }
