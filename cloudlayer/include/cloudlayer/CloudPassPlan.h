@@ -31,16 +31,18 @@
 //    "off" for a track 210 to 300 m above its band where the pass does draw splats). Make the
 //    plan with thresholds.switchDistanceM >= max(pass switch distance, the largest reach) for
 //    "off" to mean zero splats (the budget fallback aside).
-//  - split_impostors: not implemented by the pass (split_clouds is always 0; CloudSplit.h lands
-//    with passrules); nothing to switch.
-//  - far_field_impostors, sheet_fog, inter_cloud_shadows: not implemented by the pass (no
-//    setting, no counter).
+//  - split_impostors: not implemented by the pass (split_clouds is always 0; the decisions are
+//    in CloudSplit.h, not yet used by the pass); nothing to switch.
+//  - far_field_impostors, sheet_fog: decisions in FarFieldImpostors.h and CloudSheetTiles.h, not
+//    yet used by the pass (no setting, no counter). inter_cloud_shadows: not implemented.
 //  - multiple_forward_scattering (pass 1), moonlight, sky_ambient, eye_phase_anisotropy,
 //    wind_motion: the caller's work before the pass (computeForwardScattering's incident light,
 //    EyeScatteringSettings' phase, octaves and ambient radiance via SetCloudEyeSettings, the
 //    clouds' positions); no pass setting and no counter (shading_ms times the eye pass only).
 //  - clouds out of view: decided per frame by the pass's frustum test, not by the plan; the
 //    counters show it (no capture, no quad for a cloud outside the frustum).
+//  - re-shading a moved sun: SetCloudIncident replaces the incident light but not the sun
+//    direction the eye pass uses (AddCloud's directionToSun): the pass needs both.
 #include <string_view>
 #include <vector>
 
