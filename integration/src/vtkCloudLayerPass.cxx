@@ -129,6 +129,32 @@ struct vtkCloudLayerPass::Internals
   vtkSmartPointer<vtkOpenGLVertexArrayObject> quadVao;
   int quadAttributesForProgram = 0;
   std::vector<float> quadVertices;
+  // The near offscreen target (nearOffscreenScale < 1).
+  GLuint nearFbo = 0;
+  GLuint nearColour = 0;
+  GLuint nearDepth = 0;
+  int nearW = 0;
+  int nearH = 0;
+  GLenum nearDepthFormat = GL_NONE;
+
+  void releaseNear()
+  {
+    if (this->nearFbo)
+    {
+      glDeleteFramebuffers(1, &this->nearFbo);
+    }
+    if (this->nearColour)
+    {
+      glDeleteTextures(1, &this->nearColour);
+    }
+    if (this->nearDepth)
+    {
+      glDeleteRenderbuffers(1, &this->nearDepth);
+    }
+    this->nearFbo = this->nearColour = this->nearDepth = 0;
+    this->nearW = this->nearH = 0;
+    this->nearDepthFormat = GL_NONE;
+  }
 
   void checkIndex(int index) const
   {
@@ -431,6 +457,7 @@ void vtkCloudLayerPass::ReleaseGraphicsResources(vtkWindow* w)
     glDeleteFramebuffers(1, &in.fbo);
     in.fbo = 0;
   }
+  in.releaseNear();
   if (this->TranslucentPass)
   {
     this->TranslucentPass->ReleaseGraphicsResources(w);
@@ -785,6 +812,93 @@ void vtkCloudLayerPass::Render(const vtkRenderState* s)
     state->vtkglEnable(GL_DEPTH_TEST);
     state->vtkglDepthFunc(GL_LEQUAL);
     state->vtkglDepthMask(GL_FALSE);
+    vtkOpenGLShaderCache* cache = win->GetShaderCache();
+    // A textured quad (premultiplied RGBA times weight) with the given matrices.
+    auto drawQuad = [&](const glm::dvec3 (&corners)[4], GLuint texture, float weight,
+                      const glm::mat4& quadWcvc, const glm::mat4& quadVcdc) {
+      bool drawn = false;
+      const float tex[4][2] = { { 0, 0 }, { 1, 0 }, { 0, 1 }, { 1, 1 } };
+      in.quadVertices.clear();
+      for (int k = 0; k < 4; ++k)
+      {
+        in.quadVertices.push_back(float(corners[k].x));
+        in.quadVertices.push_back(float(corners[k].y));
+        in.quadVertices.push_back(float(corners[k].z));
+        in.quadVertices.push_back(tex[k][0]);
+        in.quadVertices.push_back(tex[k][1]);
+      }
+      vtkShaderProgram* cacheProgram = cache->GetLastShaderBound();
+      GLint savedProgram = 0, savedVao = 0, savedArrayBuffer = 0;
+      state->vtkglGetIntegerv(GL_CURRENT_PROGRAM, &savedProgram);
+      state->vtkglGetIntegerv(GL_VERTEX_ARRAY_BINDING, &savedVao);
+      state->vtkglGetIntegerv(GL_ARRAY_BUFFER_BINDING, &savedArrayBuffer);
+      vtkShaderProgram* program =
+        cache->ReadyShaderProgram(CLOUD_IMPOSTOR_VS, CLOUD_IMPOSTOR_FS, "");
+      if (!program)
+      {
+        vtkErrorMacro(<< "the cloud impostor shaders failed to compile or link");
+      }
+      else
+      {
+        if (!in.quadVao)
+        {
+          in.quadVao = vtkSmartPointer<vtkOpenGLVertexArrayObject>::New();
+          in.quadBuffer = vtkSmartPointer<vtkOpenGLBufferObject>::New();
+          in.quadBuffer->SetType(vtkOpenGLBufferObject::ArrayBuffer);
+          in.quadAttributesForProgram = 0;
+        }
+        const bool newProgram = in.quadAttributesForProgram != program->GetHandle();
+        if (newProgram)
+        {
+          in.quadVao->ShaderProgramChanged();
+        }
+        in.quadVao->Bind();
+        in.quadBuffer->Upload(in.quadVertices, vtkOpenGLBufferObject::ArrayBuffer);
+        bool ok = true;
+        if (newProgram)
+        {
+          ok = in.quadVao->AddAttributeArray(program, in.quadBuffer, "positionWC", 0,
+                 5 * sizeof(float), VTK_FLOAT, 3, false) &&
+            in.quadVao->AddAttributeArray(program, in.quadBuffer, "texCoordIn",
+              3 * sizeof(float), 5 * sizeof(float), VTK_FLOAT, 2, false);
+          in.quadAttributesForProgram = ok ? program->GetHandle() : 0;
+        }
+        if (!ok)
+        {
+          vtkErrorMacro(<< "could not set the cloud impostor vertex attributes");
+        }
+        else
+        {
+          glm::mat4 wcvc = quadWcvc;
+          glm::mat4 vcdc = quadVcdc;
+          program->SetUniformMatrix4x4("WCVCMatrix", glm::value_ptr(wcvc));
+          program->SetUniformMatrix4x4("VCDCMatrix", glm::value_ptr(vcdc));
+          program->SetUniformi("impostor", unit);
+          program->SetUniformf("weight", weight);
+          glBindTexture(GL_TEXTURE_2D, texture);
+          glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+          drawn = true;
+        }
+        in.quadVao->Release();
+      }
+      if (cacheProgram)
+      {
+        cache->ReadyShaderProgram(cacheProgram);
+      }
+      else
+      {
+        cache->ReleaseCurrentShader();
+      }
+      GLint currentProgram = 0;
+      state->vtkglGetIntegerv(GL_CURRENT_PROGRAM, &currentProgram);
+      if (currentProgram != savedProgram)
+      {
+        glUseProgram(GLuint(savedProgram));
+      }
+      glBindVertexArray(GLuint(savedVao));
+      glBindBuffer(GL_ARRAY_BUFFER, GLuint(savedArrayBuffer));
+      return drawn;
+    };
     std::vector<cloudlayer::SplatInstance> runInstances;
     std::vector<float> runWeights;
     cloudlayer::NearSplatFadeSettings nearFade;
@@ -792,6 +906,123 @@ void vtkCloudLayerPass::Render(const vtkRenderState* s)
     const double tanHalfFovy = std::tan(0.5 * fovy * 3.14159265358979323846 / 180.0);
     std::vector<std::size_t> run;
     float runWeight = 0.0f;
+    // Splats into a reduced-resolution offscreen target (nearOffscreenScale < 1): the frame's
+    // depth copied down (nearest), the run's splats drawn against it, the target composited back
+    // over the frame (bilinear).
+    auto drawOffscreen = [&]() -> bool {
+      const int ow = std::max(1, int(std::ceil(viewW * set.nearOffscreenScale)));
+      const int oh = std::max(1, int(std::ceil(viewH * set.nearOffscreenScale)));
+      GLint source = 0;
+      glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &source);
+      const GLenum depthAttachment = source ? GL_DEPTH_ATTACHMENT : GL_DEPTH;
+      GLint objectType = GL_NONE, depthBits = 0, stencilBits = 0, componentType = 0;
+      glGetFramebufferAttachmentParameteriv(GL_DRAW_FRAMEBUFFER, depthAttachment,
+        GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE, &objectType);
+      GLenum format = GL_NONE;
+      if (objectType != GL_NONE)
+      {
+        glGetFramebufferAttachmentParameteriv(GL_DRAW_FRAMEBUFFER, depthAttachment,
+          GL_FRAMEBUFFER_ATTACHMENT_DEPTH_SIZE, &depthBits);
+        glGetFramebufferAttachmentParameteriv(GL_DRAW_FRAMEBUFFER, depthAttachment,
+          GL_FRAMEBUFFER_ATTACHMENT_STENCIL_SIZE, &stencilBits);
+        glGetFramebufferAttachmentParameteriv(GL_DRAW_FRAMEBUFFER, depthAttachment,
+          GL_FRAMEBUFFER_ATTACHMENT_COMPONENT_TYPE, &componentType);
+        const bool isFloat = componentType == GL_FLOAT;
+        if (stencilBits > 0)
+        {
+          format = isFloat ? GL_DEPTH32F_STENCIL8 : GL_DEPTH24_STENCIL8;
+        }
+        else if (isFloat)
+        {
+          format = GL_DEPTH_COMPONENT32F;
+        }
+        else
+        {
+          format = depthBits >= 32 ? GL_DEPTH_COMPONENT32 : depthBits >= 24 ? GL_DEPTH_COMPONENT24
+                                                                             : GL_DEPTH_COMPONENT16;
+        }
+      }
+      if (!in.nearFbo || in.nearW != ow || in.nearH != oh || in.nearDepthFormat != format)
+      {
+        in.releaseNear();
+        glGenTextures(1, &in.nearColour);
+        glBindTexture(GL_TEXTURE_2D, in.nearColour);
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, ow, oh, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+        GLint savedRenderbuffer = 0;
+        glGetIntegerv(GL_RENDERBUFFER_BINDING, &savedRenderbuffer);
+        if (format != GL_NONE)
+        {
+          glGenRenderbuffers(1, &in.nearDepth);
+          glBindRenderbuffer(GL_RENDERBUFFER, in.nearDepth);
+          glRenderbufferStorage(GL_RENDERBUFFER, format, ow, oh);
+        }
+        glBindRenderbuffer(GL_RENDERBUFFER, GLuint(savedRenderbuffer));
+        glGenFramebuffers(1, &in.nearFbo);
+        in.nearW = ow;
+        in.nearH = oh;
+        in.nearDepthFormat = format;
+      }
+      bool ok = false;
+      state->PushFramebufferBindings();
+      state->vtkglBindFramebuffer(GL_FRAMEBUFFER, in.nearFbo);
+      glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, in.nearColour, 0);
+      if (in.nearDepth)
+      {
+        glFramebufferRenderbuffer(GL_FRAMEBUFFER,
+          stencilBits > 0 ? GL_DEPTH_STENCIL_ATTACHMENT : GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER,
+          in.nearDepth);
+      }
+      const GLenum drawBuffer = GL_COLOR_ATTACHMENT0;
+      glDrawBuffers(1, &drawBuffer);
+      if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+      {
+        error = "the near offscreen framebuffer is incomplete";
+      }
+      else
+      {
+        vtkOpenGLState::ScopedglViewport viewportSaver(state);
+        vtkOpenGLState::ScopedglClearColor clearSaver(state);
+        vtkOpenGLState::ScopedglColorMask colorMaskSaver(state);
+        state->vtkglDisable(GL_SCISSOR_TEST);
+        if (in.nearDepth)
+        {
+          state->vtkglBindFramebuffer(GL_READ_FRAMEBUFFER, GLuint(source));
+          glBlitFramebuffer(viewX, viewY, viewX + viewW, viewY + viewH, 0, 0, ow, oh,
+            GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+          state->vtkglBindFramebuffer(GL_READ_FRAMEBUFFER, in.nearFbo);
+          state->vtkglEnable(GL_DEPTH_TEST);
+        }
+        else
+        {
+          state->vtkglDisable(GL_DEPTH_TEST);
+        }
+        state->vtkglViewport(0, 0, ow, oh);
+        state->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+        state->vtkglClearColor(0.0f, 0.0f, 0.0f, 0.0f);
+        state->vtkglClear(GL_COLOR_BUFFER_BIT);
+        ok = in.drawer.draw(win, runInstances, runWeights, worldToView, viewToClip,
+          float(this->Exposure), runWeight, error);
+      }
+      state->PopFramebufferBindings();
+      if (ok)
+      {
+        // Composite over the frame: a quad over the whole viewport, no depth test (done above).
+        state->vtkglDisable(GL_DEPTH_TEST);
+        const glm::dvec3 ndc[4] = { { -1, -1, 0 }, { 1, -1, 0 }, { -1, 1, 0 }, { 1, 1, 0 } };
+        const glm::mat4 identity(1.0f);
+        ok = drawQuad(ndc, in.nearColour, 1.0f, identity, identity);
+        if (!ok)
+        {
+          error = "could not composite the near offscreen target";
+        }
+        state->vtkglEnable(GL_DEPTH_TEST);
+      }
+      return ok;
+    };
     auto flushRun = [&]() {
       if (run.empty())
       {
@@ -852,8 +1083,17 @@ void vtkCloudLayerPass::Render(const vtkRenderState* s)
         }
         runInstances.push_back(instance);
       }
-      if (in.drawer.draw(win, runInstances, runWeights, worldToView, viewToClip, float(this->Exposure),
-            runWeight, error))
+      bool drawnOk = false;
+      if (set.nearOffscreenScale < 1.0 && !runInstances.empty())
+      {
+        drawnOk = drawOffscreen();
+      }
+      else
+      {
+        drawnOk = in.drawer.draw(win, runInstances, runWeights, worldToView, viewToClip,
+          float(this->Exposure), runWeight, error);
+      }
+      if (drawnOk)
       {
         counters.particles_splatted += runInstances.size();
       }
@@ -864,7 +1104,6 @@ void vtkCloudLayerPass::Render(const vtkRenderState* s)
       run.clear();
     };
 
-    vtkOpenGLShaderCache* cache = win->GetShaderCache();
     try
     {
     for (const DrawItem& item : items)
@@ -889,86 +1128,10 @@ void vtkCloudLayerPass::Render(const vtkRenderState* s)
         const glm::dvec3 u = q.up * q.halfSizeM;
         const glm::dvec3 corners[4] = { q.centre - r - u, q.centre + r - u, q.centre - r + u,
           q.centre + r + u };
-        const float tex[4][2] = { { 0, 0 }, { 1, 0 }, { 0, 1 }, { 1, 1 } };
-        in.quadVertices.clear();
-        for (int k = 0; k < 4; ++k)
+        if (drawQuad(corners, c.texture, item.impostorWeight, worldToView, viewToClip))
         {
-          in.quadVertices.push_back(float(corners[k].x));
-          in.quadVertices.push_back(float(corners[k].y));
-          in.quadVertices.push_back(float(corners[k].z));
-          in.quadVertices.push_back(tex[k][0]);
-          in.quadVertices.push_back(tex[k][1]);
+          ++counters.impostors_drawn;
         }
-        vtkShaderProgram* cacheProgram = cache->GetLastShaderBound();
-        GLint savedProgram = 0, savedVao = 0, savedArrayBuffer = 0;
-        state->vtkglGetIntegerv(GL_CURRENT_PROGRAM, &savedProgram);
-        state->vtkglGetIntegerv(GL_VERTEX_ARRAY_BINDING, &savedVao);
-        state->vtkglGetIntegerv(GL_ARRAY_BUFFER_BINDING, &savedArrayBuffer);
-        vtkShaderProgram* program =
-          cache->ReadyShaderProgram(CLOUD_IMPOSTOR_VS, CLOUD_IMPOSTOR_FS, "");
-        if (!program)
-        {
-          vtkErrorMacro(<< "the cloud impostor shaders failed to compile or link");
-        }
-        else
-        {
-          if (!in.quadVao)
-          {
-            in.quadVao = vtkSmartPointer<vtkOpenGLVertexArrayObject>::New();
-            in.quadBuffer = vtkSmartPointer<vtkOpenGLBufferObject>::New();
-            in.quadBuffer->SetType(vtkOpenGLBufferObject::ArrayBuffer);
-            in.quadAttributesForProgram = 0;
-          }
-          const bool newProgram = in.quadAttributesForProgram != program->GetHandle();
-          if (newProgram)
-          {
-            in.quadVao->ShaderProgramChanged();
-          }
-          in.quadVao->Bind();
-          in.quadBuffer->Upload(in.quadVertices, vtkOpenGLBufferObject::ArrayBuffer);
-          bool ok = true;
-          if (newProgram)
-          {
-            ok = in.quadVao->AddAttributeArray(program, in.quadBuffer, "positionWC", 0,
-                   5 * sizeof(float), VTK_FLOAT, 3, false) &&
-              in.quadVao->AddAttributeArray(program, in.quadBuffer, "texCoordIn",
-                3 * sizeof(float), 5 * sizeof(float), VTK_FLOAT, 2, false);
-            in.quadAttributesForProgram = ok ? program->GetHandle() : 0;
-          }
-          if (!ok)
-          {
-            vtkErrorMacro(<< "could not set the cloud impostor vertex attributes");
-          }
-          else
-          {
-            glm::mat4 wcvc = worldToView;
-            glm::mat4 vcdc = viewToClip;
-            program->SetUniformMatrix4x4("WCVCMatrix", glm::value_ptr(wcvc));
-            program->SetUniformMatrix4x4("VCDCMatrix", glm::value_ptr(vcdc));
-            program->SetUniformi("impostor", unit);
-            program->SetUniformf("weight", item.impostorWeight);
-            glBindTexture(GL_TEXTURE_2D, c.texture);
-            glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
-            ++counters.impostors_drawn;
-          }
-          in.quadVao->Release();
-        }
-        if (cacheProgram)
-        {
-          cache->ReadyShaderProgram(cacheProgram);
-        }
-        else
-        {
-          cache->ReleaseCurrentShader();
-        }
-        GLint currentProgram = 0;
-        state->vtkglGetIntegerv(GL_CURRENT_PROGRAM, &currentProgram);
-        if (currentProgram != savedProgram)
-        {
-          glUseProgram(GLuint(savedProgram));
-        }
-        glBindVertexArray(GLuint(savedVao));
-        glBindBuffer(GL_ARRAY_BUFFER, GLuint(savedArrayBuffer));
       }
     }
       flushRun();

@@ -161,9 +161,11 @@ double meanAbs(const gltest::Image& a, const gltest::Image& b)
 const double EXPOSURE = 30.0; // the cloud's brightest parts near 0.9 on black (splat test)
 } // namespace
 
-// (a) Measured on llvmpipe (Mesa 22.3.6): see the printed PSNR. The impostor differs from the
-// splats by the texture's resampling (bilinear, texels no larger than pixels) and one more 8-bit
-// rounding of the premultiplied colour; the bound below is the measured value less a margin.
+// (a) Measured on llvmpipe (Mesa 22.3.6), EGL and OSMesa: 54.1 dB (max 8 levels, mean 0.13).
+// The impostor differs from the splats by the texture's resampling (bilinear, texels no larger
+// than pixels) and one more 8-bit rounding of the premultiplied colour. The bound is the
+// issue's target for the flyby (35 dB), well below the measurement: a wrong frustum, a missing
+// exposure or a misplaced quad each fall far below it.
 constexpr double MIN_PSNR_IMPOSTOR_VS_SPLATS_DB = 35.0;
 
 TEST(CloudLayerPass, ImpostorAgreesWithTheSplatsOfTheSameFrame)
@@ -311,6 +313,8 @@ TEST(CloudLayerPass, BudgetAndPoolLimitsDrawTheRestAsSplats)
 
 namespace
 {
+bool isPlate(const gltest::Image& image, std::size_t p);
+
 struct GLStateSnapshot
 {
   GLboolean blend = 0, depthTest = 0, cull = 0, depthMask = 0, scissor = 0;
@@ -410,12 +414,17 @@ vtkSmartPointer<vtkActor> plate(const glm::dvec3& centre, double width, double h
 
 TEST(CloudLayerPass, LeavesTheGLStateAsFound)
 {
+  for (const double scale : { 1.0, 0.5 }) // direct splats, and through the offscreen target
+  {
+  SCOPED_TRACE(scale);
   const TestCloud& c = testCloud();
   vtkNew<vtkRenderer> renderer;
   gContext->renderWindow()->AddRenderer(renderer);
   vtkNew<vtkRenderStepsPass> steps;
   vtkNew<vtkCloudLayerPass> clouds;
-  clouds->SetSettings(pinned(cloudlayer::CloudPassMode::Impostors));
+  cloudlayer::CloudPassSettings settings = pinned(cloudlayer::CloudPassMode::Impostors);
+  settings.nearOffscreenScale = scale;
+  clouds->SetSettings(settings);
   clouds->SetTranslucentPass(steps->GetTranslucentPass());
   vtkNew<StateProbePass> probe;
   probe->delegate = clouds.Get();
@@ -468,6 +477,76 @@ TEST(CloudLayerPass, LeavesTheGLStateAsFound)
     EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
   }
   gContext->renderWindow()->RemoveRenderer(renderer);
+  }
+}
+
+// The near offscreen target: splat clouds drawn at half / quarter resolution and composited
+// back agree with the full-resolution reference within the stated PSNR, keep the depth test
+// against the opaque scene (a plate in front still hides the cloud but for its blurred edge).
+// Measured on llvmpipe (Mesa 22.3.6), EGL: half 45.3 dB, quarter 40.2 dB; bounds 5 dB below.
+constexpr double MIN_PSNR_HALF_RES_DB = 40.0;
+constexpr double MIN_PSNR_QUARTER_RES_DB = 35.0;
+
+TEST(CloudLayerPass, NearOffscreenTargetAgreesWithFullResolution)
+{
+  const TestCloud& c = testCloud();
+  const double d = cameraDistance(c.camera);
+  const glm::dvec3 forward = glm::normalize(c.camera.target - c.camera.eye);
+  const cloudlayer::CameraBasis basis = cloudlayer::cameraBasis(c.camera);
+  auto actor = plate(c.camera.eye + forward * (0.5 * d) - basis.right * (0.5 * d), d, 2.0 * d);
+  gltest::Image images[3];
+  gltest::Image plateOnly;
+  const double scales[3] = { 1.0, 0.5, 0.25 };
+  for (int i = 0; i < 3; ++i)
+  {
+    Scene scene(cloudlayer::CloudPassMode::Splats);
+    cloudlayer::CloudPassSettings s = pinned(cloudlayer::CloudPassMode::Splats);
+    s.nearOffscreenScale = scales[i];
+    scene.clouds->SetSettings(s);
+    scene.clouds->SetExposure(EXPOSURE);
+    scene.renderer->AddActor(actor);
+    applyCamera(scene.renderer, c.camera, 0.05 * d, 3.0 * d);
+    if (i == 0)
+    {
+      plateOnly = scene.render();
+    }
+    scene.clouds->AddCloud(c.particles, c.incident, c.phase, c.toSun);
+    images[i] = scene.render();
+    EXPECT_EQ(scene.clouds->GetCounters().particles_splatted, c.particles.size());
+    save(images[i], "cloud_layer_offscreen_" + std::to_string(i) + ".png");
+  }
+  const double half = cloudlayer::psnrDb(images[1].view(), images[0].view());
+  const double quarter = cloudlayer::psnrDb(images[2].view(), images[0].view());
+  // Plate pixels away from its edge (3 pixels at quarter resolution: 12 full pixels) unchanged.
+  int inner = 0, changed = 0;
+  for (int y = 0; y < SIZE; ++y)
+  {
+    for (int x = 0; x < SIZE; ++x)
+    {
+      bool interior = true;
+      for (int dy = -12; dy <= 12 && interior; dy += 12)
+      {
+        for (int dx = -12; dx <= 12 && interior; dx += 12)
+        {
+          const int xx = std::clamp(x + dx, 0, SIZE - 1), yy = std::clamp(y + dy, 0, SIZE - 1);
+          interior = isPlate(plateOnly, std::size_t(yy * SIZE + xx) * 3);
+        }
+      }
+      if (!interior)
+      {
+        continue;
+      }
+      ++inner;
+      const std::size_t p = std::size_t(y * SIZE + x) * 3;
+      changed += images[2].rgb[p] != plateOnly.rgb[p] || images[2].rgb[p + 2] != plateOnly.rgb[p + 2];
+    }
+  }
+  std::cout << "offscreen target vs full resolution: half " << half << " dB, quarter " << quarter
+            << " dB; plate interior " << inner << " px, changed at quarter " << changed << "\n";
+  EXPECT_GE(half, MIN_PSNR_HALF_RES_DB);
+  EXPECT_GE(quarter, MIN_PSNR_QUARTER_RES_DB);
+  EXPECT_GT(inner, SIZE * SIZE / 8);
+  EXPECT_EQ(changed, 0);
 }
 
 // (e) The camera flies straight at the cloud (2.67 m a frame: 80 m/s at 30 frames/s) from 400 m

@@ -50,8 +50,9 @@ struct CloudPassSettings
   /// Near fade of splats (NearSplatFade.h: its nearDistanceM, the other settings its defaults),
   /// metres in [0, 1e4]; 0 = no fade. Default 0: the splats are the full-resolution reference.
   double nearFadeDistanceM = 0.0;
-  /// Resolution scale of the offscreen target near clouds' splats render into: 1 (full
-  /// resolution, the reference), 0.5 or 0.25. Default 1 (only 1 is implemented by the pass yet).
+  /// Resolution scale of the offscreen target splat clouds (in auto mode: the near ones) render
+  /// into, composited back over the frame: 1 (full resolution, drawn directly: the reference),
+  /// 0.5 or 0.25. Default 1.
   double nearOffscreenScale = 1.0;
   /// Frames out of view after which a cloud returns its impostor texture, in [1, 1e6]. Default
   /// 100 (SkyWorks).

@@ -18,6 +18,9 @@
 //    (CloudDrawMode.h, with hysteresis), the particles are drawn directly as vtkCloudSplatPass
 //    draws them (colours for the current eye every frame). A switch is cross-faded over
 //    crossFadeSeconds (the outgoing form's weight falls as the incoming one's rises).
+//    With nearOffscreenScale < 1 the splats go into an offscreen target of that scale (the
+//    frame's depth copied into it, nearest) composited back over the frame (bilinear); with
+//    nearFadeDistanceM > 0 particles near the camera fade out (NearSplatFade.h).
 //  - Order: impostor quads and splat clouds back to front by the distance of the cloud's centre
 //    from the eye; consecutive splat clouds are merged and their particles sorted together.
 // Settings: cloudlayer::CloudPassSettings (mode auto | splats | impostors, ...). Counters of the
