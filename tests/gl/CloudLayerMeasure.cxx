@@ -5,7 +5,8 @@
 // captures per frame on the moving camera.
 //
 //   cloud_layer_measure --backend egl|osmesa [--clouds N] [--particles P] [--frames F]
-//                       [--width W --height H] [--out DIR]
+//                       [--width W --height H] [--inside] [--warmup N (30)] [--out DIR]
+// --inside flies through the middle cloud instead and adds the offscreen scales 0.5 and 0.25.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -42,15 +43,27 @@ int main(int argc, char** argv)
   int frames = 40;
   int width = 1280, height = 720;
   std::filesystem::path out;
-  for (int i = 1; i + 1 < argc; ++i)
+  bool inside = false;
+  int warmup = 30;
+  for (int i = 1; i < argc; ++i)
   {
     const std::string a = argv[i];
+    if (a == "--inside")
+    {
+      inside = true;
+      continue;
+    }
+    if (i + 1 >= argc)
+    {
+      break;
+    }
     if (a == "--clouds") clouds = std::stoi(argv[++i]);
     else if (a == "--particles") particles = std::stoi(argv[++i]);
     else if (a == "--frames") frames = std::stoi(argv[++i]);
     else if (a == "--width") width = std::stoi(argv[++i]);
     else if (a == "--height") height = std::stoi(argv[++i]);
     else if (a == "--out") out = argv[++i];
+    else if (a == "--warmup") warmup = std::stoi(argv[++i]);
   }
   if (clouds < 1 || particles < 1 || frames < 2 || width < 16 || height < 16)
   {
@@ -101,8 +114,20 @@ int main(int argc, char** argv)
   }
   const double extent = (side - 1) * 700.0;
   // The camera: south of the field, 3 km out, a little above the bases, flying east at 80 m/s.
+  // --inside: through the middle cloud instead, 150 m above its base, flying east.
+  const FieldCloud& middle = field[std::size_t((side / 2) * side + side / 2) % field.size()];
   auto cameraAt = [&](vtkCamera* cam, int frame) {
     const double x = 0.3 * extent + frame * (80.0 / 30.0);
+    if (inside)
+    {
+      const glm::dvec3 e = middle.origin + glm::dvec3(-150.0 + frame * (80.0 / 30.0), 0.0, 150.0);
+      cam->SetPosition(e.x, e.y, e.z);
+      cam->SetFocalPoint(e.x + 1000.0, e.y + 200.0, e.z);
+      cam->SetViewUp(0, 0, 1);
+      cam->SetViewAngle(60.0);
+      cam->SetClippingRange(1.0, extent + 10000.0);
+      return;
+    }
     cam->SetPosition(x, -3000.0, 1500.0);
     cam->SetFocalPoint(x, 0.5 * extent, 1300.0);
     cam->SetViewUp(0, 0, 1);
@@ -110,15 +135,13 @@ int main(int argc, char** argv)
     cam->SetClippingRange(100.0, extent + 10000.0);
   };
   const double exposure = 8.0;
-  auto run = [&](cloudlayer::CloudPassMode mode, std::vector<cloudlayer::vtk::RgbImage>& images,
+  auto run = [&](const cloudlayer::CloudPassSettings& s, std::vector<cloudlayer::vtk::RgbImage>& images,
                std::vector<double>& ms, std::vector<double>& regenerated) {
     vtkNew<vtkRenderer> renderer;
     renderer->SetBackground(0.25, 0.4, 0.65);
     context->renderWindow()->AddRenderer(renderer);
     vtkNew<vtkCloudLayerPass> pass;
     pass->InstallInto(renderer);
-    cloudlayer::CloudPassSettings s;
-    s.mode = mode;
     pass->SetSettings(s);
     pass->SetExposure(exposure);
     pass->SetFrameSeconds(1.0 / 30.0);
@@ -126,7 +149,7 @@ int main(int argc, char** argv)
     {
       pass->AddCloud(c.particles, c.incident, phase, toSun, c.origin);
     }
-    for (int f = -30; f < frames; ++f) // 30 warm-up frames (shaders, the first captures)
+    for (int f = -warmup; f < frames; ++f) // warm-up frames (shaders, the first captures)
     {
       cameraAt(renderer->GetActiveCamera(), std::max(f, 0));
       const auto t0 = std::chrono::steady_clock::now();
@@ -138,6 +161,7 @@ int main(int argc, char** argv)
         continue;
       }
       ms.push_back(t);
+      std::cerr << "frame " << f << " " << t << " ms\n";
       regenerated.push_back(double(pass->GetCounters().impostors_regenerated));
       if (f % 10 == 0)
       {
@@ -145,7 +169,8 @@ int main(int argc, char** argv)
       }
     }
     const auto k = pass->GetCounters();
-    std::cout << cloudlayer::cloudPassModeName(mode) << ": last frame";
+    std::cout << cloudlayer::cloudPassModeName(s.mode) << " scale " << s.nearOffscreenScale
+              << " fade " << s.nearFadeDistanceM << ": last frame";
     for (const auto& [name, value] : k.fields())
     {
       std::cout << " " << name << "=" << value;
@@ -153,33 +178,53 @@ int main(int argc, char** argv)
     std::cout << "\n";
     context->renderWindow()->RemoveRenderer(renderer);
   };
-  std::vector<cloudlayer::vtk::RgbImage> splatImages, impostorImages;
-  std::vector<double> splatMs, impostorMs, splatRegen, impostorRegen;
-  run(cloudlayer::CloudPassMode::Splats, splatImages, splatMs, splatRegen);
-  run(cloudlayer::CloudPassMode::Auto, impostorImages, impostorMs, impostorRegen);
-  double psnrSum = 0.0, psnrMin = 1e9;
-  for (std::size_t i = 0; i < splatImages.size(); ++i)
+  cloudlayer::CloudPassSettings reference;
+  reference.mode = cloudlayer::CloudPassMode::Splats;
+  std::vector<cloudlayer::CloudPassSettings> variants;
   {
-    const double p = cloudlayer::psnrDb(impostorImages[i].view(), splatImages[i].view());
-    psnrSum += p;
-    psnrMin = std::min(psnrMin, p);
-    if (!out.empty())
+    cloudlayer::CloudPassSettings v; // the defaults
+    variants.push_back(v);
+    if (inside)
     {
-      std::filesystem::create_directories(out);
-      cloudlayer::vtk::writePng(splatImages[i], out / ("splats_" + std::to_string(i) + ".png"));
-      cloudlayer::vtk::writePng(impostorImages[i], out / ("impostors_" + std::to_string(i) + ".png"));
+      v.nearOffscreenScale = 0.5;
+      variants.push_back(v);
+      v.nearOffscreenScale = 0.25;
+      variants.push_back(v);
     }
   }
-  double regen = 0.0;
-  for (double r : impostorRegen) regen += r;
+  std::vector<cloudlayer::vtk::RgbImage> refImages;
+  std::vector<double> refMs, refRegen;
+  run(reference, refImages, refMs, refRegen);
   std::cout << clouds << " clouds x " << particles << " particles, " << width << "x" << height
-            << ", " << frames << " frames\n"
-            << "median frame ms: splats " << median(splatMs) << ", impostors " << median(impostorMs)
-            << ", ratio " << median(splatMs) / median(impostorMs) << "\n"
-            << "PSNR impostors vs splats: mean " << psnrSum / double(splatImages.size()) << " dB, min "
-            << psnrMin << " dB over " << splatImages.size() << " frames\n"
-            << "impostor captures per frame (moving camera, after warm-up): mean "
-            << regen / double(impostorRegen.size()) << ", max "
-            << *std::max_element(impostorRegen.begin(), impostorRegen.end()) << "\n";
+            << ", " << frames << " frames, " << (inside ? "inside a cloud" : "from outside") << "\n"
+            << "median frame ms: splats (full resolution) " << median(refMs) << "\n";
+  for (const cloudlayer::CloudPassSettings& v : variants)
+  {
+    std::vector<cloudlayer::vtk::RgbImage> images;
+    std::vector<double> ms, regen;
+    run(v, images, ms, regen);
+    double psnrSum = 0.0, psnrMin = 1e9;
+    for (std::size_t i = 0; i < refImages.size(); ++i)
+    {
+      const double p = cloudlayer::psnrDb(images[i].view(), refImages[i].view());
+      psnrSum += p;
+      psnrMin = std::min(psnrMin, p);
+      if (!out.empty())
+      {
+        std::filesystem::create_directories(out);
+        cloudlayer::vtk::writePng(refImages[i], out / ("splats_" + std::to_string(i) + ".png"));
+        cloudlayer::vtk::writePng(images[i], out / (std::string(cloudlayer::cloudPassModeName(v.mode)) +
+          "_" + std::to_string(v.nearOffscreenScale) + "_" + std::to_string(i) + ".png"));
+      }
+    }
+    double sum = 0.0;
+    for (double r : regen) sum += r;
+    std::cout << cloudlayer::cloudPassModeName(v.mode) << ", offscreen scale " << v.nearOffscreenScale
+              << ": median frame ms " << median(ms) << ", splats / this " << median(refMs) / median(ms)
+              << "; PSNR against the splats: mean " << psnrSum / double(refImages.size())
+              << " dB, min " << psnrMin << " dB over " << refImages.size()
+              << " frames; captures per frame mean " << sum / double(regen.size()) << ", max "
+              << *std::max_element(regen.begin(), regen.end()) << "\n";
+  }
   return 0;
 }
