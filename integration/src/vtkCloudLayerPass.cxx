@@ -906,6 +906,9 @@ void vtkCloudLayerPass::Render(const vtkRenderState* s)
     const double tanHalfFovy = std::tan(0.5 * fovy * 3.14159265358979323846 / 180.0);
     std::vector<std::size_t> run;
     float runWeight = 0.0f;
+    // A cloud cross-fading between its impostor and its splats (drawn alone, through the target).
+    std::optional<std::size_t> fadeCloud;
+    float fadeSplatWeight = 1.0f;
     // Splats into a reduced-resolution offscreen target (nearOffscreenScale < 1): the frame's
     // depth copied down (nearest), the run's splats drawn against it, the target composited back
     // over the frame (bilinear).
@@ -1006,6 +1009,45 @@ void vtkCloudLayerPass::Render(const vtkRenderState* s)
         state->vtkglClear(GL_COLOR_BUFFER_BIT);
         ok = in.drawer.draw(win, runInstances, runWeights, worldToView, viewToClip,
           float(this->Exposure), runWeight, error);
+        if (ok && fadeCloud)
+        {
+          // A linear cross-fade in the target: L = w S + (1 - w) I. Scale the splats by w (a
+          // quad of zero source over the whole target, blended ZERO, CONSTANT_ALPHA), then add the
+          // impostor times 1 - w (ONE, ONE), depth-tested like the splats.
+          const LayerCloud& fc = in.clouds[*fadeCloud];
+          GLfloat savedBlendColour[4] = { 0, 0, 0, 0 };
+          glGetFloatv(GL_BLEND_COLOR, savedBlendColour);
+          glBlendColor(0.0f, 0.0f, 0.0f, fadeSplatWeight);
+          const bool depthOn = in.nearDepth != 0;
+          state->vtkglDisable(GL_DEPTH_TEST);
+          state->vtkglBlendFuncSeparate(GL_ZERO, GL_CONSTANT_ALPHA, GL_ZERO, GL_CONSTANT_ALPHA);
+          const glm::dvec3 ndc[4] = { { -1, -1, 0 }, { 1, -1, 0 }, { -1, 1, 0 }, { 1, 1, 0 } };
+          const glm::mat4 identity(1.0f);
+          ok = drawQuad(ndc, fc.texture, 0.0f, identity, identity);
+          if (depthOn)
+          {
+            state->vtkglEnable(GL_DEPTH_TEST);
+          }
+          state->vtkglBlendFuncSeparate(GL_ONE, GL_ONE, GL_ONE, GL_ONE);
+          const ImpostorQuad& q = fc.quad;
+          const glm::dvec3 r = q.right * q.halfSizeM;
+          const glm::dvec3 u = q.up * q.halfSizeM;
+          const glm::dvec3 corners[4] = { q.centre - r - u, q.centre + r - u, q.centre - r + u,
+            q.centre + r + u };
+          ok = ok && drawQuad(corners, fc.texture, 1.0f - fadeSplatWeight, worldToView, viewToClip);
+          state->vtkglBlendFuncSeparate(
+            GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+          glBlendColor(savedBlendColour[0], savedBlendColour[1], savedBlendColour[2],
+            savedBlendColour[3]);
+          if (ok)
+          {
+            ++counters.impostors_drawn;
+          }
+          else
+          {
+            error = "could not cross-fade the impostor in the offscreen target";
+          }
+        }
       }
       state->PopFramebufferBindings();
       if (ok)
@@ -1084,7 +1126,7 @@ void vtkCloudLayerPass::Render(const vtkRenderState* s)
         runInstances.push_back(instance);
       }
       bool drawnOk = false;
-      if (set.nearOffscreenScale < 1.0 && !runInstances.empty())
+      if ((set.nearOffscreenScale < 1.0 || fadeCloud) && !runInstances.empty())
       {
         drawnOk = drawOffscreen();
       }
@@ -1102,6 +1144,7 @@ void vtkCloudLayerPass::Render(const vtkRenderState* s)
         vtkErrorMacro(<< error);
       }
       run.clear();
+      fadeCloud.reset();
     };
 
     try
@@ -1109,6 +1152,18 @@ void vtkCloudLayerPass::Render(const vtkRenderState* s)
     for (const DrawItem& item : items)
     {
       LayerCloud& c = in.clouds[item.cloud];
+      if (item.splatWeight > 0.0f && item.impostorWeight > 0.0f && c.capture)
+      {
+        // Cross-fading: this cloud alone, splats and impostor blended linearly offscreen.
+        flushRun();
+        run.push_back(item.cloud);
+        runWeight = 1.0f;
+        fadeCloud = item.cloud;
+        fadeSplatWeight = item.splatWeight;
+        ++counters.splat_clouds;
+        flushRun();
+        continue;
+      }
       if (item.splatWeight > 0.0f)
       {
         if (!run.empty() && runWeight != item.splatWeight)

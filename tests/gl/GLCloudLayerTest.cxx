@@ -113,7 +113,7 @@ cloudlayer::CloudPassSettings pinned(cloudlayer::CloudPassMode mode)
   s.regenerationPixelBudget = 512ull * 512ull;
   s.switchDistanceM = 200.0;
   s.hysteresisM = 50.0;
-  s.crossFadeSeconds = 0.0;
+  s.crossFadeSeconds = 0.0; // instant (default 0.5): counters per state; crossing test: both
   s.nearFadeDistanceM = 0.0;
   s.nearOffscreenScale = 1.0;
   s.outOfViewFrames = 100;
@@ -552,7 +552,8 @@ TEST(CloudLayerPass, NearOffscreenTargetAgreesWithFullResolution)
 // (e) The camera flies straight at the cloud (2.67 m a frame: 80 m/s at 30 frames/s) from 400 m
 // to 100 m from its bounds, then back out into the hysteresis band and about in it. Measured on
 // llvmpipe (Mesa 22.3.6), EGL: the frame at the switch changes by 0.71 levels mean against the
-// one before, the largest change within 3 frames before and 20 after it 0.80, while the motion
+// one before (0.41 with the 0.5 s fade), the largest change within 3 frames before and 20 after
+// it 0.80 (0.85 with the fade: the splats' own motion once faded in), while the motion
 // alone changes frames by up to 0.59 before and 0.68 after the switch (splats follow the motion
 // every frame, an impostor only at a capture); an impostor captured 80 m further out (before the
 // parallax term of ImpostorRule.h) jumped 3.9. The bound: the largest motion-only change plus
@@ -561,8 +562,15 @@ constexpr double MAX_SWITCH_JUMP_MEAN_LEVELS = 1.0; // mean |frame - previous fr
 
 TEST(CloudLayerPass, CrossingTheSwitchDistanceDoesNotPopAndHysteresisHolds)
 {
+  double switchChange[2] = { 0.0, 0.0 };
+  for (const double fadeSeconds : { 0.0, 0.5 }) // an instant switch, and a cross-fade
+  {
+  SCOPED_TRACE(fadeSeconds);
   const TestCloud& c = testCloud();
   Scene scene(cloudlayer::CloudPassMode::Auto);
+  cloudlayer::CloudPassSettings fadeSettings = pinned(cloudlayer::CloudPassMode::Auto);
+  fadeSettings.crossFadeSeconds = fadeSeconds;
+  scene.clouds->SetSettings(fadeSettings);
   scene.clouds->SetExposure(EXPOSURE);
   scene.clouds->AddCloud(c.particles, c.incident, c.phase, c.toSun);
   const glm::dvec3 centre = c.bounds.centre;
@@ -654,10 +662,11 @@ TEST(CloudLayerPass, CrossingTheSwitchDistanceDoesNotPopAndHysteresisHolds)
   {
     motion = std::max(motion, diffs[i]);
   }
-  std::cout << "switch at frame " << switchFrame << ": mean jump around it " << jump
+  std::cout << "fade " << fadeSeconds << " s: switch at frame " << switchFrame << ": mean jump around it " << jump
             << " levels (motion alone up to " << motion << "), instant switch would be " << pop
             << " (PSNR " << cloudlayer::psnrDb(popImpostor.view(), popSplats.view()) << " dB)\n";
   EXPECT_LE(jump, MAX_SWITCH_JUMP_MEAN_LEVELS);
+  switchChange[fadeSeconds > 0.0] = diffs[std::size_t(switchFrame - 1)];
 
   // Hysteresis: back out into the band (225 m) and about in it: stays splats; past 250 m back.
   for (int i = 0; i < 40; ++i)
@@ -675,6 +684,11 @@ TEST(CloudLayerPass, CrossingTheSwitchDistanceDoesNotPopAndHysteresisHolds)
     scene.render();
     EXPECT_EQ(scene.clouds->GetCloudDrawMode(0), cloudlayer::CloudDrawMode::Impostor) << i;
   }
+  }
+  // The fade lowers the change of the switch frame (measured 0.71 -> 0.41 levels).
+  std::cout << "change of the switch frame: instant " << switchChange[0] << ", fade "
+            << switchChange[1] << "\n";
+  EXPECT_LT(switchChange[1], switchChange[0]);
 }
 
 namespace

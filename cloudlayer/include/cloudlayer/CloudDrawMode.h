@@ -7,7 +7,7 @@
 //    (default DEFAULT_SWITCH_DISTANCE_M = 200 m, FlightSegments.h);
 //  - a splat cloud switches back only when the distance exceeds the switch distance plus the
 //    hysteresis band, so a camera hovering about the switch distance does not flip-flop.
-// The switch can be cross-faded over a time (crossFadeWeight; off by default, see below).
+// The switch is cross-faded over a time (crossFadeWeight) so that it does not pop.
 #include <string_view>
 
 #include "cloudlayer/FlightSegments.h"
@@ -25,13 +25,13 @@ enum class CloudDrawMode
 std::string_view cloudDrawModeName(CloudDrawMode mode);
 
 inline constexpr double DEFAULT_SWITCH_HYSTERESIS_M = 50.0;
-/// No cross-fade by default: measured on a camera flying at a cloud (gl_cloud_layer_test, 80 m/s at
-/// 30 frames/s, llvmpipe), an instant switch changed the frame by 0.71 levels mean (the motion
-/// of one frame alone: up to 0.59-0.68), a 0.5 s fade by up to 1.24: the pass fades splats by
-/// scaling each splat's opacity, which is not a linear blend of the cloud's image, so mid-fade
-/// frames stray from both ends. A fade stays available (crossFadeSeconds) for impostors captured
-/// with a looser tolerance, whose switch pops more.
-inline constexpr double DEFAULT_CROSS_FADE_SECONDS = 0.0;
+/// Cross-fade time. Measured on a camera flying at a cloud (gl_cloud_layer_test, 80 m/s at 30
+/// frames/s, llvmpipe; motion alone changes a frame by 0.59 levels mean as an impostor, 0.77 as
+/// splats): the frame at the switch changes by 0.71 levels with an instant switch, by 0.41 with
+/// this 0.5 s fade, which vtkCloudLayerPass blends linearly (w S + (1 - w) I in an offscreen
+/// target). An earlier fade that scaled each splat's opacity by w (not a linear blend of the
+/// cloud) measured worse than none (up to 1.24).
+inline constexpr double DEFAULT_CROSS_FADE_SECONDS = 0.5;
 
 struct DrawModeRule
 {

@@ -44,8 +44,8 @@ struct CloudPassSettings
   double switchDistanceM = DEFAULT_SWITCH_DISTANCE_M;
   /// Hysteresis band above the switch distance (metres), in [0, 1e6]. Default 50 m.
   double hysteresisM = DEFAULT_SWITCH_HYSTERESIS_M;
-  /// Cross-fade time of an impostor / splats switch (seconds), in [0, 10]. Default 0 (an
-  /// instant switch, which measured smoother than a fade: CloudDrawMode.h).
+  /// Cross-fade time of an impostor / splats switch (seconds), in [0, 10]; 0 = an instant
+  /// switch. Default 0.5 s (CloudDrawMode.h).
   double crossFadeSeconds = DEFAULT_CROSS_FADE_SECONDS;
   /// Near fade of splats (NearSplatFade.h: its nearDistanceM, the other settings its defaults),
   /// metres in [0, 1e4]; 0 = no fade. Default 0: the splats are the full-resolution reference.
