@@ -1126,7 +1126,10 @@ void vtkCloudLayerPass::Render(const vtkRenderState* s)
         runInstances.push_back(instance);
       }
       bool drawnOk = false;
-      if ((set.nearOffscreenScale < 1.0 || fadeCloud) && !runInstances.empty())
+      // Mode splats is the full-resolution reference: drawn directly whatever the scale.
+      const bool reduced =
+        set.nearOffscreenScale < 1.0 && set.mode != cloudlayer::CloudPassMode::Splats;
+      if ((reduced || fadeCloud) && !runInstances.empty())
       {
         drawnOk = drawOffscreen();
       }

@@ -6,7 +6,8 @@
 //
 //   cloud_layer_measure --backend egl|osmesa [--clouds N] [--particles P] [--frames F]
 //                       [--width W --height H] [--inside] [--warmup N (30)] [--out DIR]
-// --inside flies through the middle cloud instead and adds the offscreen scales 0.5 and 0.25.
+// --inside flies through the middle cloud instead and adds the offscreen scales 1 and 0.25 to
+// the default 0.5.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -186,7 +187,7 @@ int main(int argc, char** argv)
     variants.push_back(v);
     if (inside)
     {
-      v.nearOffscreenScale = 0.5;
+      v.nearOffscreenScale = 1.0;
       variants.push_back(v);
       v.nearOffscreenScale = 0.25;
       variants.push_back(v);

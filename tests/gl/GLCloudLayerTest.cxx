@@ -115,7 +115,7 @@ cloudlayer::CloudPassSettings pinned(cloudlayer::CloudPassMode mode)
   s.hysteresisM = 50.0;
   s.crossFadeSeconds = 0.0; // instant (default 0.5): counters per state; crossing test: both
   s.nearFadeDistanceM = 0.0;
-  s.nearOffscreenScale = 1.0;
+  s.nearOffscreenScale = 1.0; // (default 0.5) full resolution: the tests compare with splats
   s.outOfViewFrames = 100;
   return s;
 }
@@ -499,8 +499,11 @@ TEST(CloudLayerPass, NearOffscreenTargetAgreesWithFullResolution)
   const double scales[3] = { 1.0, 0.5, 0.25 };
   for (int i = 0; i < 3; ++i)
   {
-    Scene scene(cloudlayer::CloudPassMode::Splats);
-    cloudlayer::CloudPassSettings s = pinned(cloudlayer::CloudPassMode::Splats);
+    // Auto with a switch distance that makes the cloud a near (splat) cloud: mode splats, the
+    // reference, ignores the scale.
+    Scene scene(cloudlayer::CloudPassMode::Auto);
+    cloudlayer::CloudPassSettings s = pinned(cloudlayer::CloudPassMode::Auto);
+    s.switchDistanceM = 1.0e5;
     s.nearOffscreenScale = scales[i];
     scene.clouds->SetSettings(s);
     scene.clouds->SetExposure(EXPOSURE);
@@ -513,6 +516,7 @@ TEST(CloudLayerPass, NearOffscreenTargetAgreesWithFullResolution)
     scene.clouds->AddCloud(c.particles, c.incident, c.phase, c.toSun);
     images[i] = scene.render();
     EXPECT_EQ(scene.clouds->GetCounters().particles_splatted, c.particles.size());
+    EXPECT_EQ(scene.clouds->GetCounters().splat_clouds, 1u);
     save(images[i], "cloud_layer_offscreen_" + std::to_string(i) + ".png");
   }
   const double half = cloudlayer::psnrDb(images[1].view(), images[0].view());

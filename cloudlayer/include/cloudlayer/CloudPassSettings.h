@@ -50,10 +50,13 @@ struct CloudPassSettings
   /// Near fade of splats (NearSplatFade.h: its nearDistanceM, the other settings its defaults),
   /// metres in [0, 1e4]; 0 = no fade. Default 0: the splats are the full-resolution reference.
   double nearFadeDistanceM = 0.0;
-  /// Resolution scale of the offscreen target splat clouds (in auto mode: the near ones) render
-  /// into, composited back over the frame: 1 (full resolution, drawn directly: the reference),
-  /// 0.5 or 0.25. Default 1.
-  double nearOffscreenScale = 1.0;
+  /// Resolution scale of the offscreen target the splat clouds of modes auto and impostors (the
+  /// near ones) render into, composited back over the frame: 1 (full resolution, drawn
+  /// directly), 0.5 or 0.25. Mode splats, the reference, always draws at full resolution.
+  /// Default 0.5: measured inside a cloud of a 100-cloud field at 1280x720 on llvmpipe, 3.4x
+  /// faster than full resolution at 52.9 dB against it (0.25: 7.9x, 52.7 dB; cloud_layer_measure
+  /// --inside).
+  double nearOffscreenScale = 0.5;
   /// Frames out of view after which a cloud returns its impostor texture, in [1, 1e6]. Default
   /// 100 (SkyWorks).
   int outOfViewFrames = DEFAULT_OUT_OF_VIEW_FRAMES;
