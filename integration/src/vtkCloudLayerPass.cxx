@@ -800,9 +800,12 @@ void vtkCloudLayerPass::Render(const vtkRenderState* s)
         item.impostorWeight = 0.0f;
         item.splatWeight = 1.0f;
       }
-      if (c.mode == cloudlayer::CloudDrawMode::Impostor && !c.capture)
+      if (c.mode == cloudlayer::CloudDrawMode::Impostor && !c.capture &&
+        in.clock - c.switchTime < set.crossFadeSeconds)
       {
-        c.switchTime = in.clock; // the fade from splats starts when the impostor exists
+        // A switch from splats in progress: its fade starts when the impostor exists. (A cloud
+        // that only waited for the budget or the pool is not faded in: it showed the same splats.)
+        c.switchTime = in.clock;
       }
     }
     std::sort(items.begin(), items.end(), [](const DrawItem& a, const DrawItem& b) {
