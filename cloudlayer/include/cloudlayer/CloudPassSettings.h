@@ -53,9 +53,10 @@ struct CloudPassSettings
   /// Resolution scale of the offscreen target the splat clouds of modes auto and impostors (the
   /// near ones) render into, composited back over the frame: 1 (full resolution, drawn
   /// directly), 0.5 or 0.25. Mode splats, the reference, always draws at full resolution.
-  /// Default 0.5: measured inside a cloud of a 100-cloud field at 1280x720 on llvmpipe, 3.4x
-  /// faster than full resolution at 52.9 dB against it (0.25: 7.9x, 52.7 dB; cloud_layer_measure
-  /// --inside).
+  /// Default 0.5: measured inside a cloud of a 100-cloud field (1000 particles each) at 1280x720
+  /// on llvmpipe, medians of 10 frames after 15: 4.6x faster than all clouds as full-resolution
+  /// splats at 52.8 dB against them (scale 1: 1.6x, 71.8 dB; 0.25: 9.3x, 52.6 dB;
+  /// cloud_layer_measure --inside).
   double nearOffscreenScale = 0.5;
   /// Frames out of view after which a cloud returns its impostor texture, in [1, 1e6]. Default
   /// 100 (SkyWorks).
