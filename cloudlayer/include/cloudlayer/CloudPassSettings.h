@@ -44,15 +44,20 @@ struct CloudPassSettings
   double switchDistanceM = DEFAULT_SWITCH_DISTANCE_M;
   /// Hysteresis band above the switch distance (metres), in [0, 1e6]. Default 50 m.
   double hysteresisM = DEFAULT_SWITCH_HYSTERESIS_M;
-  /// Cross-fade time of an impostor / splats switch (seconds), in [0, 10]. Default 0 (an
-  /// instant switch, which measured smoother than a fade: CloudDrawMode.h).
+  /// Cross-fade time of an impostor / splats switch (seconds), in [0, 10]; 0 = an instant
+  /// switch. Default 0.5 s (CloudDrawMode.h).
   double crossFadeSeconds = DEFAULT_CROSS_FADE_SECONDS;
   /// Near fade of splats (NearSplatFade.h: its nearDistanceM, the other settings its defaults),
   /// metres in [0, 1e4]; 0 = no fade. Default 0: the splats are the full-resolution reference.
   double nearFadeDistanceM = 0.0;
-  /// Resolution scale of the offscreen target near clouds' splats render into: 1 (full
-  /// resolution, the reference), 0.5 or 0.25. Default 1 (only 1 is implemented by the pass yet).
-  double nearOffscreenScale = 1.0;
+  /// Resolution scale of the offscreen target the splat clouds of modes auto and impostors (the
+  /// near ones) render into, composited back over the frame: 1 (full resolution, drawn
+  /// directly), 0.5 or 0.25. Mode splats, the reference, always draws at full resolution.
+  /// Default 0.5: measured inside a cloud of a 100-cloud field (1000 particles each) at 1280x720
+  /// on llvmpipe, medians of 10 frames after 15: 4.6x faster than all clouds as full-resolution
+  /// splats at 52.8 dB against them (scale 1: 1.6x, 71.8 dB; 0.25: 9.3x, 52.6 dB;
+  /// cloud_layer_measure --inside).
+  double nearOffscreenScale = 0.5;
   /// Frames out of view after which a cloud returns its impostor texture, in [1, 1e6]. Default
   /// 100 (SkyWorks).
   int outOfViewFrames = DEFAULT_OUT_OF_VIEW_FRAMES;
