@@ -2,6 +2,7 @@
 // DIR/report.md and its plots.
 #include <filesystem>
 #include <iostream>
+#include <sstream>
 
 #include "cloudlayer/Errors.h"
 
@@ -21,7 +22,11 @@ int benchCommand(const Args& args)
     "Run a benchmark suite headless and write DIR/bench.json, DIR/report.md and plots.\n"
     "smoke finishes within a minute (part of the tests); standard within 10 minutes.",
     { { "--suite", "NAME", "smoke|standard (default standard)" },
-      { "--out", "DIR", "output folder (default out/bench-<suite>)" }, backendOption() },
+      { "--out", "DIR", "output folder (default out/bench-<suite>)" },
+      { "--cases", "A,B", "partial run for timing: only these cases (and their references), no shading rows" },
+      { "--max-frames", "N", "partial run for timing: at most N measured frames a case" },
+      { "--save-frames", "", "also write every compared frame to DIR/frames/CASE_INDEX.png" },
+      backendOption() },
     0, "" };
   const ParsedArgs parsed = parseCommandLine(spec, args);
   if (parsed.has("--help"))
@@ -30,15 +35,35 @@ int benchCommand(const Args& args)
     return 0;
   }
   const std::string suiteName = parsed.value("--suite").value_or("standard");
-  const std::optional<BenchSuite> suite = makeSuite(suiteName);
+  std::optional<BenchSuite> suite = makeSuite(suiteName);
   if (!suite)
   {
     throw cloudlayer::InputError(
       "sim_demo bench: --suite: expected smoke or standard, found '" + suiteName + "'");
   }
+  if (parsed.has("--cases") || parsed.has("--max-frames"))
+  {
+    std::vector<std::string> names;
+    std::stringstream list(parsed.value("--cases").value_or(""));
+    for (std::string name; std::getline(list, name, ',');)
+    {
+      names.push_back(name);
+    }
+    std::optional<int> maxFrames;
+    if (parsed.has("--max-frames"))
+    {
+      maxFrames = parsed.intValue("--max-frames", 0, 1, 100000);
+    }
+    suite = selectCases(*suite, names, maxFrames, false);
+  }
   const fs::path out = parsed.value("--out").value_or("out/bench-" + suiteName);
   const cloudlayer::BackendChoice backend = chooseBackend(parsed, false);
   makeDirectories(out);
+  if (parsed.has("--save-frames"))
+  {
+    makeDirectories(out / "frames");
+    suite->framesDir = (out / "frames").string();
+  }
 
   const auto bench = runSuite(*suite, backend,
     [](const std::string& line) { std::cout << "sim_demo bench: " << line << std::endl; });

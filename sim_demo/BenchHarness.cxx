@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <iomanip>
 #include <map>
 #include <sstream>
@@ -15,13 +16,16 @@
 #include "cloudlayer/ForwardScattering.h"
 #include "cloudlayer/ReferenceRenderer.h"
 #include "cloudlayer/SplatImage.h"
+#include "cloudlayer/StandardFlyby.h"
 #include "cloudlayer/FrameStatistics.h"
 #include "cloudlayer/ImageMetrics.h"
 #include "cloudlayer/vtk/GpuForwardScattering.h"
 #include "cloudlayer/vtk/RenderContext.h"
 
+#include "FlownScene.h"
 #include "FrameIO.h"
 #include "PlaceholderScene.h"
+#include "StandardFlybyScene.h"
 
 namespace sim_demo
 {
@@ -64,6 +68,46 @@ BenchCase placeholderCase(const std::string& name, std::optional<std::string> re
   return c;
 }
 
+// A field made on first use and shared by the cases that fly it (shading it is the costly part).
+class SharedField
+{
+public:
+  explicit SharedField(std::function<std::shared_ptr<const FlybyField>()> make)
+    : mMake(std::move(make))
+  {
+  }
+  std::shared_ptr<const FlybyField> get()
+  {
+    if (!mField)
+    {
+      mField = mMake();
+    }
+    return mField;
+  }
+
+private:
+  std::function<std::shared_ptr<const FlybyField>()> mMake;
+  std::shared_ptr<const FlybyField> mField;
+};
+
+BenchCase flybyCase(const std::string& name, std::optional<std::string> reference,
+  std::shared_ptr<SharedField> field, FlybyRenderer renderer, double stepS, int measured,
+  int referenceEvery)
+{
+  BenchCase c;
+  c.name = name;
+  c.reference = std::move(reference);
+  c.simStepS = stepS;
+  c.measuredFrames = measured;
+  c.referenceEvery = referenceEvery;
+  // Direct splats are stateless: as the reference they render only the compared frames.
+  c.renderComparedFramesOnly = renderer == FlybyRenderer::Splats;
+  c.makeScene = [field, renderer](vtkRenderWindow* window) {
+    return std::make_unique<StandardFlybyScene>(window, field->get(), renderer);
+  };
+  return c;
+}
+
 ordered_json summaryJson(const std::vector<double>& ms)
 {
   if (ms.empty())
@@ -93,6 +137,44 @@ struct SegmentData
 {
   std::vector<double> ms;
   std::vector<double> psnr;
+};
+
+// Counters over the measured frames (CONTRACTS.md §7): per-frame means in bench.json, and the
+// total for `reshades`. Keys in the order the scene first gave them.
+class CounterSums
+{
+public:
+  void add(const ordered_json& frame)
+  {
+    for (const auto& [name, value] : frame.items())
+    {
+      if (!value.is_number())
+      {
+        continue;
+      }
+      if (mSums.find(name) == mSums.end())
+      {
+        mOrder.push_back(name);
+      }
+      mSums[name] += value.get<double>();
+    }
+    ++mFrames;
+  }
+  ordered_json json() const
+  {
+    ordered_json out = ordered_json::object();
+    for (const std::string& name : mOrder)
+    {
+      const double sum = mSums.at(name);
+      out[name] = name == "reshades" ? sum : sum / double(mFrames);
+    }
+    return out;
+  }
+
+private:
+  std::vector<std::string> mOrder;
+  std::map<std::string, double> mSums;
+  int mFrames = 0;
 };
 } // namespace
 
@@ -182,6 +264,12 @@ std::optional<BenchSuite> makeSuite(const std::string& name)
     {
       c.referenceEvery = 5;
     }
+    // The standard flyby, short: the middle 8 km of the same weather (31 clouds) and its planned
+    // flight, 30 frames at a 2 s step over the 60 s, the splat reference on every 3rd.
+    const auto flyby = std::make_shared<SharedField>(
+      [] { return makeStandardFlybyField(cloudlayer::SMOKE_FLYBY_HALF_SIDE_M); });
+    suite.cases.push_back(
+      flybyCase("flyby_splats", std::nullopt, flyby, FlybyRenderer::Splats, 2.0, 30, 3));
     return suite;
   }
   if (name == "standard")
@@ -190,15 +278,66 @@ std::optional<BenchSuite> makeSuite(const std::string& name)
     suite.height = 720;
     suite.shadingParticleCounts = { 1000, 10000, 100000, 300000 };
     suite.gpuShadingParticleCounts = suite.shadingParticleCounts;
-    // 150 measured frames at a 1/15 s step fly the same 10 s of path as 300 at 1/30 s would:
-    // since the placeholder draws real clouds (splats), a frame inside one costs 1-4 s on
-    // llvmpipe at 1280x720, and 300 frames a case took the suite past its 10 minutes.
-    suite.cases = { placeholderCase("placeholder_fine", std::nullopt, fine, 1.0 / 15.0, 150, 0),
-      placeholderCase("placeholder_coarse", "placeholder_fine", coarse, 1.0 / 15.0, 150, 0),
-      placeholderCase("placeholder_fine_msaa4", "placeholder_fine", fine, 1.0 / 15.0, 150, 4) };
+    // The standard flyby (CONTRACTS.md §8): 1,800 frames at 1/30 s; the splat reference renders
+    // every 10th. The placeholder cases of the harness's first version are in the smoke suite
+    // only (their splat frames inside a cloud cost 1-4 s each here).
+    const auto flyby = std::make_shared<SharedField>([] { return makeStandardFlybyField(); });
+    suite.cases = { flybyCase("flyby_splats", std::nullopt, flyby, FlybyRenderer::Splats,
+      cloudlayer::FLYBY_FRAME_S, 1800, 10) };
     return suite;
   }
   return std::nullopt;
+}
+
+BenchSuite selectCases(const BenchSuite& suite, const std::vector<std::string>& caseNames,
+  std::optional<int> maxFrames, bool withShading)
+{
+  if (maxFrames && *maxFrames < 1)
+  {
+    throw cloudlayer::InputError(
+      "sim_demo bench: --max-frames: expected an integer >= 1, found " + std::to_string(*maxFrames));
+  }
+  std::vector<std::string> wanted = caseNames;
+  for (const std::string& name : caseNames)
+  {
+    const auto it = std::find_if(suite.cases.begin(), suite.cases.end(),
+      [&](const BenchCase& c) { return c.name == name; });
+    if (it == suite.cases.end())
+    {
+      std::string known;
+      for (const BenchCase& c : suite.cases)
+      {
+        known += (known.empty() ? "" : ", ") + c.name;
+      }
+      throw cloudlayer::InputError("sim_demo bench: --cases: expected cases of the " + suite.name +
+        " suite (" + known + "), found '" + cloudlayer::escapeForMessage(name) + "'");
+    }
+    if (it->reference)
+    {
+      wanted.push_back(*it->reference); // references are stateless: one level is enough
+    }
+  }
+  BenchSuite out = suite;
+  out.cases.clear();
+  for (const BenchCase& c : suite.cases)
+  {
+    if (caseNames.empty() || std::find(wanted.begin(), wanted.end(), c.name) != wanted.end())
+    {
+      out.cases.push_back(c);
+      if (maxFrames)
+      {
+        out.cases.back().measuredFrames = std::min(out.cases.back().measuredFrames, *maxFrames);
+      }
+    }
+  }
+  if (!withShading)
+  {
+    out.shadingParticleCounts.clear();
+    out.gpuShadingParticleCounts.clear();
+  }
+  out.maxFrames = maxFrames;
+  out.partial = true;
+  return out;
 }
 
 ordered_json runSuite(const BenchSuite& suite, const cloudlayer::BackendChoice& backend,
@@ -212,6 +351,11 @@ ordered_json runSuite(const BenchSuite& suite, const cloudlayer::BackendChoice& 
   out["height"] = suite.height;
   out["cases"] = ordered_json::array();
   out["shading"] = ordered_json::array();
+  if (suite.partial)
+  {
+    out["partial"] = true;
+    out["max_frames"] = suite.maxFrames ? ordered_json(*suite.maxFrames) : ordered_json(nullptr);
+  }
 
   // Reference frames by case name, then by measured-frame index.
   std::map<std::string, std::map<int, Frame>> referenceFrames;
@@ -256,11 +400,27 @@ ordered_json runSuite(const BenchSuite& suite, const cloudlayer::BackendChoice& 
     std::vector<double> measuredMs;
     std::vector<double> psnrs;
     std::map<cloudlayer::FlightSegment, SegmentData> segments;
+    CounterSums counterSums;
+    // The frame as PSNR sees it: 8-bit sRGB (CONTRACTS.md §6), encoded here for a linear frame.
+    const auto readComparable = [&] {
+      Frame frame = cloudlayer::vtk::readFrame(context->renderWindow());
+      if (scene->framesAreLinear())
+      {
+        encodeSrgbInPlace(frame.rgb);
+      }
+      return frame;
+    };
+    const auto caseStart = std::chrono::steady_clock::now();
     const int total = benchCase.warmupFrames + benchCase.measuredFrames;
     for (int i = 0; i < total; ++i)
     {
       // Warm-up frames render the path's first frame; measured frames fly the whole path.
       const int measuredIndex = i - benchCase.warmupFrames;
+      const bool compared = measuredIndex >= 0 && measuredIndex % benchCase.referenceEvery == 0;
+      if (measuredIndex >= 0 && benchCase.renderComparedFramesOnly && !compared)
+      {
+        continue; // a stateless reference: this frame is never compared, so never rendered
+      }
       const double simTime = std::max(0, measuredIndex) * benchCase.simStepS;
       scene->update(simTime);
       const double ms = renderTimedMs(*context);
@@ -271,31 +431,41 @@ ordered_json runSuite(const BenchSuite& suite, const cloudlayer::BackendChoice& 
       const cloudlayer::FlightSegment segment = scene->segmentAt(simTime);
       measuredMs.push_back(ms);
       segments[segment].ms.push_back(ms);
-      if (measuredIndex % benchCase.referenceEvery != 0)
+      counterSums.add(scene->counters());
+      if (!compared)
       {
         continue;
       }
+      if (suite.framesDir)
+      {
+        cloudlayer::vtk::writePng(readComparable(),
+          std::filesystem::path(*suite.framesDir) /
+            (benchCase.name + "_" + std::to_string(measuredIndex) + ".png"));
+      }
       if (isReference)
       {
-        referenceFrames[benchCase.name][measuredIndex] = cloudlayer::vtk::readFrame(context->renderWindow());
+        referenceFrames[benchCase.name][measuredIndex] = readComparable();
       }
       if (reference)
       {
         const auto it = reference->find(measuredIndex);
         if (it != reference->end())
         {
-          const Frame frame = cloudlayer::vtk::readFrame(context->renderWindow());
+          const Frame frame = readComparable();
           const double psnr = cloudlayer::psnrDb(frame.view(), it->second.view());
           psnrs.push_back(psnr);
           segments[segment].psnr.push_back(psnr);
         }
       }
     }
+    const double caseSeconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - caseStart).count();
 
     ordered_json c;
     c["name"] = benchCase.name;
     c["reference"] = benchCase.reference ? ordered_json(*benchCase.reference) : ordered_json(nullptr);
     c["frames"] = benchCase.measuredFrames;
+    c["rendered_frames"] = measuredMs.size();
     c["frame_ms"] = summaryJson(measuredMs);
     ordered_json segs = ordered_json::object();
     for (cloudlayer::FlightSegment s : { cloudlayer::FlightSegment::Outside,
@@ -314,17 +484,20 @@ ordered_json runSuite(const BenchSuite& suite, const cloudlayer::BackendChoice& 
     c["reference_every"] = benchCase.referenceEvery;
     c["clouds"] = scene->clouds();
     c["particles"] = scene->particles();
-    c["counters"] = scene->counters();
+    c["counters"] = counterSums.json();
     c["sim_step_s"] = benchCase.simStepS;
     c["warmup_frames"] = benchCase.warmupFrames;
     c["multisamples"] = benchCase.multiSamples;
     c["frame_ms_series"] = measuredMs;
+    c["case_seconds"] = caseSeconds;
+    c["scene"] = scene->describe();
     out["cases"].push_back(c);
     if (progress)
     {
       std::ostringstream line;
       line << std::fixed << std::setprecision(1) << benchCase.name << ": p50 "
-           << c["frame_ms"]["p50"].get<double>() << " ms";
+           << c["frame_ms"]["p50"].get<double>() << " ms over " << measuredMs.size()
+           << " frames (" << caseSeconds << " s)";
       if (!psnrs.empty())
       {
         line << ", PSNR " << c["psnr_db"].get<double>() << " dB vs " << *benchCase.reference;

@@ -28,8 +28,15 @@ public:
   virtual cloudlayer::FlightSegment segmentAt(double simTimeS) const = 0;
   virtual int clouds() const = 0;
   virtual long long particles() const = 0;
-  /// Per-frame counters (CONTRACTS.md §7) of the last frame; empty until the cloud pass exists.
+  /// Per-frame counters (CONTRACTS.md §7) of the last frame (numbers by name); empty when the
+  /// scene's pass has none. The harness averages them over the rendered measured frames
+  /// (`reshades`: the total).
   virtual nlohmann::ordered_json counters() const { return nlohmann::ordered_json::object(); }
+  /// Whether the frame holds linear values (exposure x radiance) that PSNR must see sRGB-encoded
+  /// (CONTRACTS.md §6: PSNR on 8-bit sRGB); false for a scene drawn in display values.
+  virtual bool framesAreLinear() const { return false; }
+  /// What bench.json records about the scene (`scene`), or null.
+  virtual nlohmann::ordered_json describe() const { return nullptr; }
 };
 
 struct BenchCase
@@ -40,6 +47,9 @@ struct BenchCase
   int warmupFrames = 10;
   int measuredFrames = 300;
   int referenceEvery = 10; ///< compare every Nth measured frame with the reference
+  /// A stateless reference (direct splats) renders only the frames that are compared, every
+  /// referenceEvery-th measured frame (CONTRACTS.md §6); its frame times are of those frames.
+  bool renderComparedFramesOnly = false;
   int multiSamples = 0;
   std::function<std::unique_ptr<BenchScene>(vtkRenderWindow*)> makeScene;
 };
@@ -54,6 +64,12 @@ struct BenchSuite
   std::vector<std::size_t> shadingParticleCounts;
   /// The counts among those that also get the GPU read-back rows (gl_readback_u8, _f32).
   std::vector<std::size_t> gpuShadingParticleCounts;
+  /// Set by selectCases: the measured-frame cap of a partial run (bench.json `max_frames`).
+  std::optional<int> maxFrames;
+  bool partial = false; ///< selectCases ran: bench.json says `partial: true`
+  /// When set, every compared frame (sRGB, as PSNR sees it) is written there as
+  /// `<case>_<measured index>.png`, outside the timed part.
+  std::optional<std::string> framesDir;
 };
 
 /// The `shading` rows of bench.json (CONTRACTS.md §6): per count, `cpu_float` (the CPU path) and,
@@ -73,6 +89,13 @@ double fittedGrowthExponent(const nlohmann::ordered_json& shadingRows,
 
 /// The suites by name ("smoke", "standard"); std::nullopt for an unknown name.
 std::optional<BenchSuite> makeSuite(const std::string& name);
+
+/// A partial run for timing a few cases (not the suite's contract): only the cases named in
+/// `caseNames` (all when empty) and the references they need, each flying at most `maxFrames`
+/// measured frames (when set, >= 1), without the shading rows unless `withShading`. Throws
+/// InputError for a name that is not one of the suite's cases or a bad frame count.
+BenchSuite selectCases(const BenchSuite& suite, const std::vector<std::string>& caseNames,
+  std::optional<int> maxFrames, bool withShading);
 
 /// Runs every case of `suite` and returns bench.json's content. `progress` gets one line per case.
 nlohmann::ordered_json runSuite(const BenchSuite& suite, const cloudlayer::BackendChoice& backend,
