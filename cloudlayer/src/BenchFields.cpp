@@ -27,10 +27,17 @@ CloudFieldLayer cumulusLayer(CloudType type, double coverage, std::uint64_t seed
 }
 } // namespace
 
-CloudFieldLayer standardFlybyLayer(const GeodeticPosition& origin)
+CloudFieldLayer standardFlybyLayer(const GeodeticPosition& origin, double halfSideM)
 {
   const GeoFrame frame(origin); // validates the origin
-  const double h = STANDARD_FLYBY_HALF_SIDE_M;
+  if (!(halfSideM >= 1000.0 && halfSideM <= 100000.0))
+  {
+    std::ostringstream message;
+    message << "standard flyby field: half side: expected metres in [1000, 100000], found "
+            << halfSideM;
+    throw InputError(message.str());
+  }
+  const double h = halfSideM;
   const GeodeticPosition southWest = frame.enuToGeodetic({ -h, -h, STANDARD_FLYBY_BASE_MSL_M });
   const GeodeticPosition northEast = frame.enuToGeodetic({ h, h, STANDARD_FLYBY_BASE_MSL_M });
   // ENU points 10 km from the origin move the latitude monotonically only away from a pole.
@@ -39,7 +46,7 @@ CloudFieldLayer standardFlybyLayer(const GeodeticPosition& origin)
   {
     std::ostringstream message;
     message << "standard flyby field: origin latitude " << origin.latitudeDeg
-            << ": expected a latitude whose 20 km square does not reach a pole";
+            << ": expected a latitude whose square does not reach a pole";
     throw InputError(message.str());
   }
   CloudFieldLayer layer = cumulusLayer(STANDARD_FLYBY_CLOUD_TYPE, STANDARD_FLYBY_COVERAGE, STANDARD_FLYBY_SEED);

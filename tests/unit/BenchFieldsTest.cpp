@@ -9,6 +9,7 @@
 #include <vector>
 
 #include <GeographicLib/Geodesic.hpp>
+#include <glm/geometric.hpp>
 
 #include "cloudlayer/CloudInstance.h"
 #include "cloudlayer/Errors.h"
@@ -63,9 +64,14 @@ TEST(BenchFields, StandardFieldHasTheContractsCloudsOverA20KmSquare)
     STANDARD_FLYBY_PARTICLES_PER_CLOUD);
 }
 
-TEST(BenchFields, StandardFlybyFliesThroughTheRealField)
+class BenchFieldsSquares : public testing::TestWithParam<double>
 {
-  const std::vector<FieldCloud> clouds = CloudField(standardFlybyLayer()).cloudsInRegion(0.0);
+};
+
+TEST_P(BenchFieldsSquares, StandardFlybyFliesThroughTheRealField)
+{
+  const std::vector<FieldCloud> clouds =
+    CloudField(standardFlybyLayer(BENCH_FIELD_ORIGIN, GetParam())).cloudsInRegion(0.0);
   const std::vector<OrientedBox> bounds = renderBounds(clouds, STANDARD_FLYBY_PARTICLES_PER_CLOUD);
   const StandardFlyby plan = planStandardFlyby(bounds, BENCH_FIELD_ORIGIN);
   const FlightPath path(plan.waypoints);
@@ -93,6 +99,30 @@ TEST(BenchFields, StandardFlybyFliesThroughTheRealField)
   // The pass is at the clouds' level: bases near 1,200 m, and below the layer's top.
   EXPECT_GT(plan.passHeightM, 1200.0);
   EXPECT_LT(plan.passHeightM, plan.layerTopM);
+}
+
+// The standard square and the smoke suite's smaller one.
+INSTANTIATE_TEST_SUITE_P(HalfSides, BenchFieldsSquares,
+  testing::Values(STANDARD_FLYBY_HALF_SIDE_M, SMOKE_FLYBY_HALF_SIDE_M));
+
+TEST(BenchFields, SmokeSquareHoldsTheStandardFieldsMiddleClouds)
+{
+  const std::vector<FieldCloud> all = CloudField(standardFlybyLayer()).cloudsInRegion(0.0);
+  const std::vector<FieldCloud> smoke =
+    CloudField(standardFlybyLayer(BENCH_FIELD_ORIGIN, SMOKE_FLYBY_HALF_SIDE_M)).cloudsInRegion(0.0);
+  // The same weather: every cloud of the small square is one of the big one's, at the same place
+  // (cells are global, CloudField.h).
+  ASSERT_GE(smoke.size(), 10u);
+  for (const FieldCloud& c : smoke)
+  {
+    bool found = false;
+    for (const FieldCloud& d : all)
+    {
+      found = found || (d.cellId == c.cellId && glm::length(d.ecefM - c.ecefM) < 1e-6);
+    }
+    EXPECT_TRUE(found) << c.cellId;
+  }
+  EXPECT_THROW(standardFlybyLayer(BENCH_FIELD_ORIGIN, 500.0), InputError);
 }
 
 TEST(BenchFields, FarFieldHasThousandsOfCloudsTo50Km)

@@ -41,6 +41,9 @@ inline constexpr GeodeticPosition BENCH_FIELD_ORIGIN{ 47.45, 8.56, 0.0 };
 
 /// Half the side (metres) of the standard flyby's square.
 inline constexpr double STANDARD_FLYBY_HALF_SIDE_M = 10000.0;
+/// Half the side (metres) of the smoke suite's square: the middle 8 km of the same weather (the
+/// same cells, so the same clouds there), 31 clouds; 6 km holds no pair the plan can fly.
+inline constexpr double SMOKE_FLYBY_HALF_SIDE_M = 4000.0;
 /// The layer's base (metres MSL) and the coverage of the standard flyby's field.
 inline constexpr double STANDARD_FLYBY_BASE_MSL_M = 1200.0;
 inline constexpr CloudType STANDARD_FLYBY_CLOUD_TYPE = CloudType::CumulusHumilis;
@@ -62,9 +65,11 @@ inline constexpr double FAR_FIELD_FLIGHT_PITCH_DEG = -6.0;
 
 /// The standard flyby's weather layer at `origin` (BENCH_FIELD_ORIGIN by default): a LatLonBox
 /// whose south-west and north-east corners are the ENU points (-h, -h) and (h, h) of `origin`
-/// (h = STANDARD_FLYBY_HALF_SIDE_M) at the layer's base. Throws InputError for an origin out of
-/// range or one whose box would cross a pole.
-CloudFieldLayer standardFlybyLayer(const GeodeticPosition& origin = BENCH_FIELD_ORIGIN);
+/// at the layer's base, h = `halfSideM` (STANDARD_FLYBY_HALF_SIDE_M; the smoke suite flies a
+/// smaller square of the same weather). Throws InputError for an origin out of range, a half
+/// side not in [1 km, 100 km], or a box that would reach a pole.
+CloudFieldLayer standardFlybyLayer(const GeodeticPosition& origin = BENCH_FIELD_ORIGIN,
+  double halfSideM = STANDARD_FLYBY_HALF_SIDE_M);
 
 /// The far field's weather layer: a GeoCircle of FAR_FIELD_RADIUS_M around `origin`. Throws
 /// InputError for an origin out of range.
