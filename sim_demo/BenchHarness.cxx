@@ -139,8 +139,9 @@ struct SegmentData
   std::vector<double> psnr;
 };
 
-// Counters over the measured frames (CONTRACTS.md §7): per-frame means in bench.json, and the
-// total for `reshades`. Keys in the order the scene first gave them.
+// Counters over the measured frames (CONTRACTS.md §7): per-frame means in bench.json, except
+// `reshades`, which the pass counts since it was made: its total is the last frame's value. Keys
+// in the order the scene first gave them.
 class CounterSums
 {
 public:
@@ -157,6 +158,7 @@ public:
         mOrder.push_back(name);
       }
       mSums[name] += value.get<double>();
+      mLast[name] = value.get<double>();
     }
     ++mFrames;
   }
@@ -165,8 +167,7 @@ public:
     ordered_json out = ordered_json::object();
     for (const std::string& name : mOrder)
     {
-      const double sum = mSums.at(name);
-      out[name] = name == "reshades" ? sum : sum / double(mFrames);
+      out[name] = name == "reshades" ? mLast.at(name) : mSums.at(name) / double(mFrames);
     }
     return out;
   }
@@ -174,6 +175,7 @@ public:
 private:
   std::vector<std::string> mOrder;
   std::map<std::string, double> mSums;
+  std::map<std::string, double> mLast;
   int mFrames = 0;
 };
 } // namespace
@@ -284,6 +286,13 @@ std::optional<BenchSuite> makeSuite(const std::string& name)
     const auto flyby = std::make_shared<SharedField>([] { return makeStandardFlybyField(); });
     suite.cases = { flybyCase("flyby_splats", std::nullopt, flyby, FlybyRenderer::Splats,
       cloudlayer::FLYBY_FRAME_S, 1800, 10) };
+    // The far field (issue #7): 300 frames at 1/30 s (10 s of level flight above the layer); its
+    // splat reference renders 3 of them.
+    constexpr int FAR_FRAMES = 300;
+    const auto far = std::make_shared<SharedField>(
+      [] { return makeFarField(FAR_FRAMES * cloudlayer::FLYBY_FRAME_S); });
+    suite.cases.push_back(flybyCase("farfield_splats", std::nullopt, far, FlybyRenderer::Splats,
+      cloudlayer::FLYBY_FRAME_S, FAR_FRAMES, 100));
     return suite;
   }
   return std::nullopt;

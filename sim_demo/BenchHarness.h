@@ -28,9 +28,9 @@ public:
   virtual cloudlayer::FlightSegment segmentAt(double simTimeS) const = 0;
   virtual int clouds() const = 0;
   virtual long long particles() const = 0;
-  /// Per-frame counters (CONTRACTS.md §7) of the last frame (numbers by name); empty when the
-  /// scene's pass has none. The harness averages them over the rendered measured frames
-  /// (`reshades`: the total).
+  /// Counters (CONTRACTS.md §7) of the last frame (numbers by name; `reshades` counted since the
+  /// scene was made); empty when the scene's pass has none. bench.json gets their means over the
+  /// rendered measured frames, and the last `reshades` (the total).
   virtual nlohmann::ordered_json counters() const { return nlohmann::ordered_json::object(); }
   /// Whether the frame holds linear values (exposure x radiance) that PSNR must see sRGB-encoded
   /// (CONTRACTS.md §6: PSNR on 8-bit sRGB); false for a scene drawn in display values.
