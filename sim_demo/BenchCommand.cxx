@@ -25,6 +25,7 @@ int benchCommand(const Args& args)
       { "--out", "DIR", "output folder (default out/bench-<suite>)" },
       { "--cases", "A,B", "partial run for timing: only these cases (and their references), no shading rows" },
       { "--max-frames", "N", "partial run for timing: at most N measured frames a case" },
+      { "--first-frame", "N", "partial run for timing: start at frame N of each case's flight" },
       { "--save-frames", "", "also write every compared frame to DIR/frames/CASE_INDEX.png" },
       backendOption() },
     0, "" };
@@ -41,7 +42,7 @@ int benchCommand(const Args& args)
     throw cloudlayer::InputError(
       "sim_demo bench: --suite: expected smoke or standard, found '" + suiteName + "'");
   }
-  if (parsed.has("--cases") || parsed.has("--max-frames"))
+  if (parsed.has("--cases") || parsed.has("--max-frames") || parsed.has("--first-frame"))
   {
     std::vector<std::string> names;
     std::stringstream list(parsed.value("--cases").value_or(""));
@@ -54,7 +55,7 @@ int benchCommand(const Args& args)
     {
       maxFrames = parsed.intValue("--max-frames", 0, 1, 100000);
     }
-    suite = selectCases(*suite, names, maxFrames, false);
+    suite = selectCases(*suite, names, maxFrames, parsed.intValue("--first-frame", 0, 0, 100000), false);
   }
   const fs::path out = parsed.value("--out").value_or("out/bench-" + suiteName);
   const cloudlayer::BackendChoice backend = chooseBackend(parsed, false);

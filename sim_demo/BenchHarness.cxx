@@ -102,8 +102,8 @@ BenchCase flybyCase(const std::string& name, std::optional<std::string> referenc
   c.referenceEvery = referenceEvery;
   // Direct splats are stateless: as the reference they render only the compared frames.
   c.renderComparedFramesOnly = renderer == FlybyRenderer::Splats;
-  c.makeScene = [field, renderer](vtkRenderWindow* window) {
-    return std::make_unique<StandardFlybyScene>(window, field->get(), renderer);
+  c.makeScene = [field, renderer, stepS](vtkRenderWindow* window) {
+    return std::make_unique<StandardFlybyScene>(window, field->get(), renderer, stepS);
   };
   return c;
 }
@@ -272,6 +272,8 @@ std::optional<BenchSuite> makeSuite(const std::string& name)
       [] { return makeStandardFlybyField(cloudlayer::SMOKE_FLYBY_HALF_SIDE_M); });
     suite.cases.push_back(
       flybyCase("flyby_splats", std::nullopt, flyby, FlybyRenderer::Splats, 2.0, 30, 3));
+    suite.cases.push_back(
+      flybyCase("flyby_impostors", "flyby_splats", flyby, FlybyRenderer::Layer, 2.0, 30, 3));
     return suite;
   }
   if (name == "standard")
@@ -285,7 +287,9 @@ std::optional<BenchSuite> makeSuite(const std::string& name)
     // only (their splat frames inside a cloud cost 1-4 s each here).
     const auto flyby = std::make_shared<SharedField>([] { return makeStandardFlybyField(); });
     suite.cases = { flybyCase("flyby_splats", std::nullopt, flyby, FlybyRenderer::Splats,
-      cloudlayer::FLYBY_FRAME_S, 1800, 10) };
+                      cloudlayer::FLYBY_FRAME_S, 1800, 10),
+      flybyCase("flyby_impostors", "flyby_splats", flyby, FlybyRenderer::Layer,
+        cloudlayer::FLYBY_FRAME_S, 1800, 10) };
     // The far field (issue #7): 300 frames at 1/30 s (10 s of level flight above the layer); its
     // splat reference renders 3 of them.
     constexpr int FAR_FRAMES = 300;
@@ -293,14 +297,21 @@ std::optional<BenchSuite> makeSuite(const std::string& name)
       [] { return makeFarField(FAR_FRAMES * cloudlayer::FLYBY_FRAME_S); });
     suite.cases.push_back(flybyCase("farfield_splats", std::nullopt, far, FlybyRenderer::Splats,
       cloudlayer::FLYBY_FRAME_S, FAR_FRAMES, 100));
+    suite.cases.push_back(flybyCase("farfield_impostors", "farfield_splats", far,
+      FlybyRenderer::Layer, cloudlayer::FLYBY_FRAME_S, FAR_FRAMES, 100));
     return suite;
   }
   return std::nullopt;
 }
 
 BenchSuite selectCases(const BenchSuite& suite, const std::vector<std::string>& caseNames,
-  std::optional<int> maxFrames, bool withShading)
+  std::optional<int> maxFrames, int firstFrame, bool withShading)
 {
+  if (firstFrame < 0)
+  {
+    throw cloudlayer::InputError(
+      "sim_demo bench: --first-frame: expected an integer >= 0, found " + std::to_string(firstFrame));
+  }
   if (maxFrames && *maxFrames < 1)
   {
     throw cloudlayer::InputError(
@@ -337,6 +348,9 @@ BenchSuite selectCases(const BenchSuite& suite, const std::vector<std::string>& 
       {
         out.cases.back().measuredFrames = std::min(out.cases.back().measuredFrames, *maxFrames);
       }
+      out.cases.back().firstFrame = std::min(firstFrame, out.cases.back().measuredFrames - 1);
+      out.cases.back().measuredFrames =
+        std::min(out.cases.back().measuredFrames, c.measuredFrames - out.cases.back().firstFrame);
     }
   }
   if (!withShading)
@@ -364,6 +378,7 @@ ordered_json runSuite(const BenchSuite& suite, const cloudlayer::BackendChoice& 
   {
     out["partial"] = true;
     out["max_frames"] = suite.maxFrames ? ordered_json(*suite.maxFrames) : ordered_json(nullptr);
+    out["first_frame"] = suite.cases.empty() ? 0 : suite.cases.front().firstFrame;
   }
 
   // Reference frames by case name, then by measured-frame index.
@@ -423,14 +438,17 @@ ordered_json runSuite(const BenchSuite& suite, const cloudlayer::BackendChoice& 
     const int total = benchCase.warmupFrames + benchCase.measuredFrames;
     for (int i = 0; i < total; ++i)
     {
-      // Warm-up frames render the path's first frame; measured frames fly the whole path.
-      const int measuredIndex = i - benchCase.warmupFrames;
+      // Warm-up frames render the path's first frame; measured frames fly the whole path (from
+      // frame firstFrame in a partial run; an index is the frame's number on the whole path).
+      const int measuredIndex = i < benchCase.warmupFrames
+                                  ? -1
+                                  : i - benchCase.warmupFrames + benchCase.firstFrame;
       const bool compared = measuredIndex >= 0 && measuredIndex % benchCase.referenceEvery == 0;
       if (measuredIndex >= 0 && benchCase.renderComparedFramesOnly && !compared)
       {
         continue; // a stateless reference: this frame is never compared, so never rendered
       }
-      const double simTime = std::max(0, measuredIndex) * benchCase.simStepS;
+      const double simTime = std::max(benchCase.firstFrame, measuredIndex) * benchCase.simStepS;
       scene->update(simTime);
       const double ms = renderTimedMs(*context);
       if (measuredIndex < 0)
@@ -685,6 +703,74 @@ double fittedGrowthExponent(const ordered_json& shadingRows, const std::string& 
   return n >= 2 && denominator > 0.0 ? (n * sxy - sx * sy) / denominator : std::nan("");
 }
 
+namespace
+{
+const ordered_json* findCase(const ordered_json& bench, const std::string& name)
+{
+  for (const auto& c : bench["cases"])
+  {
+    if (c["name"] == name)
+    {
+      return &c;
+    }
+  }
+  return nullptr;
+}
+
+// Issue #7's targets for a cloud-pass case against its splat reference, per segment, from one
+// run: the mean frame-time ratio, the mean PSNR and the case's p99/p50.
+std::string cloudPassTargetsMarkdown(const ordered_json& bench)
+{
+  std::ostringstream md;
+  md << std::fixed << std::setprecision(2);
+  bool header = false;
+  for (const auto& c : bench["cases"])
+  {
+    if (c["reference"].is_null())
+    {
+      continue;
+    }
+    const ordered_json* ref = findCase(bench, c["reference"].get<std::string>());
+    if (!ref || (*ref)["scene"].is_null() || c["scene"].is_null())
+    {
+      continue; // targets apply to the flyby scenes (splat reference, cloud pass case)
+    }
+    for (const char* segment : { "outside", "approach", "inside" })
+    {
+      const auto& mine = c["segments"][segment];
+      const auto& theirs = (*ref)["segments"][segment];
+      if (mine["frame_ms"].is_null() || theirs["frame_ms"].is_null())
+      {
+        continue;
+      }
+      if (!header)
+      {
+        md << "## Cloud pass against its splat reference (issue #7's targets)\n\n"
+              "| case | segment | frames (case / reference) | mean ms (case / reference) | "
+              "faster | PSNR dB | p99/p50 |\n|---|---|---|---|---|---|---|\n";
+        header = true;
+      }
+      const double a = mine["frame_ms"]["mean"].get<double>();
+      const double b = theirs["frame_ms"]["mean"].get<double>();
+      md << "| " << c["name"].get<std::string>() << " | " << segment << " | " << mine["frames"]
+         << " / " << theirs["frames"] << " | " << a << " / " << b << " | " << std::setprecision(1)
+         << b / a << "x | "
+         << (mine["psnr_db"].is_null() ? std::string("—") : std::to_string(mine["psnr_db"].get<double>()))
+         << " | " << std::setprecision(2)
+         << mine["frame_ms"]["p99"].get<double>() / mine["frame_ms"]["p50"].get<double>() << " |\n";
+    }
+  }
+  if (header)
+  {
+    md << "\nTargets (issue #7, llvmpipe): `outside` at least 10x faster than the splats (mean "
+          "frame time), PSNR at least 35 dB, p99 at most 2.5x p50; `inside` at least 3x faster than "
+          "full-resolution splats at PSNR at least 30 dB. The reference renders only its compared "
+          "frames, so its means are over those.\n\n";
+  }
+  return md.str();
+}
+} // namespace
+
 std::string benchReportMarkdown(const ordered_json& bench, const std::vector<std::string>& plots,
   const std::string& plotProblem)
 {
@@ -750,6 +836,7 @@ std::string benchReportMarkdown(const ordered_json& bench, const std::vector<std
     }
     md << "\n\n";
   }
+  md << cloudPassTargetsMarkdown(bench);
   if (!bench["shading"].empty())
   {
     md << "## Shading preprocess (pass 1)\n\n| method | particles | ms (median) | raster | gamma sr "

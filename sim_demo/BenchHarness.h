@@ -50,6 +50,8 @@ struct BenchCase
   /// A stateless reference (direct splats) renders only the frames that are compared, every
   /// referenceEvery-th measured frame (CONTRACTS.md §6); its frame times are of those frames.
   bool renderComparedFramesOnly = false;
+  /// A partial run's first measured frame on the path (selectCases); 0 for the suites.
+  int firstFrame = 0;
   int multiSamples = 0;
   std::function<std::unique_ptr<BenchScene>(vtkRenderWindow*)> makeScene;
 };
@@ -92,10 +94,11 @@ std::optional<BenchSuite> makeSuite(const std::string& name);
 
 /// A partial run for timing a few cases (not the suite's contract): only the cases named in
 /// `caseNames` (all when empty) and the references they need, each flying at most `maxFrames`
-/// measured frames (when set, >= 1), without the shading rows unless `withShading`. Throws
-/// InputError for a name that is not one of the suite's cases or a bad frame count.
+/// measured frames (when set, >= 1) from its frame `firstFrame` (>= 0; clamped to the case's
+/// last), without the shading rows unless `withShading`. Throws InputError for a name that is
+/// not one of the suite's cases or a bad frame count.
 BenchSuite selectCases(const BenchSuite& suite, const std::vector<std::string>& caseNames,
-  std::optional<int> maxFrames, bool withShading);
+  std::optional<int> maxFrames, int firstFrame, bool withShading);
 
 /// Runs every case of `suite` and returns bench.json's content. `progress` gets one line per case.
 nlohmann::ordered_json runSuite(const BenchSuite& suite, const cloudlayer::BackendChoice& backend,

@@ -20,6 +20,7 @@
 #include "cloudlayer/SkyModel.h"
 #include "cloudlayer/StandardFlyby.h"
 #include "cloudlayer/ToneMapping.h"
+#include "cloudlayer/vtk/vtkCloudLayerPass.h"
 #include "cloudlayer/vtk/vtkCloudSplatPass.h"
 
 namespace sim_demo
@@ -153,7 +154,7 @@ std::shared_ptr<const FlybyField> makeFarField(double durationS)
 }
 
 StandardFlybyScene::StandardFlybyScene(vtkRenderWindow* window,
-  std::shared_ptr<const FlybyField> field, FlybyRenderer renderer)
+  std::shared_ptr<const FlybyField> field, FlybyRenderer renderer, double frameSeconds)
   : mField(std::move(field))
   , mRendererKind(renderer)
   , mPath(mField->flight)
@@ -200,6 +201,18 @@ StandardFlybyScene::StandardFlybyScene(vtkRenderWindow* window,
         mSplats->SetCloudEyeSettings(index, cloud.eye);
       }
       mSplats->InstallInto(mRenderer);
+      break;
+    case FlybyRenderer::Layer:
+      mLayer = vtkSmartPointer<vtkCloudLayerPass>::New();
+      mLayer->SetExposure(mField->exposure);
+      mLayer->SetFrameSeconds(frameSeconds);
+      for (const cloudlayer::ShadedCloud& cloud : mField->clouds)
+      {
+        const int index = mLayer->AddCloud(cloud.particles, cloud.incident, cloud.eye.phase,
+          cloud.light.directionToLight, glm::dvec3(0.0));
+        mLayer->SetCloudEyeSettings(index, cloud.eye);
+      }
+      mLayer->InstallInto(mRenderer);
       break;
   }
   update(0.0);
@@ -253,13 +266,28 @@ nlohmann::ordered_json StandardFlybyScene::counters() const
     c["cloud_pass_ms"] = mSplats->GetCloudPassMs();
     c["shading_ms"] = 0.0;
   }
+  if (mLayer)
+  {
+    for (const auto& [name, value] : mLayer->GetCounters().fields())
+    {
+      c[std::string(name)] = value;
+    }
+  }
   return c;
 }
 
 nlohmann::ordered_json StandardFlybyScene::describe() const
 {
+  nlohmann::ordered_json settings = nullptr;
+  if (mLayer)
+  {
+    const cloudlayer::CloudPassSettings s = mLayer->GetSettings();
+    settings = nlohmann::ordered_json{ { "mode", std::string(cloudlayer::cloudPassModeName(s.mode)) },
+      { "near_offscreen_scale", s.nearOffscreenScale }, { "switch_distance_m", s.switchDistanceM } };
+  }
   return nlohmann::ordered_json{ { "field", mField->name },
     { "renderer", mRendererKind == FlybyRenderer::Splats ? "vtkCloudSplatPass" : "vtkCloudLayerPass" },
+    { "pass_settings", settings },
     { "field_build_s", mField->buildSeconds }, { "field_shading_ms", mField->shadingMs },
     { "exposure", mField->exposure }, { "far_plane_m", mField->farM } };
 }

@@ -36,6 +36,7 @@
 
 #include "BenchHarness.h"
 
+class vtkCloudLayerPass;
 class vtkCloudSplatPass;
 class vtkRenderWindow;
 
@@ -71,13 +72,16 @@ std::shared_ptr<const FlybyField> makeFarField(double durationS);
 enum class FlybyRenderer
 {
   Splats, ///< vtkCloudSplatPass: every cloud as direct splats, full resolution (the reference)
+  Layer,  ///< vtkCloudLayerPass with its default settings (impostors, fly-through splats)
 };
 
 class StandardFlybyScene : public BenchScene
 {
 public:
+  /// `frameSeconds`: the simulation step of one frame (> 0), the layer pass's FrameSeconds (its
+  /// cross-fades follow simulation time, not the wall clock).
   StandardFlybyScene(vtkRenderWindow* window, std::shared_ptr<const FlybyField> field,
-    FlybyRenderer renderer);
+    FlybyRenderer renderer, double frameSeconds);
   ~StandardFlybyScene() override;
 
   void update(double simTimeS) override;
@@ -98,6 +102,7 @@ private:
   cloudlayer::FloatingOrigin mOrigin;
   vtkSmartPointer<vtkRenderer> mRenderer;
   vtkSmartPointer<vtkCloudSplatPass> mSplats;
+  vtkSmartPointer<vtkCloudLayerPass> mLayer;
   std::size_t mSortsBeforeFrame = 0;
 };
 
