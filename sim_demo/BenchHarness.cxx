@@ -344,13 +344,13 @@ BenchSuite selectCases(const BenchSuite& suite, const std::vector<std::string>& 
     if (caseNames.empty() || std::find(wanted.begin(), wanted.end(), c.name) != wanted.end())
     {
       out.cases.push_back(c);
+      BenchCase& partial = out.cases.back();
+      partial.firstFrame = std::min(firstFrame, c.measuredFrames - 1);
+      partial.measuredFrames = c.measuredFrames - partial.firstFrame;
       if (maxFrames)
       {
-        out.cases.back().measuredFrames = std::min(out.cases.back().measuredFrames, *maxFrames);
+        partial.measuredFrames = std::min(partial.measuredFrames, *maxFrames);
       }
-      out.cases.back().firstFrame = std::min(firstFrame, out.cases.back().measuredFrames - 1);
-      out.cases.back().measuredFrames =
-        std::min(out.cases.back().measuredFrames, c.measuredFrames - out.cases.back().firstFrame);
     }
   }
   if (!withShading)
