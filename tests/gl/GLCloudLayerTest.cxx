@@ -15,8 +15,11 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <string>
+
+#include <unistd.h>
 
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
@@ -158,9 +161,11 @@ double meanAbs(const gltest::Image& a, const gltest::Image& b)
 const double EXPOSURE = 30.0; // the cloud's brightest parts near 0.9 on black (splat test)
 } // namespace
 
-// (a) Measured on llvmpipe (Mesa 22.3.6): see the printed PSNR. The impostor differs from the
-// splats by the texture's resampling (bilinear, texels no larger than pixels) and one more 8-bit
-// rounding of the premultiplied colour; the bound below is the measured value less a margin.
+// (a) Measured on llvmpipe (Mesa 22.3.6), EGL and OSMesa: 54.1 dB (max 8 levels, mean 0.13).
+// The impostor differs from the splats by the texture's resampling (bilinear, texels no larger
+// than pixels) and one more 8-bit rounding of the premultiplied colour. The bound is the
+// issue's target for the flyby (35 dB), well below the measurement: a wrong frustum, a missing
+// exposure or a misplaced quad each fall far below it.
 constexpr double MIN_PSNR_IMPOSTOR_VS_SPLATS_DB = 35.0;
 
 TEST(CloudLayerPass, ImpostorAgreesWithTheSplatsOfTheSameFrame)
@@ -308,6 +313,8 @@ TEST(CloudLayerPass, BudgetAndPoolLimitsDrawTheRestAsSplats)
 
 namespace
 {
+bool isPlate(const gltest::Image& image, std::size_t p);
+
 struct GLStateSnapshot
 {
   GLboolean blend = 0, depthTest = 0, cull = 0, depthMask = 0, scissor = 0;
@@ -407,12 +414,17 @@ vtkSmartPointer<vtkActor> plate(const glm::dvec3& centre, double width, double h
 
 TEST(CloudLayerPass, LeavesTheGLStateAsFound)
 {
+  for (const double scale : { 1.0, 0.5 }) // direct splats, and through the offscreen target
+  {
+  SCOPED_TRACE(scale);
   const TestCloud& c = testCloud();
   vtkNew<vtkRenderer> renderer;
   gContext->renderWindow()->AddRenderer(renderer);
   vtkNew<vtkRenderStepsPass> steps;
   vtkNew<vtkCloudLayerPass> clouds;
-  clouds->SetSettings(pinned(cloudlayer::CloudPassMode::Impostors));
+  cloudlayer::CloudPassSettings settings = pinned(cloudlayer::CloudPassMode::Impostors);
+  settings.nearOffscreenScale = scale;
+  clouds->SetSettings(settings);
   clouds->SetTranslucentPass(steps->GetTranslucentPass());
   vtkNew<StateProbePass> probe;
   probe->delegate = clouds.Get();
@@ -465,6 +477,76 @@ TEST(CloudLayerPass, LeavesTheGLStateAsFound)
     EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
   }
   gContext->renderWindow()->RemoveRenderer(renderer);
+  }
+}
+
+// The near offscreen target: splat clouds drawn at half / quarter resolution and composited
+// back agree with the full-resolution reference within the stated PSNR, keep the depth test
+// against the opaque scene (a plate in front still hides the cloud but for its blurred edge).
+// Measured on llvmpipe (Mesa 22.3.6), EGL: half 45.3 dB, quarter 40.2 dB; bounds 5 dB below.
+constexpr double MIN_PSNR_HALF_RES_DB = 40.0;
+constexpr double MIN_PSNR_QUARTER_RES_DB = 35.0;
+
+TEST(CloudLayerPass, NearOffscreenTargetAgreesWithFullResolution)
+{
+  const TestCloud& c = testCloud();
+  const double d = cameraDistance(c.camera);
+  const glm::dvec3 forward = glm::normalize(c.camera.target - c.camera.eye);
+  const cloudlayer::CameraBasis basis = cloudlayer::cameraBasis(c.camera);
+  auto actor = plate(c.camera.eye + forward * (0.5 * d) - basis.right * (0.5 * d), d, 2.0 * d);
+  gltest::Image images[3];
+  gltest::Image plateOnly;
+  const double scales[3] = { 1.0, 0.5, 0.25 };
+  for (int i = 0; i < 3; ++i)
+  {
+    Scene scene(cloudlayer::CloudPassMode::Splats);
+    cloudlayer::CloudPassSettings s = pinned(cloudlayer::CloudPassMode::Splats);
+    s.nearOffscreenScale = scales[i];
+    scene.clouds->SetSettings(s);
+    scene.clouds->SetExposure(EXPOSURE);
+    scene.renderer->AddActor(actor);
+    applyCamera(scene.renderer, c.camera, 0.05 * d, 3.0 * d);
+    if (i == 0)
+    {
+      plateOnly = scene.render();
+    }
+    scene.clouds->AddCloud(c.particles, c.incident, c.phase, c.toSun);
+    images[i] = scene.render();
+    EXPECT_EQ(scene.clouds->GetCounters().particles_splatted, c.particles.size());
+    save(images[i], "cloud_layer_offscreen_" + std::to_string(i) + ".png");
+  }
+  const double half = cloudlayer::psnrDb(images[1].view(), images[0].view());
+  const double quarter = cloudlayer::psnrDb(images[2].view(), images[0].view());
+  // Plate pixels away from its edge (3 pixels at quarter resolution: 12 full pixels) unchanged.
+  int inner = 0, changed = 0;
+  for (int y = 0; y < SIZE; ++y)
+  {
+    for (int x = 0; x < SIZE; ++x)
+    {
+      bool interior = true;
+      for (int dy = -12; dy <= 12 && interior; dy += 12)
+      {
+        for (int dx = -12; dx <= 12 && interior; dx += 12)
+        {
+          const int xx = std::clamp(x + dx, 0, SIZE - 1), yy = std::clamp(y + dy, 0, SIZE - 1);
+          interior = isPlate(plateOnly, std::size_t(yy * SIZE + xx) * 3);
+        }
+      }
+      if (!interior)
+      {
+        continue;
+      }
+      ++inner;
+      const std::size_t p = std::size_t(y * SIZE + x) * 3;
+      changed += images[2].rgb[p] != plateOnly.rgb[p] || images[2].rgb[p + 2] != plateOnly.rgb[p + 2];
+    }
+  }
+  std::cout << "offscreen target vs full resolution: half " << half << " dB, quarter " << quarter
+            << " dB; plate interior " << inner << " px, changed at quarter " << changed << "\n";
+  EXPECT_GE(half, MIN_PSNR_HALF_RES_DB);
+  EXPECT_GE(quarter, MIN_PSNR_QUARTER_RES_DB);
+  EXPECT_GT(inner, SIZE * SIZE / 8);
+  EXPECT_EQ(changed, 0);
 }
 
 // (e) The camera flies straight at the cloud (2.67 m a frame: 80 m/s at 30 frames/s) from 400 m
@@ -684,6 +766,125 @@ TEST(CloudLayerPass, ImpostorCoversAnOpaqueObjectBehindIt)
   }
   EXPECT_GT(overlap, SIZE * SIZE / 40);
   EXPECT_GT(covered, overlap * 9 / 10);
+}
+
+// The near fade (NearSplatFade.h): with the camera inside the cloud, particles near it are
+// skipped or faded (fewer drawn, a darker veil in front); off (0, the default) all are drawn.
+TEST(CloudLayerPass, NearFadeSkipsTheParticlesAtTheCamera)
+{
+  const TestCloud& c = testCloud();
+  Scene scene(cloudlayer::CloudPassMode::Auto);
+  scene.clouds->SetExposure(EXPOSURE);
+  scene.clouds->AddCloud(c.particles, c.incident, c.phase, c.toSun);
+  vtkCamera* camera = scene.renderer->GetActiveCamera();
+  const glm::dvec3 e = c.bounds.centre;
+  const glm::dvec3 t = e + glm::normalize(c.camera.target - c.camera.eye) * 100.0;
+  camera->SetPosition(e.x, e.y, e.z);
+  camera->SetFocalPoint(t.x, t.y, t.z);
+  camera->SetViewUp(0, 0, 1);
+  camera->SetViewAngle(60.0);
+  camera->SetClippingRange(1.0, 5000.0);
+  const gltest::Image full = scene.render();
+  const auto all = scene.clouds->GetCounters();
+  EXPECT_EQ(all.splat_clouds, 1u);
+  EXPECT_EQ(all.particles_splatted, c.particles.size());
+  cloudlayer::CloudPassSettings s = pinned(cloudlayer::CloudPassMode::Auto);
+  s.nearFadeDistanceM = 100.0;
+  scene.clouds->SetSettings(s);
+  const gltest::Image faded = scene.render();
+  const auto some = scene.clouds->GetCounters();
+  std::cout << "inside, near fade 100 m: " << some.particles_splatted << " of "
+            << c.particles.size() << " particles drawn, PSNR against no fade "
+            << cloudlayer::psnrDb(faded.view(), full.view()) << " dB\n";
+  save(full, "cloud_layer_inside_full.png");
+  save(faded, "cloud_layer_inside_faded.png");
+  EXPECT_LT(some.particles_splatted, all.particles_splatted);
+  EXPECT_GT(some.particles_splatted, 0u);
+  EXPECT_LT(cloudlayer::psnrDb(faded.view(), full.view()), cloudlayer::PSNR_CAP_DB);
+}
+
+namespace
+{
+std::size_t residentBytes()
+{
+  std::ifstream statm("/proc/self/statm");
+  std::size_t size = 0, resident = 0;
+  statm >> size >> resident;
+  return resident * std::size_t(sysconf(_SC_PAGESIZE));
+}
+} // namespace
+
+// Slow tier (gl_cloud_layer_soak_*): 5,000 frames of a camera circling a ring of clouds, so that
+// clouds leave and re-enter the view, with a pool cap that forces evictions and a camera that
+// crosses clouds' switch distance: the GL textures stay within the cap and the resident memory
+// does not grow (after 500 frames of warm-up, at most 4 MiB more: allocator noise; a leak of one
+// capture's instances a frame would add 180 MiB).
+TEST(CloudLayerPassSlow, FiveThousandFramesDoNotGrow)
+{
+  // A small cloud (300 particles) keeps the 5,000 frames to a few minutes on llvmpipe.
+  TestCloud c = testCloud();
+  {
+    cloudlayer::CloudBuildOptions options;
+    options.type = cloudlayer::CloudType::CumulusHumilis;
+    options.seed = 11;
+    options.particleCount = 300;
+    c.particles = cloudlayer::buildCloud(options);
+    cloudlayer::ForwardScatteringSettings settings;
+    settings.phase = c.phase;
+    c.incident = cloudlayer::computeForwardScattering(c.particles, c.toSun, settings).incident;
+  }
+  Scene scene(cloudlayer::CloudPassMode::Auto);
+  cloudlayer::CloudPassSettings s = pinned(cloudlayer::CloudPassMode::Auto);
+  s.textureMemoryCapBytes = 6 * 128 * 128 * 4;
+  s.maxImpostorResolution = 128;
+  s.outOfViewFrames = 20;
+  scene.clouds->SetSettings(s);
+  scene.clouds->SetExposure(EXPOSURE);
+  const int ring = 12;
+  const double radius = 3000.0;
+  for (int k = 0; k < ring; ++k)
+  {
+    const double a = 2.0 * 3.14159265358979323846 * k / ring;
+    scene.clouds->AddCloud(c.particles, c.incident, c.phase, c.toSun,
+      { radius * std::cos(a), radius * std::sin(a), 0.0 });
+  }
+  vtkCamera* camera = scene.renderer->GetActiveCamera();
+  camera->SetViewAngle(50.0);
+  camera->SetViewUp(0, 0, 1);
+  std::size_t baseline = 0;
+  std::size_t maxTextures = 0;
+  std::uint64_t regenerated = 0, splatFrames = 0;
+  for (int frame = 0; frame < 5000; ++frame)
+  {
+    // On the ring's circle (through the clouds), looking along it: clouds approach, are crossed
+    // and pass behind.
+    const double a = 2.0 * 3.14159265358979323846 * frame / 900.0;
+    const glm::dvec3 e{ radius * std::cos(a), radius * std::sin(a), 300.0 };
+    const glm::dvec3 t{ radius * std::cos(a + 0.3), radius * std::sin(a + 0.3), 300.0 };
+    camera->SetPosition(e.x, e.y, e.z);
+    camera->SetFocalPoint(t.x, t.y, t.z);
+    camera->SetClippingRange(1.0, 10000.0);
+    gContext->renderWindow()->Render();
+    const auto k = scene.clouds->GetCounters();
+    ASSERT_LE(k.texture_bytes, s.textureMemoryCapBytes) << frame;
+    maxTextures = std::max(maxTextures, scene.clouds->GetNumberOfTextures());
+    regenerated += k.impostors_regenerated;
+    splatFrames += k.splat_clouds > 0;
+    if (frame == 500)
+    {
+      gContext->finish();
+      baseline = residentBytes();
+    }
+  }
+  gContext->finish();
+  const std::size_t end = residentBytes();
+  std::cout << "5000 frames: " << regenerated << " captures, " << splatFrames
+            << " frames with splat clouds, at most " << maxTextures << " textures, resident "
+            << baseline / 1024 << " KiB at frame 500, " << end / 1024 << " KiB at the end\n";
+  EXPECT_LE(maxTextures, 6u);
+  EXPECT_GT(regenerated, 100u); // the pool and the rule did work
+  EXPECT_GT(splatFrames, 100u); // and the fly-through switch
+  EXPECT_LE(end, baseline + (4u << 20));
 }
 
 TEST(CloudLayerPass, InstallIntoChainsVtksTranslucentPassOnce)
