@@ -27,6 +27,7 @@ int benchCommand(const Args& args)
       { "--max-frames", "N", "partial run for timing: at most N measured frames a case" },
       { "--first-frame", "N", "partial run for timing: start at frame N of each case's flight" },
       { "--save-frames", "", "also write every compared frame to DIR/frames/CASE_INDEX.png" },
+      { "--near-offscreen-scale", "S", "partial run: the cloud pass's near offscreen scale (1, 0.5, 0.25)" },
       backendOption() },
     0, "" };
   const ParsedArgs parsed = parseCommandLine(spec, args);
@@ -56,6 +57,10 @@ int benchCommand(const Args& args)
       maxFrames = parsed.intValue("--max-frames", 0, 1, 100000);
     }
     suite = selectCases(*suite, names, maxFrames, parsed.intValue("--first-frame", 0, 0, 100000), false);
+  }
+  if (parsed.has("--near-offscreen-scale"))
+  {
+    setNearOffscreenScale(*suite, *parsed.numberValue("--near-offscreen-scale", 0.0, 1.0, true));
   }
   const fs::path out = parsed.value("--out").value_or("out/bench-" + suiteName);
   const cloudlayer::BackendChoice backend = chooseBackend(parsed, false);

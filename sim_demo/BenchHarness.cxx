@@ -62,7 +62,7 @@ BenchCase placeholderCase(const std::string& name, std::optional<std::string> re
   c.simStepS = stepS;
   c.measuredFrames = measured;
   c.multiSamples = multiSamples;
-  c.makeScene = [settings](vtkRenderWindow* window) {
+  c.makeScene = [settings](vtkRenderWindow* window, const BenchCase&) {
     return std::make_unique<PlaceholderBenchScene>(window, settings);
   };
   return c;
@@ -102,8 +102,9 @@ BenchCase flybyCase(const std::string& name, std::optional<std::string> referenc
   c.referenceEvery = referenceEvery;
   // Direct splats are stateless: as the reference they render only the compared frames.
   c.renderComparedFramesOnly = renderer == FlybyRenderer::Splats;
-  c.makeScene = [field, renderer, stepS](vtkRenderWindow* window) {
-    return std::make_unique<StandardFlybyScene>(window, field->get(), renderer, stepS);
+  c.makeScene = [field, renderer](vtkRenderWindow* window, const BenchCase& self) {
+    return std::make_unique<StandardFlybyScene>(
+      window, field->get(), renderer, self.simStepS, self.passSettings);
   };
   return c;
 }
@@ -363,6 +364,18 @@ BenchSuite selectCases(const BenchSuite& suite, const std::vector<std::string>& 
   return out;
 }
 
+void setNearOffscreenScale(BenchSuite& suite, double scale)
+{
+  for (BenchCase& c : suite.cases)
+  {
+    cloudlayer::CloudPassSettings settings = c.passSettings;
+    settings.nearOffscreenScale = scale;
+    cloudlayer::validateCloudPassSettings(settings);
+    c.passSettings = settings;
+  }
+  suite.partial = true;
+}
+
 ordered_json runSuite(const BenchSuite& suite, const cloudlayer::BackendChoice& backend,
   const std::function<void(const std::string&)>& progress)
 {
@@ -401,7 +414,7 @@ ordered_json runSuite(const BenchSuite& suite, const cloudlayer::BackendChoice& 
       out["backend"] = std::string(cloudlayer::backendName(context->backend()));
       out["platform"] = info.platform;
     }
-    std::unique_ptr<BenchScene> scene = benchCase.makeScene(context->renderWindow());
+    std::unique_ptr<BenchScene> scene = benchCase.makeScene(context->renderWindow(), benchCase);
 
     const std::map<int, Frame>* reference = nullptr;
     if (benchCase.reference)

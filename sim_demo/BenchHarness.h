@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cloudlayer/Backend.h"
+#include "cloudlayer/CloudPassSettings.h"
 #include "cloudlayer/FlightSegments.h"
 
 class vtkRenderWindow;
@@ -53,7 +54,10 @@ struct BenchCase
   /// A partial run's first measured frame on the path (selectCases); 0 for the suites.
   int firstFrame = 0;
   int multiSamples = 0;
-  std::function<std::unique_ptr<BenchScene>(vtkRenderWindow*)> makeScene;
+  /// Settings of the cloud pass, for the cases drawn by vtkCloudLayerPass (its defaults unless
+  /// a partial run changes them).
+  cloudlayer::CloudPassSettings passSettings;
+  std::function<std::unique_ptr<BenchScene>(vtkRenderWindow*, const BenchCase&)> makeScene;
 };
 
 struct BenchSuite
@@ -99,6 +103,10 @@ std::optional<BenchSuite> makeSuite(const std::string& name);
 /// not one of the suite's cases or a bad frame count.
 BenchSuite selectCases(const BenchSuite& suite, const std::vector<std::string>& caseNames,
   std::optional<int> maxFrames, int firstFrame, bool withShading);
+
+/// A partial run whose cloud-pass cases use `scale` as CloudPassSettings::nearOffscreenScale
+/// (validated: InputError).
+void setNearOffscreenScale(BenchSuite& suite, double scale);
 
 /// Runs every case of `suite` and returns bench.json's content. `progress` gets one line per case.
 nlohmann::ordered_json runSuite(const BenchSuite& suite, const cloudlayer::BackendChoice& backend,

@@ -154,7 +154,8 @@ std::shared_ptr<const FlybyField> makeFarField(double durationS)
 }
 
 StandardFlybyScene::StandardFlybyScene(vtkRenderWindow* window,
-  std::shared_ptr<const FlybyField> field, FlybyRenderer renderer, double frameSeconds)
+  std::shared_ptr<const FlybyField> field, FlybyRenderer renderer, double frameSeconds,
+  const cloudlayer::CloudPassSettings& passSettings)
   : mField(std::move(field))
   , mRendererKind(renderer)
   , mPath(mField->flight)
@@ -206,6 +207,7 @@ StandardFlybyScene::StandardFlybyScene(vtkRenderWindow* window,
       mLayer = vtkSmartPointer<vtkCloudLayerPass>::New();
       mLayer->SetExposure(mField->exposure);
       mLayer->SetFrameSeconds(frameSeconds);
+      mLayer->SetSettings(passSettings);
       for (const cloudlayer::ShadedCloud& cloud : mField->clouds)
       {
         const int index = mLayer->AddCloud(cloud.particles, cloud.incident, cloud.eye.phase,

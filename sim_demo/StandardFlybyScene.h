@@ -30,6 +30,7 @@
 #include "cloudlayer/BenchFields.h"
 #include "cloudlayer/Cloud.h"
 #include "cloudlayer/CloudLight.h"
+#include "cloudlayer/CloudPassSettings.h"
 #include "cloudlayer/FlightPath.h"
 #include "cloudlayer/FloatingOrigin.h"
 #include "cloudlayer/SceneClouds.h"
@@ -79,9 +80,10 @@ class StandardFlybyScene : public BenchScene
 {
 public:
   /// `frameSeconds`: the simulation step of one frame (> 0), the layer pass's FrameSeconds (its
-  /// cross-fades follow simulation time, not the wall clock).
+  /// cross-fades follow simulation time, not the wall clock); `passSettings` the layer pass's.
   StandardFlybyScene(vtkRenderWindow* window, std::shared_ptr<const FlybyField> field,
-    FlybyRenderer renderer, double frameSeconds);
+    FlybyRenderer renderer, double frameSeconds,
+    const cloudlayer::CloudPassSettings& passSettings = {});
   ~StandardFlybyScene() override;
 
   void update(double simTimeS) override;
