@@ -4,6 +4,10 @@ import math
 import sys
 
 SUMMARY = ["mean", "p50", "p95", "p99", "max"]
+# CONTRACTS.md §7: the counters of the cloud passes, per case in bench.json.
+COUNTERS = ["impostors_drawn", "splat_clouds", "split_clouds", "impostors_regenerated",
+            "particles_splatted", "texture_bytes", "sorts", "reshades", "cloud_pass_ms",
+            "shading_ms"]
 
 
 def fail(message):
@@ -62,6 +66,14 @@ def main(path, suite):
                     fail(f"{where}.{key}: expected a number in (0, 100], found {v!r}")
             if case["psnr_min_db"] > case["psnr_db"]:
                 fail(f"{where}: psnr_min_db above psnr_db")
+        if case["name"].startswith(("flyby_", "farfield_")):
+            # The flyby cases draw through a cloud pass: every counter, a number >= 0.
+            for k in COUNTERS:
+                v = case["counters"].get(k)
+                if not isinstance(v, (int, float)) or not math.isfinite(v) or v < 0:
+                    fail(f"{where}.counters.{k}: expected a finite number >= 0, found {v!r}")
+            if case["counters"]["splat_clouds"] + case["counters"]["impostors_drawn"] <= 0:
+                fail(f"{where}.counters: no cloud drawn")
         names.add(case["name"])
     methods = set()
     for i, row in enumerate(bench["shading"]):
