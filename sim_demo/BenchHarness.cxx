@@ -768,8 +768,16 @@ std::string cloudPassTargetsMarkdown(const ordered_json& bench)
       md << "| " << c["name"].get<std::string>() << " | " << segment << " | " << mine["frames"]
          << " / " << theirs["frames"] << " | " << a << " / " << b << " | " << std::setprecision(1)
          << b / a << "x | "
-         << (mine["psnr_db"].is_null() ? std::string("—") : std::to_string(mine["psnr_db"].get<double>()))
-         << " | " << std::setprecision(2)
+         << std::setprecision(1);
+      if (mine["psnr_db"].is_null())
+      {
+        md << "—";
+      }
+      else
+      {
+        md << mine["psnr_db"].get<double>();
+      }
+      md << " | " << std::setprecision(2)
          << mine["frame_ms"]["p99"].get<double>() / mine["frame_ms"]["p50"].get<double>() << " |\n";
     }
   }
@@ -805,7 +813,11 @@ std::string benchReportMarkdown(const ordered_json& bench, const std::vector<std
     const auto& f = c["frame_ms"];
     md << "| " << c["name"].get<std::string>() << " | "
        << (c["reference"].is_null() ? std::string("—") : c["reference"].get<std::string>()) << " | "
-       << c["frames"] << " | " << f["mean"].get<double>() << " | " << f["p50"].get<double>()
+       << c["frames"]
+       << (c.contains("rendered_frames") && c["rendered_frames"] != c["frames"]
+              ? " (" + c["rendered_frames"].dump() + " rendered)"
+              : std::string())
+       << " | " << f["mean"].get<double>() << " | " << f["p50"].get<double>()
        << " | " << f["p95"].get<double>() << " | " << f["p99"].get<double>() << " | "
        << f["max"].get<double>() << " | ";
     if (c["psnr_db"].is_null())
