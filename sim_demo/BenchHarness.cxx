@@ -245,8 +245,8 @@ std::string shadingComparisonMarkdown(const ordered_json& rows)
 
 std::optional<BenchSuite> makeSuite(const std::string& name)
 {
-  // Two settings of the placeholder scene: fine tessellation is the reference, coarse trades
-  // accuracy for time; the standard suite adds 4x MSAA to show what it costs on llvmpipe.
+  // Two settings of the placeholder scene (smoke suite): fine tessellation is the reference,
+  // coarse trades accuracy for time.
   const PlaceholderSettings fine{ 48, 128 };
   const PlaceholderSettings coarse{ 10, 24 };
   BenchSuite suite;
@@ -286,6 +286,11 @@ std::optional<BenchSuite> makeSuite(const std::string& name)
     // The standard flyby (CONTRACTS.md §8): 1,800 frames at 1/30 s; the splat reference renders
     // every 10th. The placeholder cases of the harness's first version are in the smoke suite
     // only (their splat frames inside a cloud cost 1-4 s each here).
+    // Measured in partial runs (llvmpipe, 1280x720, load 7-11): flyby_splats about 6 min (its 44
+    // inside frames 4.7-5.6 s each), flyby_impostors with the pass's defaults about 25 min (its
+    // 443 inside frames 2.8 s each: the near cloud's splats at full resolution), the far-field
+    // cases 2.5 min: the suite does not fit CONTRACTS.md §6's 10 minutes yet; the flight is the
+    // contract's, and the decision (step, reference stride, near offscreen scale) is pending.
     const auto flyby = std::make_shared<SharedField>([] { return makeStandardFlybyField(); });
     suite.cases = { flybyCase("flyby_splats", std::nullopt, flyby, FlybyRenderer::Splats,
                       cloudlayer::FLYBY_FRAME_S, 1800, 10),

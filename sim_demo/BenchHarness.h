@@ -1,8 +1,9 @@
 #pragma once
 // The benchmark harness behind `sim_demo bench` (CONTRACTS.md §6): cases flown with a fixed
 // simulation step, warm-up frames excluded, frame time from Render() to glFinish(), flight
-// segments, and PSNR against a reference case's frames. Later issues add cases (shading rows,
-// the standard flyby) through BenchCase and BenchScene.
+// segments, PSNR against a reference case's frames (a stateless splat reference renders only the
+// frames that are compared), the cloud pass's counters per case. Cases: the placeholder scene
+// (smoke), the standard flyby and the far field (StandardFlybyScene.h), the shading rows.
 #include <functional>
 #include <memory>
 #include <optional>
