@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <iomanip>
 #include <map>
 #include <sstream>
@@ -15,13 +16,16 @@
 #include "cloudlayer/ForwardScattering.h"
 #include "cloudlayer/ReferenceRenderer.h"
 #include "cloudlayer/SplatImage.h"
+#include "cloudlayer/StandardFlyby.h"
 #include "cloudlayer/FrameStatistics.h"
 #include "cloudlayer/ImageMetrics.h"
 #include "cloudlayer/vtk/GpuForwardScattering.h"
 #include "cloudlayer/vtk/RenderContext.h"
 
+#include "FlownScene.h"
 #include "FrameIO.h"
 #include "PlaceholderScene.h"
+#include "StandardFlybyScene.h"
 
 namespace sim_demo
 {
@@ -58,8 +62,49 @@ BenchCase placeholderCase(const std::string& name, std::optional<std::string> re
   c.simStepS = stepS;
   c.measuredFrames = measured;
   c.multiSamples = multiSamples;
-  c.makeScene = [settings](vtkRenderWindow* window) {
+  c.makeScene = [settings](vtkRenderWindow* window, const BenchCase&) {
     return std::make_unique<PlaceholderBenchScene>(window, settings);
+  };
+  return c;
+}
+
+// A field made on first use and shared by the cases that fly it (shading it is the costly part).
+class SharedField
+{
+public:
+  explicit SharedField(std::function<std::shared_ptr<const FlybyField>()> make)
+    : mMake(std::move(make))
+  {
+  }
+  std::shared_ptr<const FlybyField> get()
+  {
+    if (!mField)
+    {
+      mField = mMake();
+    }
+    return mField;
+  }
+
+private:
+  std::function<std::shared_ptr<const FlybyField>()> mMake;
+  std::shared_ptr<const FlybyField> mField;
+};
+
+BenchCase flybyCase(const std::string& name, std::optional<std::string> reference,
+  std::shared_ptr<SharedField> field, FlybyRenderer renderer, double stepS, int measured,
+  int referenceEvery)
+{
+  BenchCase c;
+  c.name = name;
+  c.reference = std::move(reference);
+  c.simStepS = stepS;
+  c.measuredFrames = measured;
+  c.referenceEvery = referenceEvery;
+  // Direct splats are stateless: as the reference they render only the compared frames.
+  c.renderComparedFramesOnly = renderer == FlybyRenderer::Splats;
+  c.makeScene = [field, renderer](vtkRenderWindow* window, const BenchCase& self) {
+    return std::make_unique<StandardFlybyScene>(
+      window, field->get(), renderer, self.simStepS, self.passSettings);
   };
   return c;
 }
@@ -93,6 +138,46 @@ struct SegmentData
 {
   std::vector<double> ms;
   std::vector<double> psnr;
+};
+
+// Counters over the measured frames (CONTRACTS.md §7): per-frame means in bench.json, except
+// `reshades`, which the pass counts since it was made: its total is the last frame's value. Keys
+// in the order the scene first gave them.
+class CounterSums
+{
+public:
+  void add(const ordered_json& frame)
+  {
+    for (const auto& [name, value] : frame.items())
+    {
+      if (!value.is_number())
+      {
+        continue;
+      }
+      if (mSums.find(name) == mSums.end())
+      {
+        mOrder.push_back(name);
+      }
+      mSums[name] += value.get<double>();
+      mLast[name] = value.get<double>();
+    }
+    ++mFrames;
+  }
+  ordered_json json() const
+  {
+    ordered_json out = ordered_json::object();
+    for (const std::string& name : mOrder)
+    {
+      out[name] = name == "reshades" ? mLast.at(name) : mSums.at(name) / double(mFrames);
+    }
+    return out;
+  }
+
+private:
+  std::vector<std::string> mOrder;
+  std::map<std::string, double> mSums;
+  std::map<std::string, double> mLast;
+  int mFrames = 0;
 };
 } // namespace
 
@@ -160,8 +245,8 @@ std::string shadingComparisonMarkdown(const ordered_json& rows)
 
 std::optional<BenchSuite> makeSuite(const std::string& name)
 {
-  // Two settings of the placeholder scene: fine tessellation is the reference, coarse trades
-  // accuracy for time; the standard suite adds 4x MSAA to show what it costs on llvmpipe.
+  // Two settings of the placeholder scene (smoke suite): fine tessellation is the reference,
+  // coarse trades accuracy for time.
   const PlaceholderSettings fine{ 48, 128 };
   const PlaceholderSettings coarse{ 10, 24 };
   BenchSuite suite;
@@ -182,6 +267,14 @@ std::optional<BenchSuite> makeSuite(const std::string& name)
     {
       c.referenceEvery = 5;
     }
+    // The standard flyby, short: the middle 8 km of the same weather (31 clouds) and its planned
+    // flight, 30 frames at a 2 s step over the 60 s, the splat reference on every 3rd.
+    const auto flyby = std::make_shared<SharedField>(
+      [] { return makeStandardFlybyField(cloudlayer::SMOKE_FLYBY_HALF_SIDE_M); });
+    suite.cases.push_back(
+      flybyCase("flyby_splats", std::nullopt, flyby, FlybyRenderer::Splats, 2.0, 30, 3));
+    suite.cases.push_back(
+      flybyCase("flyby_impostors", "flyby_splats", flyby, FlybyRenderer::Layer, 2.0, 30, 3));
     return suite;
   }
   if (name == "standard")
@@ -190,15 +283,104 @@ std::optional<BenchSuite> makeSuite(const std::string& name)
     suite.height = 720;
     suite.shadingParticleCounts = { 1000, 10000, 100000, 300000 };
     suite.gpuShadingParticleCounts = suite.shadingParticleCounts;
-    // 150 measured frames at a 1/15 s step fly the same 10 s of path as 300 at 1/30 s would:
-    // since the placeholder draws real clouds (splats), a frame inside one costs 1-4 s on
-    // llvmpipe at 1280x720, and 300 frames a case took the suite past its 10 minutes.
-    suite.cases = { placeholderCase("placeholder_fine", std::nullopt, fine, 1.0 / 15.0, 150, 0),
-      placeholderCase("placeholder_coarse", "placeholder_fine", coarse, 1.0 / 15.0, 150, 0),
-      placeholderCase("placeholder_fine_msaa4", "placeholder_fine", fine, 1.0 / 15.0, 150, 4) };
+    // The standard flyby (CONTRACTS.md §8): 1,800 frames at 1/30 s; the splat reference renders
+    // every 10th. The placeholder cases of the harness's first version are in the smoke suite
+    // only (their splat frames inside a cloud cost 1-4 s each here).
+    // Measured (llvmpipe, 1280x720): flyby_splats 218 s for the whole flight at load 5 (its 45
+    // inside frames 2.2 s each there, 4.7-5.6 s at load 10); flyby_impostors with the pass's
+    // defaults about 25 min extrapolated from partial runs at load 7-10 (its 443 inside frames
+    // 2.8 s each: the near cloud's splats at full resolution), 211 s for the whole flight with
+    // nearOffscreenScale 0.25 at load 5; the far-field cases 2.5-4 min. So the suite does not fit
+    // CONTRACTS.md §6's 10 minutes with the defaults; the flight is the contract's, and the
+    // decision (near offscreen scale as the default, step, reference stride) is pending.
+    const auto flyby = std::make_shared<SharedField>([] { return makeStandardFlybyField(); });
+    suite.cases = { flybyCase("flyby_splats", std::nullopt, flyby, FlybyRenderer::Splats,
+                      cloudlayer::FLYBY_FRAME_S, 1800, 10),
+      flybyCase("flyby_impostors", "flyby_splats", flyby, FlybyRenderer::Layer,
+        cloudlayer::FLYBY_FRAME_S, 1800, 10) };
+    // The far field (issue #7): 300 frames at 1/30 s (10 s of level flight above the layer); its
+    // splat reference renders 3 of them.
+    constexpr int FAR_FRAMES = 300;
+    const auto far = std::make_shared<SharedField>(
+      [] { return makeFarField(FAR_FRAMES * cloudlayer::FLYBY_FRAME_S); });
+    suite.cases.push_back(flybyCase("farfield_splats", std::nullopt, far, FlybyRenderer::Splats,
+      cloudlayer::FLYBY_FRAME_S, FAR_FRAMES, 100));
+    suite.cases.push_back(flybyCase("farfield_impostors", "farfield_splats", far,
+      FlybyRenderer::Layer, cloudlayer::FLYBY_FRAME_S, FAR_FRAMES, 100));
     return suite;
   }
   return std::nullopt;
+}
+
+BenchSuite selectCases(const BenchSuite& suite, const std::vector<std::string>& caseNames,
+  std::optional<int> maxFrames, int firstFrame, bool withShading)
+{
+  if (firstFrame < 0)
+  {
+    throw cloudlayer::InputError(
+      "sim_demo bench: --first-frame: expected an integer >= 0, found " + std::to_string(firstFrame));
+  }
+  if (maxFrames && *maxFrames < 1)
+  {
+    throw cloudlayer::InputError(
+      "sim_demo bench: --max-frames: expected an integer >= 1, found " + std::to_string(*maxFrames));
+  }
+  std::vector<std::string> wanted = caseNames;
+  for (const std::string& name : caseNames)
+  {
+    const auto it = std::find_if(suite.cases.begin(), suite.cases.end(),
+      [&](const BenchCase& c) { return c.name == name; });
+    if (it == suite.cases.end())
+    {
+      std::string known;
+      for (const BenchCase& c : suite.cases)
+      {
+        known += (known.empty() ? "" : ", ") + c.name;
+      }
+      throw cloudlayer::InputError("sim_demo bench: --cases: expected cases of the " + suite.name +
+        " suite (" + known + "), found '" + cloudlayer::escapeForMessage(name) + "'");
+    }
+    if (it->reference)
+    {
+      wanted.push_back(*it->reference); // references are stateless: one level is enough
+    }
+  }
+  BenchSuite out = suite;
+  out.cases.clear();
+  for (const BenchCase& c : suite.cases)
+  {
+    if (caseNames.empty() || std::find(wanted.begin(), wanted.end(), c.name) != wanted.end())
+    {
+      out.cases.push_back(c);
+      BenchCase& partial = out.cases.back();
+      partial.firstFrame = std::min(firstFrame, c.measuredFrames - 1);
+      partial.measuredFrames = c.measuredFrames - partial.firstFrame;
+      if (maxFrames)
+      {
+        partial.measuredFrames = std::min(partial.measuredFrames, *maxFrames);
+      }
+    }
+  }
+  if (!withShading)
+  {
+    out.shadingParticleCounts.clear();
+    out.gpuShadingParticleCounts.clear();
+  }
+  out.maxFrames = maxFrames;
+  out.partial = true;
+  return out;
+}
+
+void setNearOffscreenScale(BenchSuite& suite, double scale)
+{
+  for (BenchCase& c : suite.cases)
+  {
+    cloudlayer::CloudPassSettings settings = c.passSettings;
+    settings.nearOffscreenScale = scale;
+    cloudlayer::validateCloudPassSettings(settings);
+    c.passSettings = settings;
+  }
+  suite.partial = true;
 }
 
 ordered_json runSuite(const BenchSuite& suite, const cloudlayer::BackendChoice& backend,
@@ -212,6 +394,12 @@ ordered_json runSuite(const BenchSuite& suite, const cloudlayer::BackendChoice& 
   out["height"] = suite.height;
   out["cases"] = ordered_json::array();
   out["shading"] = ordered_json::array();
+  if (suite.partial)
+  {
+    out["partial"] = true;
+    out["max_frames"] = suite.maxFrames ? ordered_json(*suite.maxFrames) : ordered_json(nullptr);
+    out["first_frame"] = suite.cases.empty() ? 0 : suite.cases.front().firstFrame;
+  }
 
   // Reference frames by case name, then by measured-frame index.
   std::map<std::string, std::map<int, Frame>> referenceFrames;
@@ -233,7 +421,7 @@ ordered_json runSuite(const BenchSuite& suite, const cloudlayer::BackendChoice& 
       out["backend"] = std::string(cloudlayer::backendName(context->backend()));
       out["platform"] = info.platform;
     }
-    std::unique_ptr<BenchScene> scene = benchCase.makeScene(context->renderWindow());
+    std::unique_ptr<BenchScene> scene = benchCase.makeScene(context->renderWindow(), benchCase);
 
     const std::map<int, Frame>* reference = nullptr;
     if (benchCase.reference)
@@ -256,12 +444,31 @@ ordered_json runSuite(const BenchSuite& suite, const cloudlayer::BackendChoice& 
     std::vector<double> measuredMs;
     std::vector<double> psnrs;
     std::map<cloudlayer::FlightSegment, SegmentData> segments;
+    CounterSums counterSums;
+    // The frame as PSNR sees it: 8-bit sRGB (CONTRACTS.md §6), encoded here for a linear frame.
+    const auto readComparable = [&] {
+      Frame frame = cloudlayer::vtk::readFrame(context->renderWindow());
+      if (scene->framesAreLinear())
+      {
+        encodeSrgbInPlace(frame.rgb);
+      }
+      return frame;
+    };
+    const auto caseStart = std::chrono::steady_clock::now();
     const int total = benchCase.warmupFrames + benchCase.measuredFrames;
     for (int i = 0; i < total; ++i)
     {
-      // Warm-up frames render the path's first frame; measured frames fly the whole path.
-      const int measuredIndex = i - benchCase.warmupFrames;
-      const double simTime = std::max(0, measuredIndex) * benchCase.simStepS;
+      // Warm-up frames render the path's first frame; measured frames fly the whole path (from
+      // frame firstFrame in a partial run; an index is the frame's number on the whole path).
+      const int measuredIndex = i < benchCase.warmupFrames
+                                  ? -1
+                                  : i - benchCase.warmupFrames + benchCase.firstFrame;
+      const bool compared = measuredIndex >= 0 && measuredIndex % benchCase.referenceEvery == 0;
+      if (measuredIndex >= 0 && benchCase.renderComparedFramesOnly && !compared)
+      {
+        continue; // a stateless reference: this frame is never compared, so never rendered
+      }
+      const double simTime = std::max(benchCase.firstFrame, measuredIndex) * benchCase.simStepS;
       scene->update(simTime);
       const double ms = renderTimedMs(*context);
       if (measuredIndex < 0)
@@ -271,31 +478,41 @@ ordered_json runSuite(const BenchSuite& suite, const cloudlayer::BackendChoice& 
       const cloudlayer::FlightSegment segment = scene->segmentAt(simTime);
       measuredMs.push_back(ms);
       segments[segment].ms.push_back(ms);
-      if (measuredIndex % benchCase.referenceEvery != 0)
+      counterSums.add(scene->counters());
+      if (!compared)
       {
         continue;
       }
+      if (suite.framesDir)
+      {
+        cloudlayer::vtk::writePng(readComparable(),
+          std::filesystem::path(*suite.framesDir) /
+            (benchCase.name + "_" + std::to_string(measuredIndex) + ".png"));
+      }
       if (isReference)
       {
-        referenceFrames[benchCase.name][measuredIndex] = cloudlayer::vtk::readFrame(context->renderWindow());
+        referenceFrames[benchCase.name][measuredIndex] = readComparable();
       }
       if (reference)
       {
         const auto it = reference->find(measuredIndex);
         if (it != reference->end())
         {
-          const Frame frame = cloudlayer::vtk::readFrame(context->renderWindow());
+          const Frame frame = readComparable();
           const double psnr = cloudlayer::psnrDb(frame.view(), it->second.view());
           psnrs.push_back(psnr);
           segments[segment].psnr.push_back(psnr);
         }
       }
     }
+    const double caseSeconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - caseStart).count();
 
     ordered_json c;
     c["name"] = benchCase.name;
     c["reference"] = benchCase.reference ? ordered_json(*benchCase.reference) : ordered_json(nullptr);
     c["frames"] = benchCase.measuredFrames;
+    c["rendered_frames"] = measuredMs.size();
     c["frame_ms"] = summaryJson(measuredMs);
     ordered_json segs = ordered_json::object();
     for (cloudlayer::FlightSegment s : { cloudlayer::FlightSegment::Outside,
@@ -314,17 +531,20 @@ ordered_json runSuite(const BenchSuite& suite, const cloudlayer::BackendChoice& 
     c["reference_every"] = benchCase.referenceEvery;
     c["clouds"] = scene->clouds();
     c["particles"] = scene->particles();
-    c["counters"] = scene->counters();
+    c["counters"] = counterSums.json();
     c["sim_step_s"] = benchCase.simStepS;
     c["warmup_frames"] = benchCase.warmupFrames;
     c["multisamples"] = benchCase.multiSamples;
     c["frame_ms_series"] = measuredMs;
+    c["case_seconds"] = caseSeconds;
+    c["scene"] = scene->describe();
     out["cases"].push_back(c);
     if (progress)
     {
       std::ostringstream line;
       line << std::fixed << std::setprecision(1) << benchCase.name << ": p50 "
-           << c["frame_ms"]["p50"].get<double>() << " ms";
+           << c["frame_ms"]["p50"].get<double>() << " ms over " << measuredMs.size()
+           << " frames (" << caseSeconds << " s)";
       if (!psnrs.empty())
       {
         line << ", PSNR " << c["psnr_db"].get<double>() << " dB vs " << *benchCase.reference;
@@ -503,6 +723,82 @@ double fittedGrowthExponent(const ordered_json& shadingRows, const std::string& 
   return n >= 2 && denominator > 0.0 ? (n * sxy - sx * sy) / denominator : std::nan("");
 }
 
+namespace
+{
+const ordered_json* findCase(const ordered_json& bench, const std::string& name)
+{
+  for (const auto& c : bench["cases"])
+  {
+    if (c["name"] == name)
+    {
+      return &c;
+    }
+  }
+  return nullptr;
+}
+
+// Issue #7's targets for a cloud-pass case against its splat reference, per segment, from one
+// run: the mean frame-time ratio, the mean PSNR and the case's p99/p50.
+std::string cloudPassTargetsMarkdown(const ordered_json& bench)
+{
+  std::ostringstream md;
+  md << std::fixed << std::setprecision(2);
+  bool header = false;
+  for (const auto& c : bench["cases"])
+  {
+    if (c["reference"].is_null())
+    {
+      continue;
+    }
+    const ordered_json* ref = findCase(bench, c["reference"].get<std::string>());
+    if (!ref || (*ref)["scene"].is_null() || c["scene"].is_null())
+    {
+      continue; // targets apply to the flyby scenes (splat reference, cloud pass case)
+    }
+    for (const char* segment : { "outside", "approach", "inside" })
+    {
+      const auto& mine = c["segments"][segment];
+      const auto& theirs = (*ref)["segments"][segment];
+      if (mine["frame_ms"].is_null() || theirs["frame_ms"].is_null())
+      {
+        continue;
+      }
+      if (!header)
+      {
+        md << "## Cloud pass against its splat reference (issue #7's targets)\n\n"
+              "| case | segment | frames (case / reference) | mean ms (case / reference) | "
+              "faster | PSNR dB | p99/p50 |\n|---|---|---|---|---|---|---|\n";
+        header = true;
+      }
+      const double a = mine["frame_ms"]["mean"].get<double>();
+      const double b = theirs["frame_ms"]["mean"].get<double>();
+      md << "| " << c["name"].get<std::string>() << " | " << segment << " | " << mine["frames"]
+         << " / " << theirs["frames"] << " | " << a << " / " << b << " | " << std::setprecision(1)
+         << b / a << "x | "
+         << std::setprecision(1);
+      if (mine["psnr_db"].is_null())
+      {
+        md << "—";
+      }
+      else
+      {
+        md << mine["psnr_db"].get<double>();
+      }
+      md << " | " << std::setprecision(2)
+         << mine["frame_ms"]["p99"].get<double>() / mine["frame_ms"]["p50"].get<double>() << " |\n";
+    }
+  }
+  if (header)
+  {
+    md << "\nTargets (issue #7, llvmpipe): `outside` at least 10x faster than the splats (mean "
+          "frame time), PSNR at least 35 dB, p99 at most 2.5x p50; `inside` at least 3x faster than "
+          "full-resolution splats at PSNR at least 30 dB. The reference renders only its compared "
+          "frames, so its means are over those.\n\n";
+  }
+  return md.str();
+}
+} // namespace
+
 std::string benchReportMarkdown(const ordered_json& bench, const std::vector<std::string>& plots,
   const std::string& plotProblem)
 {
@@ -524,7 +820,11 @@ std::string benchReportMarkdown(const ordered_json& bench, const std::vector<std
     const auto& f = c["frame_ms"];
     md << "| " << c["name"].get<std::string>() << " | "
        << (c["reference"].is_null() ? std::string("—") : c["reference"].get<std::string>()) << " | "
-       << c["frames"] << " | " << f["mean"].get<double>() << " | " << f["p50"].get<double>()
+       << c["frames"]
+       << (c.contains("rendered_frames") && c["rendered_frames"] != c["frames"]
+              ? " (" + c["rendered_frames"].dump() + " rendered)"
+              : std::string())
+       << " | " << f["mean"].get<double>() << " | " << f["p50"].get<double>()
        << " | " << f["p95"].get<double>() << " | " << f["p99"].get<double>() << " | "
        << f["max"].get<double>() << " | ";
     if (c["psnr_db"].is_null())
@@ -568,6 +868,7 @@ std::string benchReportMarkdown(const ordered_json& bench, const std::vector<std
     }
     md << "\n\n";
   }
+  md << cloudPassTargetsMarkdown(bench);
   if (!bench["shading"].empty())
   {
     md << "## Shading preprocess (pass 1)\n\n| method | particles | ms (median) | raster | gamma sr "

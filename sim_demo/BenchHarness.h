@@ -1,8 +1,9 @@
 #pragma once
 // The benchmark harness behind `sim_demo bench` (CONTRACTS.md §6): cases flown with a fixed
 // simulation step, warm-up frames excluded, frame time from Render() to glFinish(), flight
-// segments, and PSNR against a reference case's frames. Later issues add cases (shading rows,
-// the standard flyby) through BenchCase and BenchScene.
+// segments, PSNR against a reference case's frames (a stateless splat reference renders only the
+// frames that are compared), the cloud pass's counters per case. Cases: the placeholder scene
+// (smoke), the standard flyby and the far field (StandardFlybyScene.h), the shading rows.
 #include <functional>
 #include <memory>
 #include <optional>
@@ -12,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cloudlayer/Backend.h"
+#include "cloudlayer/CloudPassSettings.h"
 #include "cloudlayer/FlightSegments.h"
 
 class vtkRenderWindow;
@@ -28,8 +30,15 @@ public:
   virtual cloudlayer::FlightSegment segmentAt(double simTimeS) const = 0;
   virtual int clouds() const = 0;
   virtual long long particles() const = 0;
-  /// Per-frame counters (CONTRACTS.md §7) of the last frame; empty until the cloud pass exists.
+  /// Counters (CONTRACTS.md §7) of the last frame (numbers by name; `reshades` counted since the
+  /// scene was made); empty when the scene's pass has none. bench.json gets their means over the
+  /// rendered measured frames, and the last `reshades` (the total).
   virtual nlohmann::ordered_json counters() const { return nlohmann::ordered_json::object(); }
+  /// Whether the frame holds linear values (exposure x radiance) that PSNR must see sRGB-encoded
+  /// (CONTRACTS.md §6: PSNR on 8-bit sRGB); false for a scene drawn in display values.
+  virtual bool framesAreLinear() const { return false; }
+  /// What bench.json records about the scene (`scene`), or null.
+  virtual nlohmann::ordered_json describe() const { return nullptr; }
 };
 
 struct BenchCase
@@ -40,8 +49,16 @@ struct BenchCase
   int warmupFrames = 10;
   int measuredFrames = 300;
   int referenceEvery = 10; ///< compare every Nth measured frame with the reference
+  /// A stateless reference (direct splats) renders only the frames that are compared, every
+  /// referenceEvery-th measured frame (CONTRACTS.md §6); its frame times are of those frames.
+  bool renderComparedFramesOnly = false;
+  /// A partial run's first measured frame on the path (selectCases); 0 for the suites.
+  int firstFrame = 0;
   int multiSamples = 0;
-  std::function<std::unique_ptr<BenchScene>(vtkRenderWindow*)> makeScene;
+  /// Settings of the cloud pass, for the cases drawn by vtkCloudLayerPass (its defaults unless
+  /// a partial run changes them).
+  cloudlayer::CloudPassSettings passSettings;
+  std::function<std::unique_ptr<BenchScene>(vtkRenderWindow*, const BenchCase&)> makeScene;
 };
 
 struct BenchSuite
@@ -54,6 +71,12 @@ struct BenchSuite
   std::vector<std::size_t> shadingParticleCounts;
   /// The counts among those that also get the GPU read-back rows (gl_readback_u8, _f32).
   std::vector<std::size_t> gpuShadingParticleCounts;
+  /// Set by selectCases: the measured-frame cap of a partial run (bench.json `max_frames`).
+  std::optional<int> maxFrames;
+  bool partial = false; ///< selectCases ran: bench.json says `partial: true`
+  /// When set, every compared frame (sRGB, as PSNR sees it) is written there as
+  /// `<case>_<measured index>.png`, outside the timed part.
+  std::optional<std::string> framesDir;
 };
 
 /// The `shading` rows of bench.json (CONTRACTS.md §6): per count, `cpu_float` (the CPU path) and,
@@ -73,6 +96,18 @@ double fittedGrowthExponent(const nlohmann::ordered_json& shadingRows,
 
 /// The suites by name ("smoke", "standard"); std::nullopt for an unknown name.
 std::optional<BenchSuite> makeSuite(const std::string& name);
+
+/// A partial run for timing a few cases (not the suite's contract): only the cases named in
+/// `caseNames` (all when empty) and the references they need, each flying at most `maxFrames`
+/// measured frames (when set, >= 1) from its frame `firstFrame` (>= 0; clamped to the case's
+/// last), without the shading rows unless `withShading`. Throws InputError for a name that is
+/// not one of the suite's cases or a bad frame count.
+BenchSuite selectCases(const BenchSuite& suite, const std::vector<std::string>& caseNames,
+  std::optional<int> maxFrames, int firstFrame, bool withShading);
+
+/// A partial run whose cloud-pass cases use `scale` as CloudPassSettings::nearOffscreenScale
+/// (validated: InputError).
+void setNearOffscreenScale(BenchSuite& suite, double scale);
 
 /// Runs every case of `suite` and returns bench.json's content. `progress` gets one line per case.
 nlohmann::ordered_json runSuite(const BenchSuite& suite, const cloudlayer::BackendChoice& backend,
