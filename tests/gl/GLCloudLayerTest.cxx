@@ -115,7 +115,7 @@ cloudlayer::CloudPassSettings pinned(cloudlayer::CloudPassMode mode)
   s.hysteresisM = 50.0;
   s.crossFadeSeconds = 0.0; // instant (default 0.5): counters per state; crossing test: both
   s.nearFadeDistanceM = 0.0;
-  s.nearOffscreenScale = 1.0; // (default 0.5) full resolution: the tests compare with splats
+  s.nearOffscreenScale = 1.0; // (default 0.25) full resolution: the tests compare with splats
   s.outOfViewFrames = 100;
   return s;
 }

@@ -17,7 +17,7 @@ TEST(CloudPassSettings, DefaultsAreValidAndDocumented)
   EXPECT_EQ(s.impostorToleranceDeg, 0.125);
   EXPECT_EQ(s.switchDistanceM, 200.0);
   EXPECT_EQ(s.outOfViewFrames, 100);
-  EXPECT_EQ(s.nearOffscreenScale, 0.5);
+  EXPECT_EQ(s.nearOffscreenScale, 0.25);
   EXPECT_EQ(s.drawModeRule().switchDistanceM, s.switchDistanceM);
   EXPECT_EQ(parseCloudPassMode("impostors"), CloudPassMode::Impostors);
   EXPECT_EQ(parseCloudPassMode("splats"), CloudPassMode::Splats);

@@ -53,11 +53,14 @@ struct CloudPassSettings
   /// Resolution scale of the offscreen target the splat clouds of modes auto and impostors (the
   /// near ones) render into, composited back over the frame: 1 (full resolution, drawn
   /// directly), 0.5 or 0.25. Mode splats, the reference, always draws at full resolution.
-  /// Default 0.5: measured inside a cloud of a 100-cloud field (1000 particles each) at 1280x720
-  /// on llvmpipe, medians of 10 frames after 15: 4.6x faster than all clouds as full-resolution
-  /// splats at 52.8 dB against them (scale 1: 1.6x, 71.8 dB; 0.25: 9.3x, 52.6 dB;
-  /// cloud_layer_measure --inside).
-  double nearOffscreenScale = 0.5;
+  /// Default 0.25: measured inside a cloud of a 100-cloud field (1000 particles each) at 1280x720
+  /// on llvmpipe, medians of 10 frames after 15, against all clouds as full-resolution splats:
+  /// 0.25 9.3x faster at 52.6 dB, 0.5 4.6x at 52.8 dB, 1 1.6x at 71.8 dB
+  /// (cloud_layer_measure --inside); in the standard flyby's inside frames 750-779, 0.25 11.8x at
+  /// 53.7 dB, 0.5 5.2x at 54.8 dB. A quarter costs half the time of a half for a tenth of a dB to
+  /// a dB, far above the inside segment's 30 dB target; a cloud's splats are soft (a particle
+  /// spans many pixels), so the bilinear up-sampling loses little.
+  double nearOffscreenScale = 0.25;
   /// Frames out of view after which a cloud returns its impostor texture, in [1, 1e6]. Default
   /// 100 (SkyWorks).
   int outOfViewFrames = DEFAULT_OUT_OF_VIEW_FRAMES;
