@@ -18,6 +18,7 @@
 #include <vtkRenderWindow.h>
 #include <vtkSphereSource.h>
 
+#include "cloudlayer/AirRefreshRule.h"
 #include "cloudlayer/CloudLight.h"
 #include "cloudlayer/Ephemeris.h"
 #include "cloudlayer/FlightPathFile.h"
@@ -243,7 +244,8 @@ FlownScene::FlownScene(const cloudlayer::Scene& scene,
   }
 
   // Clouds, in the render frame.
-  mClouds = vtkSmartPointer<vtkCloudSplatPass>::New();
+  mClouds = vtkSmartPointer<vtkCloudLayerPass>::New();
+  setCloudMode(options.cloudMode);
   double farthest = groundHalf;
   const glm::dvec3 eye0 = start.position;
   for (const ShadedCloud& cloud : shaded)
@@ -375,6 +377,11 @@ void FlownScene::hazeClouds(const glm::dvec3& eye)
     return; // no clouds in the pass (setCloudsVisible)
   }
   const double altitude = mScene.origin.heightM + std::max(0.0, eye.z);
+  const bool fresh = mAppliedEyes.size() != mCloudEyes.size(); // clouds (re-)added
+  if (fresh)
+  {
+    mAppliedEyes = mCloudEyes;
+  }
   for (std::size_t k = 0; k < mCloudEyes.size(); ++k)
   {
     const glm::dvec3 toCloud = mBounds[k].centre - eye;
@@ -388,8 +395,28 @@ void FlownScene::hazeClouds(const glm::dvec3& eye)
       settings.airTransmittance = glm::vec3(air.transmittance);
       settings.airLight = glm::vec3(air.inScattered);
     }
-    mClouds->SetCloudEyeSettings(int(k), settings);
+    // Setting the eye settings recaptures the cloud's impostor: only when the air changed by
+    // more than half a code of the frame (AirRefreshRule.h) since it was last given.
+    if (fresh ||
+      cloudlayer::needsAirRefresh(mAppliedEyes[k].airTransmittance, mAppliedEyes[k].airLight,
+        settings.airTransmittance, settings.airLight, mClouds->GetExposure()))
+    {
+      mClouds->SetCloudEyeSettings(int(k), settings);
+      mAppliedEyes[k] = settings;
+    }
   }
+}
+
+void FlownScene::setCloudMode(cloudlayer::CloudPassMode mode)
+{
+  cloudlayer::CloudPassSettings settings = mClouds->GetSettings();
+  settings.mode = mode;
+  mClouds->SetSettings(settings);
+}
+
+cloudlayer::CloudPassMode FlownScene::cloudMode() const
+{
+  return mClouds->GetSettings().mode;
 }
 
 // The ground's vertex colours: the lit ground (a Lambertian of GROUND_ALBEDO under the light at
@@ -497,6 +524,7 @@ void FlownScene::relight(const cloudlayer::UtcTime& utc)
 void FlownScene::addClouds()
 {
   mClouds->RemoveAllClouds();
+  mAppliedEyes.clear();
   if (!mCloudsVisible)
   {
     return;

@@ -1,6 +1,7 @@
 #pragma once
 // A scene file (cloudlayer/SceneFile.h) made into a VTK scene for `sim_demo run SCENE`: its
-// weather's clouds around the camera track (cloudlayer/SceneClouds.h) drawn by vtkCloudSplatPass,
+// weather's clouds around the camera track (cloudlayer/SceneClouds.h) drawn by vtkCloudLayerPass
+// (impostors, splats for the clouds the camera is in or near; FlownSceneOptions::cloudMode),
 // a flat ground at the scene's elevation, its objects as boxes and spheres, the sky behind them
 // per pixel from SkyModel with the sun's and moon's discs (SkyDome.h, drawn by
 // cloudlayer::vtk::SkyBackground), aerial perspective on the clouds (EyeScatteringSettings'
@@ -40,7 +41,8 @@
 #include "cloudlayer/GroundHaze.h"
 #include "cloudlayer/SkyDome.h"
 #include "cloudlayer/vtk/SkyBackground.h"
-#include "cloudlayer/vtk/vtkCloudSplatPass.h"
+#include "cloudlayer/CloudPassSettings.h"
+#include "cloudlayer/vtk/vtkCloudLayerPass.h"
 
 
 namespace sim_demo
@@ -63,9 +65,13 @@ struct FlownSceneOptions
   /// Meter the exposure from rendered frames (FrameMetering.h; two renders at construction).
   /// Off: autoExposure alone (the light at the camera), as before the sky work.
   bool meterExposure = true;
+  /// How vtkCloudLayerPass draws the clouds (CloudPassSettings::mode; its other settings are the
+  /// pass's defaults): auto (impostors, splats near and in clouds), splats (every cloud as
+  /// splats, the reference) or impostors.
+  cloudlayer::CloudPassMode cloudMode = cloudlayer::CloudPassMode::Auto;
 };
 
-/// The frame is linear (exposure x radiance, clamped, as vtkCloudSplatPass composites it); the
+/// The frame is linear (exposure x radiance, clamped, as vtkCloudLayerPass composites it); the
 /// PNGs get the sRGB transfer (SrgbTransfer.h) on read-back, code by code.
 void encodeSrgbInPlace(std::vector<std::uint8_t>& linearCodes);
 
@@ -126,7 +132,11 @@ public:
   glm::dvec3 cameraPosition(double simTimeS) const;
   cloudlayer::FlightSegment segmentAt(double simTimeS) const;
 
-  vtkCloudSplatPass* clouds() const { return mClouds; }
+  /// The cloud pass's mode (FlownSceneOptions::cloudMode at construction).
+  void setCloudMode(cloudlayer::CloudPassMode mode);
+  cloudlayer::CloudPassMode cloudMode() const;
+
+  vtkCloudLayerPass* clouds() const { return mClouds; }
   vtkRenderer* renderer() const { return mRenderer; }
   std::size_t cloudCount() const { return mShaded; }
   std::size_t particleCount() const;
@@ -160,9 +170,11 @@ private:
   mutable std::unique_ptr<cloudlayer::FloatingOrigin> mOrigin;
   vtkWeakPointer<vtkRenderWindow> mWindow;
   vtkSmartPointer<vtkRenderer> mRenderer;
-  vtkSmartPointer<vtkCloudSplatPass> mClouds;
+  vtkSmartPointer<vtkCloudLayerPass> mClouds;
   std::vector<cloudlayer::OrientedBox> mBounds;
   std::vector<cloudlayer::EyeScatteringSettings> mCloudEyes; // as shaded, before the air
+  // The air each cloud was last given (AirRefreshRule.h); empty: none yet (after AddCloud).
+  std::vector<cloudlayer::EyeScatteringSettings> mAppliedEyes;
   cloudlayer::SkyDomeLights mLights;
   cloudlayer::CloudLight mLightAtCamera;
   std::unique_ptr<cloudlayer::SkyDome> mDome;

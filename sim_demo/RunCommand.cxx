@@ -12,6 +12,8 @@
 #include <nlohmann/json.hpp>
 #include <vtkRenderWindow.h>
 
+#include "cloudlayer/CloudPassCounters.h"
+#include "cloudlayer/CloudPassSettings.h"
 #include "cloudlayer/ContactSheet.h"
 #include "cloudlayer/Errors.h"
 #include "cloudlayer/FrameStatistics.h"
@@ -54,7 +56,9 @@ CommandSpec runSpec()
       { "--utc", "TIME[,TIME...]", "light the scene for this UTC time (YYYY-MM-DDTHH:MM:SSZ) instead of\n"
         "its start; several times: one frame each, side by side in DIR/montage.png" },
       { "--max-clouds", "N", "clouds drawn, nearest the camera first, 1..10000 (default 24)" },
-      { "--particles", "N", "particles per cloud, 1..100000 (default 600)" } },
+      { "--particles", "N", "particles per cloud, 1..100000 (default 600)" },
+      { "--clouds", "MODE", "how vtkCloudLayerPass draws the clouds: auto (default: impostors, splats "
+        "in and near clouds), splats (the reference) or impostors" } },
     1, "SCENE" };
 }
 
@@ -141,6 +145,16 @@ int runCommand(const Args& args)
   }
   sceneOptions.budget.maxClouds = std::size_t(parsed.intValue("--max-clouds", 24, 1, 10000));
   sceneOptions.budget.particlesPerCloud = std::size_t(parsed.intValue("--particles", 600, 1, 100000));
+  if (const auto mode = parsed.value("--clouds"))
+  {
+    const auto parsedMode = cloudlayer::parseCloudPassMode(*mode);
+    if (!parsedMode)
+    {
+      throw cloudlayer::InputError(
+        "sim_demo run: --clouds: expected auto, splats or impostors, found '" + *mode + "'");
+    }
+    sceneOptions.cloudMode = *parsedMode;
+  }
 
   cloudlayer::vtk::RenderContextOptions options;
   options.width = width;
@@ -157,14 +171,23 @@ int runCommand(const Args& args)
   }
 
   FlownScene scene(sceneFile, context->renderWindow(), sceneOptions);
+  // The pass's cross-fades step with the simulation (reproducible runs), not the wall clock.
+  scene.clouds()->SetFrameSeconds(stepS);
   std::cerr << "sim_demo run: " << scene.cloudCount() << " clouds, " << scene.particleCount()
             << " particles; sun " << scene.sunElevationDeg() << " deg, light " << scene.lightSource()
             << ", exposure " << scene.exposure() << " (light alone " << scene.lightExposure()
             << "); sky update " << scene.skyTableMs() << " ms table + " << scene.skyFacesMs()
             << " ms faces\n";
   std::ostringstream csv;
-  csv << "frame,sim_time_s,frame_ms,segment,camera_x_m,camera_y_m,camera_z_m,png,"
-         "particles_splatted,sorts,cloud_pass_ms\n";
+  // The cloud pass's counters of each frame (CONTRACTS.md §7), as columns after the frame's.
+  csv << "frame,sim_time_s,frame_ms,segment,camera_x_m,camera_y_m,camera_z_m,png";
+  for (const auto& [name, value] : cloudlayer::CloudPassCounters{}.fields())
+  {
+    csv << ',' << name;
+  }
+  csv << '\n';
+  std::map<std::string, double, std::less<>> counterSums;
+  cloudlayer::CloudPassCounters lastCounters;
   std::vector<double> allMs;
   std::map<std::string, std::vector<double>> segmentMs;
   std::vector<std::string> written;
@@ -195,7 +218,6 @@ int runCommand(const Args& args)
   {
     const double t = i * stepS;
     scene.update(t);
-    const std::size_t sortsBefore = scene.clouds()->GetSorts();
     const double ms = renderTimedMs(*context);
     const std::string segment(cloudlayer::flightSegmentName(scene.segmentAt(t)));
     std::string png;
@@ -232,9 +254,14 @@ int runCommand(const Args& args)
     segmentMs[segment].push_back(ms);
     const auto eye = scene.cameraPosition(t);
     csv << i << ',' << t << ',' << ms << ',' << segment << ',' << eye.x << ',' << eye.y << ','
-        << eye.z << ',' << png << ',' << scene.clouds()->GetParticlesSplatted() << ','
-        << (scene.clouds()->GetSorts() - sortsBefore) << ',' << scene.clouds()->GetCloudPassMs()
-        << '\n';
+        << eye.z << ',' << png;
+    lastCounters = scene.clouds()->GetCounters();
+    for (const auto& [name, value] : lastCounters.fields())
+    {
+      csv << ',' << value;
+      counterSums[std::string(name)] += value;
+    }
+    csv << '\n';
   }
   writeText((out / "frames.csv").string(), csv.str());
   if (video)
@@ -277,6 +304,8 @@ int runCommand(const Args& args)
   json["particles"] = scene.particleCount();
   json["sun_elevation_deg"] = scene.sunElevationDeg();
   json["exposure"] = scene.exposure();
+  const std::string cloudMode(cloudlayer::cloudPassModeName(scene.cloudMode()));
+  json["cloud_mode"] = cloudMode;
   json["warmup_frames"] = warmup;
   json["frame_ms"] = { { "mean", summary.mean }, { "p50", summary.p50 }, { "p95", summary.p95 },
     { "p99", summary.p99 }, { "max", summary.max } };
@@ -286,6 +315,15 @@ int runCommand(const Args& args)
     segs[name] = { { "frames", ms.size() } };
   }
   json["segments"] = segs;
+  // The cloud pass's counters (CONTRACTS.md §7's names): means per frame over all frames, but
+  // reshades, which the pass counts since construction, as its total after the last frame.
+  ordered_json counters = ordered_json::object();
+  for (const auto& [name, value] : lastCounters.fields())
+  {
+    counters[std::string(name)] =
+      name == "reshades" ? value : counterSums[std::string(name)] / double(frames);
+  }
+  json["counters"] = counters;
   json["pngs"] = written;
   json["contact_sheet"] = "contact_sheet.png";
   json["contact_sheet_frames"] = sheetFrames;
@@ -324,8 +362,15 @@ int runCommand(const Args& args)
   md << "\n\nScene " << scenePath.string() << ": " << scene.cloudCount() << " clouds of its weather ("
      << scene.particleCount() << " particles, shaded on the CPU for the "
      << scene.lightSource() << " at " << scene.sunElevationDeg()
-     << " deg sun elevation, drawn as splats by vtkCloudSplatPass), exposure " << scene.exposure()
-     << ".\n\n";
+     << " deg sun elevation, drawn by vtkCloudLayerPass in mode " << cloudMode
+     << "), exposure " << scene.exposure() << ".\n\n";
+  md << "Cloud pass counters (CONTRACTS.md §7), mean per frame over all " << frames
+     << " frames (reshades: the total; frames.csv has each frame's):\n\n| counter | mean |\n|---|---|\n";
+  for (const auto& [name, value] : counters.items())
+  {
+    md << "| " << name << " | " << value.get<double>() << " |\n";
+  }
+  md << "\n";
   for (const std::string& p : plots.files)
   {
     md << "![" << p << "](" << p << ")\n\n";

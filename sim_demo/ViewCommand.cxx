@@ -31,6 +31,8 @@
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
 
+#include "cloudlayer/CloudPassCounters.h"
+#include "cloudlayer/CloudPassSettings.h"
 #include "cloudlayer/Errors.h"
 #include "cloudlayer/FreeFlightCamera.h"
 #include "cloudlayer/FrameStatistics.h"
@@ -127,6 +129,7 @@ public:
     mOverlay->GetTextProperty()->SetBackgroundOpacity(0.45);
     mOverlay->GetTextProperty()->SetVerticalJustificationToTop();
     mScene.renderer()->AddActor2D(mOverlay);
+    mImpostors = mScene.cloudMode() != cloudlayer::CloudPassMode::Splats;
     resetCamera();
   }
 
@@ -350,10 +353,16 @@ private:
               << fixed(mScene.lastShadingMs(), 0) << " ms)\n";
   }
 
-  // The impostor pass (vtkCloudLayerPass, issue #7) is not part of this build: the toggle is
-  // in the key map and lands here. INTEGRATION POINT: when the pass exists, switch FlownScene
-  // between it and vtkCloudSplatPass here, and return true.
-  bool setImpostors(bool /*on*/) { return false; }
+  // The I key: vtkCloudLayerPass between auto (impostors, splats in and near clouds) and splats
+  // (every cloud as splats, the reference). Returns true (the pass can always switch).
+  bool setImpostors(bool on)
+  {
+    mScene.setCloudMode(on ? cloudlayer::CloudPassMode::Auto : cloudlayer::CloudPassMode::Splats);
+    std::cout << "view: clouds drawn as "
+              << (on ? "impostors (mode auto: splats in and near clouds)" : "splats (mode splats)")
+              << "\n";
+    return true;
+  }
 
   void handlePress(ViewerAction action)
   {
@@ -413,11 +422,6 @@ private:
         {
           mImpostors = !mImpostors;
         }
-        else
-        {
-          std::cout << "view: impostors: not available yet (the impostor pass vtkCloudLayerPass, "
-                       "issue #7, is not in this build); drawing splats\n";
-        }
         break;
       case ViewerAction::ToggleClouds:
         mScene.setCloudsVisible(!mScene.cloudsVisible());
@@ -447,23 +451,25 @@ private:
     const int* size = mContext.renderWindow()->GetSize();
     mOverlay->GetTextProperty()->SetFontSize(std::clamp(size[1] / 40, 9, 20));
     mOverlay->SetDisplayPosition(6, size[1] - 6);
-    vtkCloudSplatPass* clouds = mScene.clouds();
+    const cloudlayer::CloudPassCounters c = mScene.clouds()->GetCounters();
     const cloudlayer::FreeFlightAttitude a = cloudlayer::freeFlightAttitude(mCamera);
     const double lastMs = mFrameMs.empty() ? 0.0 : mFrameMs.back();
     std::ostringstream text;
     text << "frame " << fixed(lastMs, 1) << " ms (" << fixed(lastMs > 0 ? 1000.0 / lastMs : 0.0, 1)
          << " fps)  clouds " << (mScene.cloudsVisible() ? mScene.cloudCount() : 0)
-         << "  particles_splatted " << clouds->GetParticlesSplatted()
-         << "\ncloud_pass_ms " << fixed(clouds->GetCloudPassMs(), 2)
-         << "  sorts " << clouds->GetSorts() << "  shading_ms "
-         << fixed(mScene.lastShadingMs(), 0) << "\n"
+         << "  impostors_drawn " << c.impostors_drawn << "  splat_clouds " << c.splat_clouds
+         << "\nparticles_splatted " << c.particles_splatted << "  impostors_regenerated "
+         << c.impostors_regenerated << "  texture_bytes " << c.texture_bytes
+         << "\ncloud_pass_ms " << fixed(c.cloud_pass_ms, 2) << "  shading_ms "
+         << fixed(c.shading_ms, 2) << "  sorts " << c.sorts << "  reshades " << c.reshades
+         << "  re-light " << fixed(mScene.lastShadingMs(), 0) << " ms\n"
          << cloudlayer::formatUtcTime(mClockUtc).substr(0, 19) << "Z  sun " << fixed(mScene.sunElevationDeg(), 1)
          << " deg (" << mScene.lightSource() << ")  exposure " << fixed(mScene.exposure(), 2) << "\n"
          << (mFollowPath ? "path t " + fixed(mPathTimeS, 1) + " s" : std::string("free flight"))
          << "  " << fixed(mCamera.speedMps, 0) << " m/s  height " << fixed(mCamera.positionM.z, 0)
          << " m  hdg " << fixed(a.headingDeg, 0) << " pitch " << fixed(a.pitchDeg, 0) << " roll "
          << fixed(a.rollDeg, 0) << "\n"
-         << (mImpostors ? "impostors" : "splats") << "   C: counters  H: keys";
+         << (mImpostors ? "impostors (auto)" : "splats") << "   C: counters  H: keys";
     mOverlay->SetInput(text.str().c_str());
   }
 
