@@ -33,6 +33,9 @@ grep -q "T19:30:00\.[0-9]*Z: sun" "$out/later.log" || { echo "no re-light to 19:
 # the sun has moved half a degree (every second frame or so).
 view clock --keys "c,wait:3" --time-rate 3600
 grep -q "^view: 2024-07-14T13:3[0-9]:.*re-lit in" "$out/clock.log" || { echo "the clock did not re-light:"; cat "$out/clock.log"; exit 1; }
+# The I key: the cloud pass from auto (impostors, the default) to splats (the reference).
+view splats --keys "c,i,wait:2"
+grep -q "^view: clouds drawn as splats" "$out/splats.log" || { echo "I did not switch to splats:"; cat "$out/splats.log"; exit 1; }
 # The counters overlay on (the default) and off.
 view counters --keys "wait:3"
 grep -q ", 4 frames" "$out/counters.log" || { echo "unexpected frame count:"; cat "$out/counters.log"; exit 1; }
@@ -41,6 +44,11 @@ echo "clouds.png is not blank:"
 "$check" not-blank "$out/clouds.png" 8
 echo "the clouds change part of the frame (clouds.png against no_clouds.png):"
 "$check" differ "$out/clouds.png" "$out/no_clouds.png" 0.03 0.9
+# Impostors look like the splats they stand for: at most 5% of the pixels differ by more than 8
+# codes (measured 2.1% at this size and frame, most of it the nearest cloud, drawn as splats by
+# the pass while its impostor waits for the capture budget).
+echo "splats (I) and impostors (the default) look alike (splats.png against clouds.png):"
+"$check" differ "$out/splats.png" "$out/clouds.png" 0 0.05
 echo "six hours later the sky, the ground and the clouds are lit differently (later.png against clouds.png):"
 "$check" differ "$out/later.png" "$out/clouds.png" 0.5 1.0
 echo "the counters overlay changes the top of the frame only (counters.png against clouds.png):"
