@@ -15,14 +15,17 @@ void checkNonNegative(double value, const char* name)
 {
   if (!std::isfinite(value) || value < 0.0)
   {
-    throw InputError(std::string("air refresh: ") + name + ": expected a finite number >= 0, found " +
-      std::to_string(value));
+    throw InputError(std::string("air refresh: ") + name +
+                     ": expected a finite number >= 0, found " + std::to_string(value));
   }
 }
 } // namespace
 
-double airPixelChangeBound(const glm::vec3& appliedTransmittance, const glm::vec3& appliedLight,
-  const glm::vec3& transmittance, const glm::vec3& light, double exposure)
+double airPixelChangeBound(const glm::vec3& appliedTransmittance,
+  const glm::vec3& appliedLight,
+  const glm::vec3& transmittance,
+  const glm::vec3& light,
+  double exposure)
 {
   checkNonNegative(exposure, "exposure");
   double bound = 0.0;
@@ -40,8 +43,12 @@ double airPixelChangeBound(const glm::vec3& appliedTransmittance, const glm::vec
   return bound;
 }
 
-bool needsAirRefresh(const glm::vec3& appliedTransmittance, const glm::vec3& appliedLight,
-  const glm::vec3& transmittance, const glm::vec3& light, double exposure, double tolerance)
+bool needsAirRefresh(const glm::vec3& appliedTransmittance,
+  const glm::vec3& appliedLight,
+  const glm::vec3& transmittance,
+  const glm::vec3& light,
+  double exposure,
+  double tolerance)
 {
   checkNonNegative(tolerance, "tolerance");
   const double bound =

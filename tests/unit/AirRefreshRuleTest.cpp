@@ -71,14 +71,20 @@ TEST(AirRefreshRule, SlowDriftAgainstTheAppliedAirIsBoundedByTheTolerance)
 TEST(AirRefreshRule, NonFiniteAirRefreshesBadExposureOrToleranceThrows)
 {
   const float nan = std::numeric_limits<float>::quiet_NaN();
-  EXPECT_TRUE(needsAirRefresh(glm::vec3(1.0f), glm::vec3(0.0f), glm::vec3(nan), glm::vec3(0.0f), 1.0));
-  EXPECT_THROW(needsAirRefresh(glm::vec3(1.0f), glm::vec3(0.0f), glm::vec3(1.0f), glm::vec3(0.0f), -1.0),
+  EXPECT_TRUE(
+    needsAirRefresh(glm::vec3(1.0f), glm::vec3(0.0f), glm::vec3(nan), glm::vec3(0.0f), 1.0));
+  EXPECT_THROW(
+    needsAirRefresh(glm::vec3(1.0f), glm::vec3(0.0f), glm::vec3(1.0f), glm::vec3(0.0f), -1.0),
     InputError);
-  EXPECT_THROW(airPixelChangeBound(glm::vec3(1.0f), glm::vec3(0.0f), glm::vec3(1.0f), glm::vec3(0.0f),
+  EXPECT_THROW(airPixelChangeBound(glm::vec3(1.0f),
+                 glm::vec3(0.0f),
+                 glm::vec3(1.0f),
+                 glm::vec3(0.0f),
                  std::numeric_limits<double>::infinity()),
     InputError);
-  EXPECT_THROW(needsAirRefresh(glm::vec3(1.0f), glm::vec3(0.0f), glm::vec3(1.0f), glm::vec3(0.0f), 1.0,
-                 std::nan("")),
+  EXPECT_THROW(
+    needsAirRefresh(
+      glm::vec3(1.0f), glm::vec3(0.0f), glm::vec3(1.0f), glm::vec3(0.0f), 1.0, std::nan("")),
     InputError);
 }
 

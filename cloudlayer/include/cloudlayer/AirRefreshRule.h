@@ -22,13 +22,19 @@ inline constexpr double DEFAULT_AIR_REFRESH_TOLERANCE = 0.5 / 255.0;
 /// The largest change (over r, g, b) of a cloud pixel, bound |dT| + exposure |dL|, between the
 /// air (`appliedTransmittance`, `appliedLight`) and the air (`transmittance`, `light`).
 /// Throws InputError for a negative or non-finite exposure.
-double airPixelChangeBound(const glm::vec3& appliedTransmittance, const glm::vec3& appliedLight,
-  const glm::vec3& transmittance, const glm::vec3& light, double exposure);
+double airPixelChangeBound(const glm::vec3& appliedTransmittance,
+  const glm::vec3& appliedLight,
+  const glm::vec3& transmittance,
+  const glm::vec3& light,
+  double exposure);
 
 /// True when the cloud must be given the new air: airPixelChangeBound > `tolerance` (or either
 /// air is not finite). Throws InputError for a negative or non-finite exposure or tolerance.
-bool needsAirRefresh(const glm::vec3& appliedTransmittance, const glm::vec3& appliedLight,
-  const glm::vec3& transmittance, const glm::vec3& light, double exposure,
+bool needsAirRefresh(const glm::vec3& appliedTransmittance,
+  const glm::vec3& appliedLight,
+  const glm::vec3& transmittance,
+  const glm::vec3& light,
+  double exposure,
   double tolerance = DEFAULT_AIR_REFRESH_TOLERANCE);
 
 } // namespace cloudlayer
