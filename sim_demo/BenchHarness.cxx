@@ -287,12 +287,10 @@ std::optional<BenchSuite> makeSuite(const std::string& name)
     // every 10th. The placeholder cases of the harness's first version are in the smoke suite
     // only (their splat frames inside a cloud cost 1-4 s each here).
     // Measured (llvmpipe, 1280x720): flyby_splats 218 s for the whole flight at load 5 (its 45
-    // inside frames 2.2 s each there, 4.7-5.6 s at load 10); flyby_impostors with the pass's
-    // defaults about 25 min extrapolated from partial runs at load 7-10 (its 443 inside frames
-    // 2.8 s each: the near cloud's splats at full resolution), 211 s for the whole flight with
-    // nearOffscreenScale 0.25 at load 5; the far-field cases 2.5-4 min. So the suite does not fit
-    // CONTRACTS.md §6's 10 minutes with the defaults; the flight is the contract's, and the
-    // decision (near offscreen scale as the default, step, reference stride) is pending.
+    // inside frames 2.2 s each there, 4.7-5.6 s at load 10); flyby_impostors 211 s for the whole
+    // flight with nearOffscreenScale 0.25 (now the default) at load 5, about 25 min with 0.5 (its
+    // 443 inside frames 2.8 s each); the far-field cases 2.5-4 min. So the suite takes 11-13 min
+    // on this machine, above CONTRACTS.md §6's 10; the flight is the contract's (see README).
     const auto flyby = std::make_shared<SharedField>([] { return makeStandardFlybyField(); });
     suite.cases = { flybyCase("flyby_splats", std::nullopt, flyby, FlybyRenderer::Splats,
                       cloudlayer::FLYBY_FRAME_S, 1800, 10),
