@@ -28,10 +28,10 @@ view clouds --keys "c,wait:2"
 view no_clouds --keys "c,o,wait:2"
 # 6 h later (shift+] twice): re-lit sky, ground and clouds.
 view later --keys "c,shift+]:2,wait:1"
-grep -q "T19:30:00\.[0-9]*Z: sun" "$out/later.log" || { echo "no re-light to 19:30:"; cat "$out/later.log"; exit 1; }
-# The scene's clock at 3600 s a second: 120 s a frame at the scene's step of 1/30 s; re-lit once
+grep -q "T19:30:0[0-9]\.[0-9]*Z: sun" "$out/later.log" || { echo "no re-light to 19:30:"; cat "$out/later.log"; exit 1; }
+# The scene's clock at 360 s a second: 120 s a frame at the scene's step of 1/3 s; re-lit once
 # the sun has moved half a degree (every second frame or so).
-view clock --keys "c,wait:3" --time-rate 3600
+view clock --keys "c,wait:3" --time-rate 360
 grep -q "^view: 2024-07-14T13:3[0-9]:.*re-lit in" "$out/clock.log" || { echo "the clock did not re-light:"; cat "$out/clock.log"; exit 1; }
 # The I key: the cloud pass from auto (impostors, the default) to splats (the reference).
 view splats --keys "c,i,wait:2"

@@ -64,7 +64,7 @@ TEST(SceneFile, FairWeatherFlyby)
   EXPECT_EQ(s.utcStart.year, 2024);
   EXPECT_EQ(s.utcStart.hour, 13);
   EXPECT_EQ(s.utcStart.minute, 30);
-  EXPECT_EQ(s.durationS, 60.0);
+  EXPECT_EQ(s.durationS, 30.0);
   ASSERT_TRUE(s.weatherFile.has_value());
   EXPECT_EQ(s.weatherFile->filename(), "fair_weather_cumulus.toml");
   // The scene's airport elevation replaces the weather file's.
@@ -73,8 +73,10 @@ TEST(SceneFile, FairWeatherFlyby)
   ASSERT_EQ(s.objects.size(), 1u);
   EXPECT_EQ(s.objects[0].shape, SceneObject::Shape::Box);
   EXPECT_EQ(s.objects[0].sizeM[2], 40.0);
-  ASSERT_TRUE(s.camera.has_value());
-  EXPECT_EQ(s.camera->targetEnuM[2], 1200.0);
+  // The default scene flies (the main job is a scripted flight): its path, no fixed camera.
+  EXPECT_FALSE(s.camera.has_value());
+  ASSERT_TRUE(s.pathFile.has_value());
+  EXPECT_EQ(s.pathFile->filename(), "fair_weather_flyby.toml");
   EXPECT_EQ(s.render.backend, "auto");
   EXPECT_TRUE(s.effects.impostors);
 }
