@@ -24,10 +24,11 @@ int accuracyCommand(const Args& args)
     "sim_demo accuracy [--out DIR] [--quick]",
     "Measure time and error of the settings that trade one for the other (light raster, gamma,\n"
     "CPU vs GPU shading, particles per cloud, the scattering model, the re-shade threshold over a\n"
-    "day) against the reference renderers; write DIR/accuracy.json, DIR/report.md and plots of\n"
+    "day; the cloud pass's impostor tolerance, impostor resolution cap and near-cloud offscreen\n"
+    "scale) against the reference renderers; write DIR/accuracy.json, DIR/report.md and plots of\n"
     "error against time with the Pareto front marked. About 1-2 minutes on a loaded 2-core machine\n"
-    "(65-120 s measured); --quick runs a reduced set in seconds. The GPU read-back rows need a GL\n"
-    "context (--backend); without one they are listed as not measured.",
+    "(65-120 s measured); --quick runs a reduced set in seconds. The GPU read-back rows and the cloud\n"
+    "pass groups need a GL context (--backend); without one they are listed as not measured.",
     { { "--out", "DIR", "output folder (default out/accuracy)" },
       { "--quick", "", "a reduced set (seconds): fewer values, a small cloud, tiny images" },
       backendOption() },
@@ -47,8 +48,10 @@ int accuracyCommand(const Args& args)
   try
   {
     cloudlayer::vtk::RenderContextOptions options;
-    options.width = 64; // the read-back renders into its own framebuffer of the raster's size
-    options.height = 64;
+    // The cloud pass groups' frames; the read-back renders into its own framebuffer of the
+    // raster's size.
+    options.width = ACCURACY_FRAME_WIDTH;
+    options.height = ACCURACY_FRAME_HEIGHT;
     context = cloudlayer::vtk::RenderContext::open(backend, options);
   }
   catch (const cloudlayer::RuntimeFailure& e)

@@ -22,9 +22,55 @@ namespace
 // scattering group the references (ray marcher, Monte Carlo) are not candidates: they are the
 // yardstick, not a real-time setting.
 const cloudlayer::ParetoTolerance TOLERANCE{ 0.01, 0.0 };
+// The same for the groups whose error is psnr_db (the cloud pass's, on -psnr_db): within 1 dB of
+// the best PSNR (a 12% larger RMS error in 8-bit levels; above 40 dB, less than one level).
+const cloudlayer::ParetoTolerance PSNR_TOLERANCE{ 1.0, 0.0 };
 // Times within this fraction of each other are equal on this shared machine (medians of the
 // CPU clock repeat to 1-2% between runs; see AccuracyStudy.cxx's TimeBase).
 constexpr double NOISE_FRACTION = 0.05;
+
+bool isPsnr(const ordered_json& row)
+{
+  return row.contains("psnr_db");
+}
+
+/// Smaller is better: rel_rmse or -psnr_db (accuracyRowError).
+double errorOf(const ordered_json& row)
+{
+  return accuracyRowError(row);
+}
+
+/// "rel_rmse 0.0123" or "psnr 45.20 dB".
+std::string errorText(const ordered_json& row)
+{
+  std::ostringstream s;
+  s << std::fixed;
+  if (isPsnr(row))
+  {
+    s << "psnr " << std::setprecision(2) << row["psnr_db"].get<double>() << " dB";
+  }
+  else
+  {
+    s << "rel_rmse " << std::setprecision(4) << row["rel_rmse"].get<double>();
+  }
+  return s.str();
+}
+
+/// The bare number of the error column (rel_rmse to 4 digits, psnr_db to 2).
+std::string errorCell(const ordered_json& row)
+{
+  std::ostringstream s;
+  s << std::fixed;
+  if (isPsnr(row))
+  {
+    s << std::setprecision(2) << row["psnr_db"].get<double>() << " dB";
+  }
+  else
+  {
+    s << std::setprecision(4) << row["rel_rmse"].get<double>();
+  }
+  return s.str();
+}
 
 bool isCandidate(const ordered_json& row)
 {
@@ -93,15 +139,16 @@ Verdict judge(const ordered_json& group, const std::vector<const ordered_json*>&
   std::vector<cloudlayer::ParetoPoint> points;
   for (const ordered_json* r : candidates)
   {
-    points.push_back({ (*r)["ms"].get<double>(), (*r)["rel_rmse"].get<double>() });
+    points.push_back({ (*r)["ms"].get<double>(), errorOf(*r) });
   }
-  if (const auto i = cloudlayer::cheapestWithinTolerance(points, TOLERANCE))
+  const bool psnr = !candidates.empty() && isPsnr(*candidates.front());
+  if (const auto i = cloudlayer::cheapestWithinTolerance(points, psnr ? PSNR_TOLERANCE : TOLERANCE))
   {
     v.pick = candidates[*i];
   }
   for (const ordered_json* r : candidates)
   {
-    if (!v.best || (*r)["rel_rmse"].get<double>() < (*v.best)["rel_rmse"].get<double>())
+    if (!v.best || errorOf(*r) < errorOf(*v.best))
     {
       v.best = r;
     }
@@ -138,6 +185,15 @@ std::vector<std::pair<std::string, std::string>> extraColumns(const std::string&
     return { { "f_gamma", "f_gamma" },
       { "rel_rmse_noise_corrected", "rel_rmse, MC noise taken out" },
       { "rel_rmse_with_octaves", "rel_rmse with octaves" } };
+  }
+  if (setting == "impostor_tolerance_deg" || setting == "impostor_max_resolution" ||
+      setting == "near_offscreen_scale")
+  {
+    return { { "psnr_min_db", "psnr min (dB)" },
+      { "p50_ms", "p50 ms" },
+      { "speedup_vs_splats", "splats ms / ms" },
+      { "captures_per_frame", "captures / frame" },
+      { "splat_clouds_per_frame", "splat clouds / frame" } };
   }
   if (setting == "reshade_threshold_deg")
   {
@@ -177,9 +233,9 @@ std::string verdictText(const ordered_json& group,
   }
   const ordered_json& d = *v.primaryDefault;
   const double dMs = d["ms"].get<double>();
-  const double dErr = d["rel_rmse"].get<double>();
+  const double dErr = errorOf(d);
   md << "**Default " << def << "** (" << group["default_of"].get<std::string>()
-     << "): " << fixed(dMs, 2) << " ms, rel_rmse " << fixed(dErr, 4) << ", ";
+     << "): " << fixed(dMs, 2) << " ms, " << errorText(d) << ", ";
   if (d["pareto"].get<bool>())
   {
     md << "on the Pareto front. ";
@@ -191,11 +247,11 @@ std::string verdictText(const ordered_json& group,
     for (const ordered_json* r : rows)
     {
       const double ms = (*r)["ms"].get<double>();
-      const double err = (*r)["rel_rmse"].get<double>();
+      const double err = errorOf(*r);
       if (r != v.primaryDefault && ms <= dMs && err <= dErr && (ms < dMs || err < dErr))
       {
-        md << " " << valueText((*r)["value"]) << " (" << fixed(ms, 2) << " ms, rel_rmse "
-           << fixed(err, 4) << ")";
+        md << " " << valueText((*r)["value"]) << " (" << fixed(ms, 2) << " ms, " << errorText(*r)
+           << ")";
         onlyNoise = onlyNoise && ms >= 0.95 * dMs;
       }
     }
@@ -232,9 +288,9 @@ std::string verdictText(const ordered_json& group,
   {
     const ordered_json& p = *v.pick;
     md << "The cheapest front value within the tolerance of the best error ("
-       << fixed((*v.best)["rel_rmse"].get<double>(), 4) << " at " << valueText((*v.best)["value"])
-       << ") is **" << valueText(p["value"]) << "** (" << fixed(p["ms"].get<double>(), 2)
-       << " ms, rel_rmse " << fixed(p["rel_rmse"].get<double>(), 4);
+       << errorText(*v.best) << " at " << valueText((*v.best)["value"]) << ") is **"
+       << valueText(p["value"]) << "** (" << fixed(p["ms"].get<double>(), 2) << " ms, "
+       << errorText(p);
     if (p.contains("rel_rmse_vs_finest"))
     {
       md << ", against the finest " << fixed(p["rel_rmse_vs_finest"].get<double>(), 4);
@@ -248,7 +304,8 @@ std::string verdictText(const ordered_json& group,
     else if (std::abs(pMs - dMs) <= NOISE_FRACTION * dMs)
     {
       md << ": as fast as the default within timing noise (" << 100.0 * NOISE_FRACTION
-         << "%) and more accurate by " << fixed(dErr - p["rel_rmse"].get<double>(), 4)
+         << "%) and more accurate by " << fixed(dErr - errorOf(p), isPsnr(p) ? 2 : 4)
+         << (isPsnr(p) ? " dB" : "")
          << ". Not changed here (the integrator decides).";
     }
     else if (pMs < dMs)
@@ -334,7 +391,8 @@ std::string accuracyReportMarkdown(const ordered_json& study,
        "thread's CPU "
        "clock for CPU work, wall time for GPU work and the references; each group says which); "
        "error: "
-       "rel_rmse (CONTRACTS.md §6) against each group's reference. `pareto`: no other value of the "
+       "rel_rmse (CONTRACTS.md §6) against each group's reference, or psnr_db (§6; larger is "
+       "better) for the cloud pass groups, whose frames are compared with full-resolution splats. `pareto`: no other value of the "
        "same setting is both no slower and no less accurate (ParetoFront.h).\n\n";
   md << "- Run time: " << fixed(study["seconds"].get<double>(), 1) << " s";
   if (study.contains("load_average") && study["load_average"].is_array())
@@ -357,15 +415,16 @@ std::string accuracyReportMarkdown(const ordered_json& study,
      << "\n- The pick each default is compared with: the cheapest value on the front whose "
         "rel_rmse is within "
      << TOLERANCE.absoluteError
-     << " of the group's best (1% of the image's RMS radiance); the references "
+     << " of the group's best (1% of the image's RMS radiance), for the psnr_db groups within "
+     << PSNR_TOLERANCE.absoluteError << " dB of the best PSNR; the references "
         "themselves are not candidates. Where a group's error has a floor that no value of the "
         "setting removes "
         "(the splat model against the ray marcher), the rule says which values are as good as the "
         "best one, not "
         "how large each value's own error is: see the extra columns.\n\n";
 
-  md << "## Headline\n\n| setting | default | ms | rel_rmse | on the front | cheapest within "
-        "tolerance | ms | rel_rmse | best rel_rmse (value) |\n"
+  md << "## Headline\n\n| setting | default | ms | error | on the front | cheapest within "
+        "tolerance | ms | error | best error (value) |\n"
         "|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& group : study["settings"])
   {
@@ -375,7 +434,7 @@ std::string accuracyReportMarkdown(const ordered_json& study,
     if (v.primaryDefault)
     {
       md << fixed((*v.primaryDefault)["ms"].get<double>(), 2) << " | "
-         << fixed((*v.primaryDefault)["rel_rmse"].get<double>(), 4) << " | "
+         << errorCell(*v.primaryDefault) << " | "
          << ((*v.primaryDefault)["pareto"].get<bool>() ? "yes" : "**no**") << " | ";
     }
     else
@@ -385,13 +444,13 @@ std::string accuracyReportMarkdown(const ordered_json& study,
     if (v.pick)
     {
       md << valueText((*v.pick)["value"]) << " | " << fixed((*v.pick)["ms"].get<double>(), 2)
-         << " | " << fixed((*v.pick)["rel_rmse"].get<double>(), 4) << " | ";
+         << " | " << errorCell(*v.pick) << " | ";
     }
     else
     {
       md << "— | — | — | ";
     }
-    md << (v.best ? fixed((*v.best)["rel_rmse"].get<double>(), 4) + " (" +
+    md << (v.best ? errorCell(*v.best) + " (" +
                       valueText((*v.best)["value"]) + ")"
                   : "—")
        << " |\n";
@@ -413,7 +472,10 @@ std::string accuracyReportMarkdown(const ordered_json& study,
     md << "## " << group["title"].get<std::string>() << " (`" << setting << "`)\n\n";
     md << "- Cloud: " << group["cloud"].dump()
        << "\n- Camera: " << group["camera"]["how"].get<std::string>() << ", "
-       << group["camera"]["size"] << "x" << group["camera"]["size"] << " px, fov "
+       << (group["camera"].contains("width")
+              ? group["camera"]["width"].dump() + "x" + group["camera"]["height"].dump()
+              : group["camera"]["size"].dump() + "x" + group["camera"]["size"].dump())
+       << " px, fov "
        << group["camera"]["fov_deg"] << " deg\n- Sun: " << group["sun"].dump()
        << "\n- Reference: " << group["reference"].dump()
        << "\n- ms: " << group["ms_measures"].get<std::string>()
@@ -430,7 +492,8 @@ std::string accuracyReportMarkdown(const ordered_json& study,
            << m["why"].get<std::string>() << ")\n";
       }
     }
-    md << "\n| value | ms | rel_rmse |";
+    const bool psnrGroup = !rows.empty() && isPsnr(*rows.front());
+    md << "\n| value | ms | " << (psnrGroup ? "psnr_db" : "rel_rmse") << " |";
     const auto extras = extraColumns(setting);
     for (const auto& [key, title] : extras)
     {
@@ -445,7 +508,7 @@ std::string accuracyReportMarkdown(const ordered_json& study,
     for (const ordered_json* r : rows)
     {
       md << "| " << valueText((*r)["value"]) << " | " << fixed((*r)["ms"].get<double>(), 2) << " | "
-         << fixed((*r)["rel_rmse"].get<double>(), 4) << " |";
+         << errorCell(*r) << " |";
       for (const auto& [key, title] : extras)
       {
         md << " " << cell(*r, key) << " |";
@@ -463,7 +526,10 @@ std::string accuracyReportMarkdown(const ordered_json& study,
     }
   }
 
-  md << "## Not measured yet\n\n";
+  if (!study["not_measured"].empty())
+  {
+    md << "## Not measured yet\n\n";
+  }
   for (const auto& m : study["not_measured"])
   {
     md << "- `" << m["setting"].get<std::string>() << "` (" << m["values"].get<std::string>()

@@ -28,7 +28,10 @@
 #include <time.h>
 
 #include <glm/geometric.hpp>
+#include <vtkCamera.h>
+#include <vtkNew.h>
 #include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
 
 #include "cloudlayer/CloudBuilder.h"
 #include "cloudlayer/Ephemeris.h"
@@ -47,7 +50,9 @@
 #include "cloudlayer/SceneClouds.h"
 #include "cloudlayer/SplatImage.h"
 #include "cloudlayer/vtk/GpuForwardScattering.h"
+#include "cloudlayer/vtk/ImageIO.h"
 #include "cloudlayer/vtk/RenderContext.h"
+#include "cloudlayer/vtk/vtkCloudLayerPass.h"
 
 namespace sim_demo
 {
@@ -168,6 +173,15 @@ struct Plan
   int evaluatedIntervals = 8;
   int cheapRuns = 5;
   int gpuRuns = 3;
+  // The cloud pass groups (cloudPassGroups).
+  int passClouds = 16;
+  std::size_t passParticles = 500;
+  int passFrames = 60;
+  int passWarmup = 20; // more than the 0.5 s cross-fade of the fly-through switch
+  int passCompareEvery = 5;
+  std::vector<double> passTolerances{ 0.03, 0.0625, 0.125, 0.25, 0.5, 1.0, 2.0 };
+  std::vector<int> passResolutions{ 64, 128, 256, 512 };
+  std::vector<double> passScales{ 1.0, 0.5, 0.25 };
 };
 
 Plan makePlan(bool quick)
@@ -193,6 +207,13 @@ Plan makePlan(bool quick)
   p.evaluatedIntervals = 2;
   p.cheapRuns = 3;
   p.gpuRuns = 1;
+  p.passClouds = 9;
+  p.passParticles = 300;
+  p.passFrames = 20;
+  p.passWarmup = 10;
+  p.passTolerances = { 0.125, 1.0 };
+  p.passResolutions = { 128, 512 };
+  p.passScales = { 1.0, 0.25 };
   return p;
 }
 
@@ -283,6 +304,37 @@ public:
     return mRows.back();
   }
 
+  /// A row whose error is psnr_db (CONTRACTS.md §6, larger is better) instead of rel_rmse: the
+  /// cloud pass groups, whose frames are 8-bit sRGB against the splat reference.
+  ordered_json& rowPsnr(const std::string& setting,
+    ordered_json value,
+    double ms,
+    double psnr,
+    bool isDefault,
+    const ordered_json& extra = ordered_json::object())
+  {
+    ordered_json r{ { "setting", setting },
+      { "value", std::move(value) },
+      { "ms", ms },
+      { "psnr_db", psnr },
+      { "pareto", false },
+      { "default", isDefault } };
+    for (const auto& [k, v] : extra.items())
+    {
+      r[k] = v;
+    }
+    mRows.push_back(r);
+    if (mOptions.progress)
+    {
+      std::ostringstream line;
+      line << setting << " " << mRows.back()["value"].dump() << ": " << std::fixed
+           << std::setprecision(2) << ms << " ms, psnr " << std::setprecision(2) << psnr
+           << " dB";
+      mOptions.progress(line.str());
+    }
+    return mRows.back();
+  }
+
   void progress(const std::string& line) const
   {
     if (mOptions.progress)
@@ -291,7 +343,8 @@ public:
     }
   }
 
-  /// Marks `pareto` per setting (ParetoFront.h on (ms, rel_rmse)).
+  /// Marks `pareto` per setting (ParetoFront.h on (ms, error): accuracyRowError, rel_rmse or
+  /// -psnr_db).
   void markFronts()
   {
     std::map<std::string, std::vector<std::size_t>> bySetting;
@@ -304,7 +357,7 @@ public:
       std::vector<cloudlayer::ParetoPoint> points;
       for (std::size_t i : indices)
       {
-        points.push_back({ mRows[i]["ms"].get<double>(), mRows[i]["rel_rmse"].get<double>() });
+        points.push_back({ mRows[i]["ms"].get<double>(), accuracyRowError(mRows[i]) });
       }
       const std::vector<bool> front = cloudlayer::paretoFront(points);
       for (std::size_t k = 0; k < indices.size(); ++k)
@@ -931,6 +984,375 @@ void reshadeGroup(Study& study, const Plan& plan)
         { "reshades_per_daylight_hour", double(schedule.size()) / daylightH } });
   }
 }
+// ---------------------------------------------------------------------------------------------
+// The cloud pass (vtkCloudLayerPass): impostor tolerance, impostor resolution cap and the near
+// clouds' offscreen scale, on a short flight over a small field, against every cloud as
+// full-resolution splats on the same frames (psnr_db, CONTRACTS.md §6).
+
+/// A small field of cumulus humilis on a jittered grid, 700 m apart, bases at 1200 m (as
+/// cloud_layer_measure's), shaded once for the study's sun.
+struct PassField
+{
+  std::vector<cloudlayer::Particles> particles;
+  std::vector<std::vector<glm::vec3>> incident;
+  std::vector<glm::dvec3> origin;
+  int side = 1;
+  double extentM = 0.0;
+};
+
+constexpr double PASS_SPACING_M = 700.0;
+constexpr double PASS_BASE_M = 1200.0;
+constexpr double PASS_SPEED_MPS = 80.0;
+constexpr double PASS_STEP_S = 1.0 / 30.0;
+constexpr double PASS_EXPOSURE = 8.0; // cloud_layer_measure's
+constexpr double PASS_FOV_DEG = 60.0;
+
+PassField makePassField(const Plan& plan, const glm::dvec3& toSun)
+{
+  PassField f;
+  f.side = int(std::ceil(std::sqrt(double(plan.passClouds))));
+  const cloudlayer::ForwardScatteringSettings shading;
+  for (int k = 0; k < plan.passClouds; ++k)
+  {
+    cloudlayer::CloudBuildOptions o;
+    o.type = cloudlayer::CloudType::CumulusHumilis;
+    o.seed = std::uint64_t(k + 1);
+    o.particleCount = plan.passParticles;
+    f.particles.push_back(cloudlayer::buildCloud(o));
+    f.incident.push_back(
+      cloudlayer::computeForwardScattering(f.particles.back(), toSun, shading).incident);
+    const double jx = std::fmod(k * 137.0, 300.0) - 150.0;
+    const double jy = std::fmod(k * 251.0, 300.0) - 150.0;
+    f.origin.push_back(
+      { (k % f.side) * PASS_SPACING_M + jx, (k / f.side) * PASS_SPACING_M + jy, PASS_BASE_M });
+  }
+  f.extentM = (f.side - 1) * PASS_SPACING_M;
+  return f;
+}
+
+/// One frame's camera of a flight (frame 0 at the start; 80 m/s, 1/30 s a frame).
+struct PassPose
+{
+  glm::dvec3 eye{ 0.0 };
+  glm::dvec3 target{ 0.0 };
+  double nearM = 1.0;
+};
+using PassPath = std::function<PassPose(int)>;
+
+struct PassRun
+{
+  std::vector<double> ms; ///< the measured frames' Render + glFinish (warm-up excluded)
+  std::vector<cloudlayer::vtk::RgbImage> images; ///< the compared frames, in order
+  double capturesPerFrame = 0.0;
+  double impostorsPerFrame = 0.0;
+  double splatCloudsPerFrame = 0.0;
+  std::uint64_t textureBytes = 0; ///< held after the last frame
+};
+
+/// Flies `path` with a fresh pass of `settings`: `warmup` frames at the first camera (shaders,
+/// llvmpipe's JIT, the first captures), then `frames` frames, reading back every
+/// `compareEvery`th. `comparedOnly` renders only the compared frames (the stateless splat
+/// reference, CONTRACTS.md §6's `reference_every`).
+PassRun flyPass(cloudlayer::vtk::RenderContext& gl,
+  const PassField& field,
+  const glm::dvec3& toSun,
+  const cloudlayer::CloudPassSettings& settings,
+  const PassPath& path,
+  const Plan& plan,
+  bool comparedOnly)
+{
+  vtkRenderWindow* window = gl.renderWindow();
+  vtkNew<vtkRenderer> renderer;
+  renderer->SetBackground(0.25, 0.4, 0.65);
+  window->AddRenderer(renderer);
+  vtkNew<vtkCloudLayerPass> pass;
+  pass->InstallInto(renderer);
+  pass->SetSettings(settings);
+  pass->SetExposure(PASS_EXPOSURE);
+  pass->SetFrameSeconds(PASS_STEP_S);
+  const cloudlayer::PhaseFunction phase = cloudlayer::ForwardScatteringSettings{}.phase;
+  for (std::size_t i = 0; i < field.particles.size(); ++i)
+  {
+    pass->AddCloud(field.particles[i], field.incident[i], phase, toSun, field.origin[i]);
+  }
+  PassRun run;
+  double captures = 0.0;
+  double impostors = 0.0;
+  double splats = 0.0;
+  const int warmup = comparedOnly ? 3 : plan.passWarmup;
+  for (int f = -warmup; f < plan.passFrames; ++f)
+  {
+    const bool compared = f >= 0 && f % plan.passCompareEvery == 0;
+    if (comparedOnly && f >= 0 && !compared)
+    {
+      continue;
+    }
+    const PassPose pose = path(std::max(f, 0));
+    vtkCamera* camera = renderer->GetActiveCamera();
+    camera->SetPosition(pose.eye.x, pose.eye.y, pose.eye.z);
+    camera->SetFocalPoint(pose.target.x, pose.target.y, pose.target.z);
+    camera->SetViewUp(0.0, 0.0, 1.0);
+    camera->SetViewAngle(PASS_FOV_DEG);
+    camera->SetClippingRange(pose.nearM, field.extentM + 10000.0);
+    const auto start = Clock::now();
+    window->Render();
+    gl.finish();
+    const double ms = msSince(start);
+    if (f < 0)
+    {
+      continue;
+    }
+    run.ms.push_back(ms);
+    const cloudlayer::CloudPassCounters k = pass->GetCounters();
+    captures += double(k.impostors_regenerated);
+    impostors += double(k.impostors_drawn);
+    splats += double(k.splat_clouds);
+    run.textureBytes = k.texture_bytes;
+    if (compared)
+    {
+      run.images.push_back(cloudlayer::vtk::readFrame(window));
+    }
+  }
+  const double n = double(std::max<std::size_t>(1, run.ms.size()));
+  run.capturesPerFrame = captures / n;
+  run.impostorsPerFrame = impostors / n;
+  run.splatCloudsPerFrame = splats / n;
+  window->RemoveRenderer(renderer);
+  return run;
+}
+
+double mean(const std::vector<double>& v)
+{
+  return v.empty() ? 0.0 : std::accumulate(v.begin(), v.end(), 0.0) / double(v.size());
+}
+
+void cloudPassGroups(Study& study, const Plan& plan)
+{
+  const cloudlayer::CloudPassSettings defaults;
+  struct Group
+  {
+    std::string setting;
+    std::string title;
+    bool inside;
+    ordered_json defaultValue;
+    std::string defaultOf;
+    std::string defaultWhy;
+  };
+  const std::vector<Group> groups{
+    { "impostor_tolerance_deg",
+      "Impostor angular error tolerance (degrees)",
+      false,
+      defaults.impostorToleranceDeg,
+      "CloudPassSettings::impostorToleranceDeg (DEFAULT_IMPOSTOR_TOLERANCE_DEG, ImpostorRule.h)",
+      "ImpostorRule.h: SkyWorks's 0.125 degrees" },
+    { "impostor_max_resolution",
+      "Impostor texture resolution cap (texels a side)",
+      false,
+      defaults.maxImpostorResolution,
+      "CloudPassSettings::maxImpostorResolution",
+      "CloudPassSettings.h: 512 texels, one maximal capture a frame within the default pixel "
+      "budget" },
+    { "near_offscreen_scale",
+      "Offscreen resolution scale of the near (fly-through) clouds' splats",
+      true,
+      defaults.nearOffscreenScale,
+      "CloudPassSettings::nearOffscreenScale",
+      "CloudPassSettings.h: measured inside a cloud of a 100-cloud field at 1280x720 (0.25 9.3x "
+      "faster than full-resolution splats at 52.6 dB, 0.5 4.6x at 52.8 dB)" },
+  };
+  cloudlayer::vtk::RenderContext* gl = study.options().gl;
+  const glm::dvec3 toSun = sunDirection(SUN_ELEVATION_DEG, SUN_AZIMUTH_DEG);
+  const PassField field = makePassField(plan, toSun);
+  std::size_t particles = 0;
+  for (const auto& p : field.particles)
+  {
+    particles += p.size();
+  }
+  int width = 0;
+  int height = 0;
+  if (gl)
+  {
+    const int* size = gl->renderWindow()->GetSize();
+    width = size[0];
+    height = size[1];
+  }
+  // Outside: 1.5 km south of the field's first row, 300 m above the bases, looking north over
+  // it while flying east (the impostors' view angle changes fastest across the line of sight).
+  const double x0 = 0.3 * field.extentM;
+  const PassPath outside = [&](int f)
+  {
+    const double x = x0 + f * PASS_SPEED_MPS * PASS_STEP_S;
+    return PassPose{ { x, -1500.0, PASS_BASE_M + 300.0 },
+      { x, 0.5 * field.extentM, PASS_BASE_M + 100.0 },
+      50.0 };
+  };
+  // Inside: through the middle cloud, at its bounds' centre, from 80 m west of it flying east.
+  const std::size_t middleIndex =
+    std::size_t((field.side / 2) * field.side + field.side / 2) % field.particles.size();
+  const cloudlayer::OrientedBox middleBounds = cloudlayer::fitBounds(field.particles[middleIndex]);
+  const glm::dvec3 middleCentre = field.origin[middleIndex] + middleBounds.centre;
+  const PassPath through = [&](int f)
+  {
+    const glm::dvec3 eye =
+      middleCentre + glm::dvec3(-80.0 + f * PASS_SPEED_MPS * PASS_STEP_S, 0.0, 0.0);
+    return PassPose{ eye, eye + glm::dvec3(1000.0, 200.0, 0.0), 1.0 };
+  };
+  int insideFrames = 0;
+  for (int f = 0; f < plan.passFrames; ++f)
+  {
+    insideFrames +=
+      middleBounds.contains(through(f).eye - field.origin[middleIndex]) ? 1 : 0;
+  }
+  const ordered_json cloud{ { "type", "cumulus_humilis" },
+    { "clouds", plan.passClouds },
+    { "particles_per_cloud", plan.passParticles },
+    { "particles", particles },
+    { "seeds", "1 to " + std::to_string(plan.passClouds) },
+    { "layout",
+      "a jittered grid " + std::to_string(field.side) + " a side, 700 m apart (+-150 m), bases "
+      "at 1200 m (cloud_layer_measure's field)" } };
+  const std::string flight = std::to_string(plan.passFrames) + " frames at 1/30 s, 80 m/s, after " +
+                             std::to_string(plan.passWarmup) +
+                             " warm-up frames at the first camera (not timed)";
+  const ordered_json outsideCamera{ { "how",
+                                      "outside the clouds: 1.5 km south of the field, 300 m above "
+                                      "the bases, looking north over it, flying east; " +
+                                        flight },
+    { "fov_deg", PASS_FOV_DEG },
+    { "size", std::to_string(width) + "x" + std::to_string(height) },
+    { "width", width },
+    { "height", height } };
+  const ordered_json insideCamera{ { "how",
+                                     "through the middle cloud: from 80 m west of its bounds' "
+                                     "centre flying east at that height, looking east-north-east "
+                                     "(inside its bounds in " +
+                                       std::to_string(insideFrames) + " of " +
+                                       std::to_string(plan.passFrames) + " frames); " + flight },
+    { "fov_deg", PASS_FOV_DEG },
+    { "size", std::to_string(width) + "x" + std::to_string(height) },
+    { "width", width },
+    { "height", height },
+    { "inside_frames", insideFrames } };
+  const std::string msMeasures =
+    "mean frame time of the measured frames: Render + glFinish, wall time (llvmpipe's threads), "
+    "one flight per value (fresh pass, its warm-up excluded); p50_ms the median";
+  for (const Group& g : groups)
+  {
+    ordered_json description{ { "setting", g.setting },
+      { "title", g.title },
+      { "cloud", cloud },
+      { "camera", g.inside ? insideCamera : outsideCamera },
+      { "sun", fixedSunJson(toSun) },
+      { "reference",
+        { { "renderer",
+            "vtkCloudLayerPass mode splats: every cloud as full-resolution splats, the same "
+            "frames" },
+          { "reference_every", plan.passCompareEvery } } },
+      { "ms_measures", msMeasures },
+      { "error",
+        "psnr_db (CONTRACTS.md §6): 8-bit sRGB frames of mode auto with this value against the "
+        "reference's frames of the same cameras, the mean over every " +
+          std::to_string(plan.passCompareEvery) +
+          "th measured frame (compared_frames); psnr_min_db the worst; larger is better (the "
+          "Pareto front uses -psnr_db)" },
+      { "default", g.defaultValue },
+      { "default_of", g.defaultOf },
+      { "default_why", g.defaultWhy } };
+    if (!gl)
+    {
+      description["missing"] = { { { "value", "every value" },
+        { "why", study.options().glMissing } } };
+    }
+    else
+    {
+      description["renderer"] = gl->glInfo().renderer;
+    }
+    study.group(description);
+  }
+  if (!gl)
+  {
+    return;
+  }
+
+  auto compare = [&](const std::string& setting,
+                   const ordered_json& value,
+                   const cloudlayer::CloudPassSettings& settings,
+                   const PassRun& reference,
+                   const PassPath& path,
+                   bool isDefault)
+  {
+    const PassRun run = flyPass(*gl, field, toSun, settings, path, plan, false);
+    double sum = 0.0;
+    double worst = cloudlayer::PSNR_CAP_DB;
+    const std::size_t n = std::min(run.images.size(), reference.images.size());
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      const double p = cloudlayer::psnrDb(run.images[i].view(), reference.images[i].view());
+      sum += p;
+      worst = std::min(worst, p);
+    }
+    const double refMs = mean(reference.ms);
+    const double ms = mean(run.ms);
+    study.rowPsnr(setting,
+      value,
+      ms,
+      n > 0 ? sum / double(n) : 0.0,
+      isDefault,
+      { { "p50_ms", cloudlayer::percentile(run.ms, 50.0) },
+        { "psnr_min_db", worst },
+        { "frames", run.ms.size() },
+        { "compared_frames", n },
+        { "reference_ms", refMs },
+        { "speedup_vs_splats", ms > 0.0 ? refMs / ms : 0.0 },
+        { "captures_per_frame", run.capturesPerFrame },
+        { "impostors_per_frame", run.impostorsPerFrame },
+        { "splat_clouds_per_frame", run.splatCloudsPerFrame },
+        { "texture_bytes", run.textureBytes } });
+  };
+  cloudlayer::CloudPassSettings splats;
+  splats.mode = cloudlayer::CloudPassMode::Splats;
+  study.progress("cloud pass: " + std::to_string(plan.passClouds) + " clouds x " +
+                 std::to_string(plan.passParticles) + " particles, " + std::to_string(width) +
+                 "x" + std::to_string(height) + ", " + std::to_string(plan.passFrames) +
+                 " frames a flight");
+  const PassRun outsideReference = flyPass(*gl, field, toSun, splats, outside, plan, true);
+  for (double tolerance : plan.passTolerances)
+  {
+    cloudlayer::CloudPassSettings s;
+    s.impostorToleranceDeg = tolerance;
+    compare("impostor_tolerance_deg",
+      tolerance,
+      s,
+      outsideReference,
+      outside,
+      tolerance == defaults.impostorToleranceDeg);
+  }
+  for (int cap : plan.passResolutions)
+  {
+    cloudlayer::CloudPassSettings s;
+    s.maxImpostorResolution = cap;
+    s.minImpostorResolution = std::min(s.minImpostorResolution, cap);
+    compare("impostor_max_resolution",
+      cap,
+      s,
+      outsideReference,
+      outside,
+      cap == defaults.maxImpostorResolution);
+  }
+  const PassRun insideReference = flyPass(*gl, field, toSun, splats, through, plan, true);
+  for (double scale : plan.passScales)
+  {
+    cloudlayer::CloudPassSettings s;
+    s.nearOffscreenScale = scale;
+    compare("near_offscreen_scale",
+      scale,
+      s,
+      insideReference,
+      through,
+      scale == defaults.nearOffscreenScale);
+  }
+}
+
 } // namespace
 
 ordered_json runAccuracyStudy(const AccuracyOptions& options)
@@ -943,6 +1365,7 @@ ordered_json runAccuracyStudy(const AccuracyOptions& options)
   forwardModelGroups(study, plan);
   monteCarloGroups(study, plan);
   reshadeGroup(study, plan);
+  cloudPassGroups(study, plan);
   study.markFronts();
 
   ordered_json out;
@@ -963,22 +1386,24 @@ ordered_json runAccuracyStudy(const AccuracyOptions& options)
   }
   out["settings"] = study.settings();
   out["rows"] = study.rows();
-  const std::string why = "needs the cloud pass: vtkCloudLayerPass, issue #7";
-  out["not_measured"] = ordered_json::array({ { { "setting", "impostor_tolerance_deg" },
-                                                { "values", "0.03 to 2 degrees" },
-                                                { "why", why } },
-    { { "setting", "impostor_resolution_cap" },
-      { "values", "the impostor texture's largest size" },
-      { "why", why } },
-    { { "setting", "near_cloud_offscreen_resolution" },
-      { "values", "the offscreen target of near clouds' splats" },
-      { "why", why } } });
+  // Every setting of the issue's list is measured now (the cloud pass groups need a GL context:
+  // without one their groups say so in "missing").
+  out["not_measured"] = ordered_json::array();
   out["seconds"] = std::chrono::duration<double>(Clock::now() - start).count();
   double loadEnd[1] = { -1.0 };
   getloadavg(loadEnd, 1);
   out["load_average"] = { loadStart[0], loadEnd[0] };
   out["cpus"] = std::thread::hardware_concurrency();
   return out;
+}
+
+double accuracyRowError(const ordered_json& row)
+{
+  if (row.contains("psnr_db"))
+  {
+    return -row["psnr_db"].get<double>();
+  }
+  return row["rel_rmse"].get<double>();
 }
 
 } // namespace sim_demo

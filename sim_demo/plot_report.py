@@ -71,26 +71,37 @@ def run(data, outdir):
     return ["frame_times.png"]
 
 
+def error_of(r):
+    """The plotted error: rel_rmse, or psnr_db for the cloud pass groups' rows (larger is better:
+    that axis is drawn inverted, so that better is down in every panel)."""
+    return r["psnr_db"] if "psnr_db" in r else r["rel_rmse"]
+
+
 def accuracy_axes(ax, setting, rows, default):
     xs = [r["ms"] for r in rows]
+    psnr = any("psnr_db" in r for r in rows)
     off = [r for r in rows if not r["pareto"]]
     on = sorted((r for r in rows if r["pareto"]), key=lambda r: r["ms"])
-    ax.scatter([r["ms"] for r in off], [r["rel_rmse"] for r in off], s=22, color="tab:gray",
+    ax.scatter([r["ms"] for r in off], [error_of(r) for r in off], s=22, color="tab:gray",
                label="dominated", zorder=2)
-    ax.plot([r["ms"] for r in on], [r["rel_rmse"] for r in on], "-o", color="tab:red", markersize=5,
+    ax.plot([r["ms"] for r in on], [error_of(r) for r in on], "-o", color="tab:red", markersize=5,
             linewidth=1.2, label="Pareto front", zorder=3)
     for r in rows:
         if r["default"]:
-            ax.scatter([r["ms"]], [r["rel_rmse"]], s=140, facecolors="none", edgecolors="tab:blue",
+            ax.scatter([r["ms"]], [error_of(r)], s=140, facecolors="none", edgecolors="tab:blue",
                        linewidths=1.5, zorder=4)
     ax.scatter([], [], s=140, facecolors="none", edgecolors="tab:blue", label="default")
     for r in rows:
-        ax.annotate(str(r["value"]), (r["ms"], r["rel_rmse"]), textcoords="offset points", xytext=(4, 4),
+        ax.annotate(str(r["value"]), (r["ms"], error_of(r)), textcoords="offset points", xytext=(4, 4),
                     fontsize=7)
     if xs and min(xs) > 0 and max(xs) / min(xs) > 20:
         ax.set_xscale("log")
     ax.set_xlabel("ms")
-    ax.set_ylabel("rel_rmse")
+    if psnr:
+        ax.set_ylabel("psnr_db (against splats; axis inverted)")
+        ax.invert_yaxis()
+    else:
+        ax.set_ylabel("rel_rmse")
     ax.set_title(setting, fontsize=9)
     ax.grid(alpha=0.3)
     ax.margins(0.12)
@@ -98,7 +109,8 @@ def accuracy_axes(ax, setting, rows, default):
 
 def accuracy(data, outdir):
     names = []
-    groups = [g["setting"] for g in data["settings"]]
+    # Groups without rows (not measured: no GL context) get no plot.
+    groups = [g["setting"] for g in data["settings"] if any(r["setting"] == g["setting"] for r in data["rows"])]
     rows = {g: [r for r in data["rows"] if r["setting"] == g] for g in groups}
     defaults = {g["setting"]: g["default"] for g in data["settings"]}
     for g in groups:
