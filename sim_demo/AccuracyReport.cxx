@@ -193,7 +193,8 @@ std::vector<std::pair<std::string, std::string>> extraColumns(const std::string&
       { "p50_ms", "p50 ms" },
       { "speedup_vs_splats", "splats ms / ms" },
       { "captures_per_frame", "captures / frame" },
-      { "splat_clouds_per_frame", "splat clouds / frame" } };
+      { "splat_clouds_per_frame", "splat clouds / frame" },
+      { "largest_impostor_texels", "largest impostor" } };
   }
   if (setting == "reshade_threshold_deg")
   {

@@ -1047,6 +1047,7 @@ struct PassRun
   double impostorsPerFrame = 0.0;
   double splatCloudsPerFrame = 0.0;
   std::uint64_t textureBytes = 0; ///< held after the last frame
+  int maxImpostorResolution = 0;  ///< the largest impostor texture side after the last frame
 };
 
 /// Flies `path` with a fresh pass of `settings`: `warmup` frames at the first camera (shaders,
@@ -1117,6 +1118,11 @@ PassRun flyPass(cloudlayer::vtk::RenderContext& gl,
   run.capturesPerFrame = captures / n;
   run.impostorsPerFrame = impostors / n;
   run.splatCloudsPerFrame = splats / n;
+  for (int i = 0; i < pass->GetNumberOfClouds(); ++i)
+  {
+    run.maxImpostorResolution =
+      std::max(run.maxImpostorResolution, pass->GetCloudImpostorResolution(i));
+  }
   window->RemoveRenderer(renderer);
   return run;
 }
@@ -1176,13 +1182,15 @@ void cloudPassGroups(Study& study, const Plan& plan)
     width = size[0];
     height = size[1];
   }
-  // Outside: 1.5 km south of the field's first row, 300 m above the bases, looking north over
-  // it while flying east (the impostors' view angle changes fastest across the line of sight).
+  // Outside: 700 m south of the field's first row (400 m or more from its clouds' bounds, beyond
+  // the fly-through switch distance), 300 m above the bases, looking north over it while flying
+  // east (the impostors' view angle changes fastest across the line of sight). Near enough that
+  // the first row's impostors need 256 to 512 texels at 270 px (requiredImpostorResolution).
   const double x0 = 0.3 * field.extentM;
   const PassPath outside = [&](int f)
   {
     const double x = x0 + f * PASS_SPEED_MPS * PASS_STEP_S;
-    return PassPose{ { x, -1500.0, PASS_BASE_M + 300.0 },
+    return PassPose{ { x, -700.0, PASS_BASE_M + 300.0 },
       { x, 0.5 * field.extentM, PASS_BASE_M + 100.0 },
       50.0 };
   };
@@ -1215,7 +1223,7 @@ void cloudPassGroups(Study& study, const Plan& plan)
                              std::to_string(plan.passWarmup) +
                              " warm-up frames at the first camera (not timed)";
   const ordered_json outsideCamera{ { "how",
-                                      "outside the clouds: 1.5 km south of the field, 300 m above "
+                                      "outside the clouds: 700 m south of the field, 300 m above "
                                       "the bases, looking north over it, flying east; " +
                                         flight },
     { "fov_deg", PASS_FOV_DEG },
@@ -1307,7 +1315,8 @@ void cloudPassGroups(Study& study, const Plan& plan)
         { "captures_per_frame", run.capturesPerFrame },
         { "impostors_per_frame", run.impostorsPerFrame },
         { "splat_clouds_per_frame", run.splatCloudsPerFrame },
-        { "texture_bytes", run.textureBytes } });
+        { "texture_bytes", run.textureBytes },
+        { "largest_impostor_texels", run.maxImpostorResolution } });
   };
   cloudlayer::CloudPassSettings splats;
   splats.mode = cloudlayer::CloudPassMode::Splats;

@@ -21,8 +21,8 @@ namespace sim_demo
 
 /// The GL context's frame (the cloud pass groups' image size; the read-back shadings render into
 /// their own framebuffers).
-inline constexpr int ACCURACY_FRAME_WIDTH = 320;
-inline constexpr int ACCURACY_FRAME_HEIGHT = 180;
+inline constexpr int ACCURACY_FRAME_WIDTH = 480;
+inline constexpr int ACCURACY_FRAME_HEIGHT = 270;
 
 struct AccuracyOptions
 {
