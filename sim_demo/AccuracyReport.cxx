@@ -191,6 +191,7 @@ std::vector<std::pair<std::string, std::string>> extraColumns(const std::string&
   {
     return { { "psnr_min_db", "psnr min (dB)" },
       { "p50_ms", "p50 ms" },
+      { "process_cpu_ms", "process CPU ms" },
       { "speedup_vs_splats", "splats ms / ms" },
       { "captures_per_frame", "captures / frame" },
       { "splat_clouds_per_frame", "splat clouds / frame" },
@@ -493,7 +494,7 @@ std::string accuracyReportMarkdown(const ordered_json& study,
            << m["why"].get<std::string>() << ")\n";
       }
     }
-    const bool psnrGroup = !rows.empty() && isPsnr(*rows.front());
+    const bool psnrGroup = group.value("error_key", std::string("rel_rmse")) == "psnr_db";
     md << "\n| value | ms | " << (psnrGroup ? "psnr_db" : "rel_rmse") << " |";
     const auto extras = extraColumns(setting);
     for (const auto& [key, title] : extras)

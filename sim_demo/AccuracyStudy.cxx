@@ -79,6 +79,14 @@ double threadCpuMs()
   return double(t.tv_sec) * 1e3 + double(t.tv_nsec) * 1e-6;
 }
 
+/// CPU time of the whole process, every thread (ms): llvmpipe's rasteriser threads included.
+double processCpuMs()
+{
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return double(t.tv_sec) * 1e3 + double(t.tv_nsec) * 1e-6;
+}
+
 /// Which clock a group's `ms` is read from.
 enum class TimeBase
 {
@@ -1042,6 +1050,7 @@ using PassPath = std::function<PassPose(int)>;
 struct PassRun
 {
   std::vector<double> ms; ///< the measured frames' Render + glFinish (warm-up excluded)
+  std::vector<double> cpuMs; ///< the same frames' process CPU time (all threads)
   std::vector<cloudlayer::vtk::RgbImage> images; ///< the compared frames, in order
   double capturesPerFrame = 0.0;
   double impostorsPerFrame = 0.0;
@@ -1095,15 +1104,18 @@ PassRun flyPass(cloudlayer::vtk::RenderContext& gl,
     camera->SetViewUp(0.0, 0.0, 1.0);
     camera->SetViewAngle(PASS_FOV_DEG);
     camera->SetClippingRange(pose.nearM, field.extentM + 10000.0);
+    const double cpu0 = processCpuMs();
     const auto start = Clock::now();
     window->Render();
     gl.finish();
     const double ms = msSince(start);
+    const double cpu = processCpuMs() - cpu0;
     if (f < 0)
     {
       continue;
     }
     run.ms.push_back(ms);
+    run.cpuMs.push_back(cpu);
     const cloudlayer::CloudPassCounters k = pass->GetCounters();
     captures += double(k.impostors_regenerated);
     impostors += double(k.impostors_drawn);
@@ -1174,8 +1186,8 @@ void cloudPassGroups(Study& study, const Plan& plan)
   {
     particles += p.size();
   }
-  int width = 0;
-  int height = 0;
+  int width = ACCURACY_FRAME_WIDTH; // what a context would have had (the report without one)
+  int height = ACCURACY_FRAME_HEIGHT;
   if (gl)
   {
     const int* size = gl->renderWindow()->GetSize();
@@ -1243,7 +1255,11 @@ void cloudPassGroups(Study& study, const Plan& plan)
     { "inside_frames", insideFrames } };
   const std::string msMeasures =
     "mean frame time of the measured frames: Render + glFinish, wall time (llvmpipe's threads), "
-    "one flight per value (fresh pass, its warm-up excluded); p50_ms the median";
+    "one flight per value (fresh pass, its warm-up excluded); p50_ms the median; process_cpu_ms "
+    "the mean CPU time of the whole process a frame (llvmpipe's threads included: the work, free "
+    "of the shared machine's preemptions, which the wall time of one flight is not); "
+    "captures_per_frame the impostor captures (the work the tolerance and cap change, bounded by "
+    "the pixel budget); reference_ms the splat reference's mean frame time on its frames";
   for (const Group& g : groups)
   {
     ordered_json description{ { "setting", g.setting },
@@ -1257,6 +1273,7 @@ void cloudPassGroups(Study& study, const Plan& plan)
             "frames" },
           { "reference_every", plan.passCompareEvery } } },
       { "ms_measures", msMeasures },
+      { "error_key", "psnr_db" },
       { "error",
         "psnr_db (CONTRACTS.md §6): 8-bit sRGB frames of mode auto with this value against the "
         "reference's frames of the same cameras, the mean over every " +
@@ -1307,6 +1324,7 @@ void cloudPassGroups(Study& study, const Plan& plan)
       n > 0 ? sum / double(n) : 0.0,
       isDefault,
       { { "p50_ms", cloudlayer::percentile(run.ms, 50.0) },
+        { "process_cpu_ms", mean(run.cpuMs) },
         { "psnr_min_db", worst },
         { "frames", run.ms.size() },
         { "compared_frames", n },
