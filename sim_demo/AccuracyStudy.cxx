@@ -1014,6 +1014,18 @@ constexpr double PASS_SPEED_MPS = 80.0;
 constexpr double PASS_STEP_S = 1.0 / 30.0;
 constexpr double PASS_EXPOSURE = 8.0; // cloud_layer_measure's
 constexpr double PASS_FOV_DEG = 60.0;
+// The sky's mean radiance for the eye pass's ambient (sun irradiance 1): a clear sky's blue,
+// of the order of sceneEyeSettings's at a 35-degree sun; with the default octaves the clouds
+// look as the scenes' do (without them a sunlit side seen from the sun's side is near black).
+const glm::vec3 PASS_AMBIENT{ 0.03f, 0.04f, 0.06f };
+
+cloudlayer::EyeScatteringSettings passEyeSettings()
+{
+  cloudlayer::EyeScatteringSettings eye;
+  eye.multipleScattering = cloudlayer::MultipleScatteringOctaves{};
+  eye.ambientRadiance = PASS_AMBIENT;
+  return eye;
+}
 
 PassField makePassField(const Plan& plan, const glm::dvec3& toSun)
 {
@@ -1083,7 +1095,9 @@ PassRun flyPass(cloudlayer::vtk::RenderContext& gl,
   const cloudlayer::PhaseFunction phase = cloudlayer::ForwardScatteringSettings{}.phase;
   for (std::size_t i = 0; i < field.particles.size(); ++i)
   {
-    pass->AddCloud(field.particles[i], field.incident[i], phase, toSun, field.origin[i]);
+    const int index =
+      pass->AddCloud(field.particles[i], field.incident[i], phase, toSun, field.origin[i]);
+    pass->SetCloudEyeSettings(index, passEyeSettings());
   }
   PassRun run;
   double captures = 0.0;
@@ -1267,6 +1281,9 @@ void cloudPassGroups(Study& study, const Plan& plan)
       { "cloud", cloud },
       { "camera", g.inside ? insideCamera : outsideCamera },
       { "sun", fixedSunJson(toSun) },
+      { "eye_pass",
+        "the default octaves (MultipleScatteringOctaves{}) and an ambient sky radiance (0.03, "
+        "0.04, 0.06); exposure 8, a plain sky-blue background" },
       { "reference",
         { { "renderer",
             "vtkCloudLayerPass mode splats: every cloud as full-resolution splats, the same "
