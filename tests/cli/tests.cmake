@@ -118,7 +118,8 @@ add_test(NAME bench_smoke_json_keys
 set_tests_properties(bench_smoke_json_keys PROPERTIES LABELS gl FIXTURES_REQUIRED bench_smoke_json)
 
 # The accuracy study's reduced set (seconds) runs, and accuracy.json has the keys of issue #8:
-# setting, value, ms, rel_rmse, pareto (checked against the definition), a front point per group.
+# setting, value, ms, rel_rmse or psnr_db, pareto (checked against the definition), a front point
+# per group.
 add_test(NAME accuracy_quick
   COMMAND $<TARGET_FILE:sim_demo> accuracy --quick --out ${CLI_OUT}/accuracy_quick)
 set_tests_properties(accuracy_quick PROPERTIES LABELS gl FIXTURES_SETUP accuracy_quick_json TIMEOUT 120)
@@ -130,6 +131,13 @@ set_tests_properties(accuracy_quick_json_keys PROPERTIES LABELS gl FIXTURES_REQU
 set(CLI_DEFS "-DSTDOUT_REGEX=GPU read-back rows skipped \\(no GL context: backend x: DISPLAY is not set"
   -DFILE_EXISTS=${CLI_OUT}/accuracy_no_gl/report.md -DUNSET_ENV=DISPLAY)
 cli_test(accuracy_no_gl unit 0 accuracy --quick --backend x --out ${CLI_OUT}/accuracy_no_gl)
+# ... and its accuracy.json passes the same checks: the cloud pass groups say why in "missing".
+set_tests_properties(cli_accuracy_no_gl PROPERTIES FIXTURES_SETUP accuracy_no_gl_json)
+add_test(NAME accuracy_no_gl_json_keys
+  COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_LIST_DIR}/check_accuracy_json.py
+    ${CLI_OUT}/accuracy_no_gl/accuracy.json)
+set_tests_properties(accuracy_no_gl_json_keys PROPERTIES LABELS unit
+  FIXTURES_REQUIRED accuracy_no_gl_json)
 
 # sim_demo sun (CONTRACTS.md §5): the JSON keys in order on SPA's example (its values to SPA's
 # 0.001 degrees), the defaults, a pole; bad input gives one line and exit 2.
