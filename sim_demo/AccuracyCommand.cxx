@@ -26,9 +26,10 @@ int accuracyCommand(const Args& args)
     "CPU vs GPU shading, particles per cloud, the scattering model, the re-shade threshold over a\n"
     "day; the cloud pass's impostor tolerance, impostor resolution cap and near-cloud offscreen\n"
     "scale) against the reference renderers; write DIR/accuracy.json, DIR/report.md and plots of\n"
-    "error against time with the Pareto front marked. About 1-2 minutes on a loaded 2-core machine\n"
-    "(65-120 s measured); --quick runs a reduced set in seconds. The GPU read-back rows and the cloud\n"
-    "pass groups need a GL context (--backend); without one they are listed as not measured.",
+    "error against time with the Pareto front marked. About 2-3 minutes on a loaded 2-core machine\n"
+    "(152 s measured at load 7, the cloud pass groups included); --quick runs a reduced set in\n"
+    "seconds. The GPU read-back rows and the cloud pass groups need a GL context (--backend);\n"
+    "without one they are listed as not measured.",
     { { "--out", "DIR", "output folder (default out/accuracy)" },
       { "--quick", "", "a reduced set (seconds): fewer values, a small cloud, tiny images" },
       backendOption() },

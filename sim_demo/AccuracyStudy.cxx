@@ -8,6 +8,9 @@
 //    the same gamma would only measure the discretisation;
 //  - the re-shade threshold: the cloud shaded exactly for the sun of the moment (the stale
 //    shading's own error; both splatted the same way).
+//  - the cloud pass's impostor tolerance, impostor resolution cap and near-cloud offscreen
+//    scale: the same flight with every cloud as full-resolution splats (mode splats), and the
+//    error there is psnr_db (CONTRACTS.md §6) on the 8-bit frames instead of rel_rmse.
 // Timings are medians of several runs where a run is cheap (the values of a setting timed in
 // shuffled rounds, on the calling thread's CPU clock where the work runs on it alone; see
 // TimeBase), one run where it takes seconds.
