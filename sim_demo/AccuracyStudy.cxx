@@ -224,7 +224,7 @@ Plan makePlan(bool quick)
   p.passWarmup = 10;
   p.passTolerances = { 0.125, 1.0 };
   p.passResolutions = { 128, 512 };
-  p.passScales = { 1.0, 0.25 };
+  p.passScales = { 0.5, 0.25 }; // 1 (the costliest: every pixel of the near splats) left out
   return p;
 }
 
