@@ -1,6 +1,7 @@
 //VTK::System::Dec
 // Cloud impostors: the captured premultiplied colour and alpha, times a cross-fade weight,
-// blended ONE, ONE_MINUS_SRC_ALPHA like the splats it replaces.
+// blended ONE, ONE_MINUS_SRC_ALPHA like the splats it replaces. The colour (not the alpha) is
+// scaled by colourScale: the exposure now over the exposure at capture (ImpostorExposure.h).
 
 //VTK::Output::Dec
 
@@ -8,8 +9,10 @@ in vec2 texCoord;
 
 uniform sampler2D impostor;
 uniform float weight;
+uniform float colourScale;
 
 void main()
 {
-  gl_FragData[0] = weight * texture(impostor, texCoord);
+  vec4 captured = texture(impostor, texCoord);
+  gl_FragData[0] = weight * vec4(colourScale * captured.rgb, captured.a);
 }

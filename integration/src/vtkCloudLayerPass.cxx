@@ -35,6 +35,7 @@
 #include "cloudlayer/Errors.h"
 #include "cloudlayer/FrameExposure.h"
 #include "cloudlayer/ImpostorBudget.h"
+#include "cloudlayer/ImpostorExposure.h"
 #include "cloudlayer/ImpostorPool.h"
 #include "cloudlayer/ImpostorRule.h"
 #include "cloudlayer/NearSplatFade.h"
@@ -78,6 +79,7 @@ struct LayerCloud
   std::optional<cloudlayer::ImpostorCapture> capture;
   ImpostorQuad quad;
   GLuint texture = 0; // the GL texture behind the pool's handle (0: none)
+  double captureExposure = 0.0; // the pass's exposure at capture (ImpostorExposure.h)
 
   cloudlayer::CloudDrawMode mode = cloudlayer::CloudDrawMode::Impostor;
   bool modeKnown = false;
@@ -627,7 +629,10 @@ void vtkCloudLayerPass::Render(const vtkRenderState* s)
           c.capture, eye, res, c.shadingVersion, set.impostorToleranceDeg);
         if (decision.regenerate)
         {
-          requests.push_back({ i, res, decision.urgency, c.capture.has_value() });
+          // A capture that cannot be shown at this exposure is as good as none.
+          const bool drawable =
+            c.capture && cloudlayer::impostorExposureScale(c.captureExposure, this->Exposure);
+          requests.push_back({ i, res, decision.urgency, drawable });
         }
       }
       if (c.capture)
@@ -783,6 +788,7 @@ void vtkCloudLayerPass::Render(const vtkRenderState* s)
         eye, c.centreWorld, c.radiusM, request.resolution, c.shadingVersion);
       c.quad = quad;
       c.texture = texture;
+      c.captureExposure = this->Exposure;
       ++counters.impostors_regenerated;
     }
     }
@@ -791,11 +797,23 @@ void vtkCloudLayerPass::Render(const vtkRenderState* s)
       vtkErrorMacro(<< e.what());
     }
 
-    // 4. Items back to front; a cloud whose impostor is missing draws as splats.
+    // 4. Items back to front; a cloud whose impostor is missing (or cannot be shown at this
+    // exposure) draws as splats.
+    // The factor on an impostor's colours: a capture at another exposure, waiting for the budget
+    // to capture it again, is drawn scaled to this one (ImpostorExposure.h).
+    const auto colourScaleOf = [&](const LayerCloud& c) -> std::optional<float> {
+      if (!c.capture)
+      {
+        return std::nullopt;
+      }
+      const std::optional<double> scale =
+        cloudlayer::impostorExposureScale(c.captureExposure, this->Exposure);
+      return scale ? std::optional<float>(float(*scale)) : std::nullopt;
+    };
     for (DrawItem& item : items)
     {
       LayerCloud& c = in.clouds[item.cloud];
-      if (item.impostorWeight > 0.0f && !c.capture)
+      if (item.impostorWeight > 0.0f && !colourScaleOf(c))
       {
         item.impostorWeight = 0.0f;
         item.splatWeight = 1.0f;
@@ -818,7 +836,7 @@ void vtkCloudLayerPass::Render(const vtkRenderState* s)
     vtkOpenGLShaderCache* cache = win->GetShaderCache();
     // A textured quad (premultiplied RGBA times weight) with the given matrices.
     auto drawQuad = [&](const glm::dvec3 (&corners)[4], GLuint texture, float weight,
-                      const glm::mat4& quadWcvc, const glm::mat4& quadVcdc) {
+                      const glm::mat4& quadWcvc, const glm::mat4& quadVcdc, float colourScale) {
       bool drawn = false;
       const float tex[4][2] = { { 0, 0 }, { 1, 0 }, { 0, 1 }, { 1, 1 } };
       in.quadVertices.clear();
@@ -878,6 +896,7 @@ void vtkCloudLayerPass::Render(const vtkRenderState* s)
           program->SetUniformMatrix4x4("VCDCMatrix", glm::value_ptr(vcdc));
           program->SetUniformi("impostor", unit);
           program->SetUniformf("weight", weight);
+          program->SetUniformf("colourScale", colourScale);
           glBindTexture(GL_TEXTURE_2D, texture);
           glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
           drawn = true;
@@ -1026,7 +1045,7 @@ void vtkCloudLayerPass::Render(const vtkRenderState* s)
           state->vtkglBlendFuncSeparate(GL_ZERO, GL_CONSTANT_ALPHA, GL_ZERO, GL_CONSTANT_ALPHA);
           const glm::dvec3 ndc[4] = { { -1, -1, 0 }, { 1, -1, 0 }, { -1, 1, 0 }, { 1, 1, 0 } };
           const glm::mat4 identity(1.0f);
-          ok = drawQuad(ndc, fc.texture, 0.0f, identity, identity);
+          ok = drawQuad(ndc, fc.texture, 0.0f, identity, identity, 1.0f);
           if (depthOn)
           {
             state->vtkglEnable(GL_DEPTH_TEST);
@@ -1037,7 +1056,9 @@ void vtkCloudLayerPass::Render(const vtkRenderState* s)
           const glm::dvec3 u = q.up * q.halfSizeM;
           const glm::dvec3 corners[4] = { q.centre - r - u, q.centre + r - u, q.centre - r + u,
             q.centre + r + u };
-          ok = ok && drawQuad(corners, fc.texture, 1.0f - fadeSplatWeight, worldToView, viewToClip);
+          ok = ok &&
+            drawQuad(corners, fc.texture, 1.0f - fadeSplatWeight, worldToView, viewToClip,
+              colourScaleOf(fc).value_or(1.0f));
           state->vtkglBlendFuncSeparate(
             GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
           glBlendColor(savedBlendColour[0], savedBlendColour[1], savedBlendColour[2],
@@ -1059,7 +1080,7 @@ void vtkCloudLayerPass::Render(const vtkRenderState* s)
         state->vtkglDisable(GL_DEPTH_TEST);
         const glm::dvec3 ndc[4] = { { -1, -1, 0 }, { 1, -1, 0 }, { -1, 1, 0 }, { 1, 1, 0 } };
         const glm::mat4 identity(1.0f);
-        ok = drawQuad(ndc, in.nearColour, 1.0f, identity, identity);
+        ok = drawQuad(ndc, in.nearColour, 1.0f, identity, identity, 1.0f);
         if (!ok)
         {
           error = "could not composite the near offscreen target";
@@ -1189,7 +1210,8 @@ void vtkCloudLayerPass::Render(const vtkRenderState* s)
         const glm::dvec3 u = q.up * q.halfSizeM;
         const glm::dvec3 corners[4] = { q.centre - r - u, q.centre + r - u, q.centre - r + u,
           q.centre + r + u };
-        if (drawQuad(corners, c.texture, item.impostorWeight, worldToView, viewToClip))
+        if (drawQuad(corners, c.texture, item.impostorWeight, worldToView, viewToClip,
+              colourScaleOf(c).value_or(1.0f)))
         {
           ++counters.impostors_drawn;
         }
