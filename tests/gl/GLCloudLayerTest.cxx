@@ -4,7 +4,8 @@
 //  (b) an impostor is kept while the eye does not move and captured again when the eye moves
 //      past the angular tolerance (counters);
 //  (c) the budget and the pool: a cloud without an impostor that the budget does not serve is
-//      drawn as splats that frame; texture bytes never exceed the cap;
+//      drawn as splats that frame; texture bytes never exceed the cap; a stale impostor that
+//      waits for the budget after an exposure change is drawn at the new exposure;
 //  (d) the GL state around the pass is left as found;
 //  (e) a path across the switch distance: no frame-to-frame jump above a stated bound at the
 //      switch, and the hysteresis holds;
@@ -309,6 +310,80 @@ TEST(CloudLayerPass, BudgetAndPoolLimitsDrawTheRestAsSplats)
   bad.impostorToleranceDeg = -1.0;
   EXPECT_THROW(scene.clouds->SetSettings(bad), cloudlayer::InputError);
   EXPECT_EQ(scene.clouds->GetSettings().impostorToleranceDeg, s.impostorToleranceDeg);
+}
+
+// (c') A stale impostor waiting for the budget after an exposure change. Each capture holds the
+// exposed colours of its frame (ImpostorExposure.h); when the exposure changes, every impostor
+// is stale and the budget (one capture a frame here) serves the cloud without an impostor first,
+// so the other cloud's old capture is drawn for that frame. Its frame is compared with the same
+// frame where that capture was made at the frame's own exposure (fresh), and with the splats.
+// Measured on llvmpipe (Mesa 22.3.6), EGL and OSMesa: drawn unscaled (before the fix) the stale
+// frame was 23.5 / 27.0 / 30.2 dB against the fresh one for captures at 1/2, 2/3 and 5/4 of the
+// exposure (25.1 / 29.2 / 26.5 dB against the splats); scaled by exposure / capture exposure it
+// is 46.9 / 47.8 / 46.4 dB (max 18 / 17 / 36 levels: 8-bit rounding scaled up, texels clipped
+// in the capture at 5/4). The bound, 40 dB, lies between. Against the splats the two overlapping
+// clouds' impostors (a layer each) already lose to the splats sorted together (fresh: 32.8 dB),
+// so that comparison is bounded relative to the fresh frame: at most 1 dB less (scaled: 0.5,
+// 0.3, -0.6 dB less).
+constexpr double MIN_PSNR_STALE_VS_FRESH_DB = 40.0;
+constexpr double MAX_PSNR_LOSS_STALE_VS_SPLATS_DB = 1.0;
+
+TEST(CloudLayerPass, StaleExposureImpostorWaitingForTheBudgetAgreesWithTheFreshOne)
+{
+  const TestCloud& c = testCloud();
+  const double d = cameraDistance(c.camera);
+  const glm::dvec3 offset{ 150.0, 250.0, 60.0 };
+  gltest::Image splats;
+  {
+    Scene scene(cloudlayer::CloudPassMode::Splats);
+    scene.clouds->SetExposure(EXPOSURE);
+    scene.clouds->AddCloud(c.particles, c.incident, c.phase, c.toSun);
+    scene.clouds->AddCloud(c.particles, c.incident, c.phase, c.toSun, offset);
+    applyCamera(scene.renderer, c.camera, 0.05 * d, 3.0 * d);
+    splats = scene.render();
+  }
+  // The second frame after a first one at captureExposure, drawn at EXPOSURE.
+  auto secondFrame = [&](double captureExposure) {
+    Scene scene(cloudlayer::CloudPassMode::Impostors);
+    cloudlayer::CloudPassSettings s = pinned(cloudlayer::CloudPassMode::Impostors);
+    s.regenerationPixelBudget = 1; // one capture a frame (the progress rule)
+    scene.clouds->SetSettings(s);
+    scene.clouds->SetExposure(captureExposure);
+    scene.clouds->AddCloud(c.particles, c.incident, c.phase, c.toSun);
+    scene.clouds->AddCloud(c.particles, c.incident, c.phase, c.toSun, offset);
+    applyCamera(scene.renderer, c.camera, 0.05 * d, 3.0 * d);
+    scene.render(); // the nearer cloud captured at captureExposure, the other one splats
+    auto k = scene.clouds->GetCounters();
+    EXPECT_EQ(k.impostors_regenerated, 1u);
+    EXPECT_EQ(k.splat_clouds, 1u);
+    scene.clouds->SetExposure(EXPOSURE);
+    const gltest::Image image = scene.render();
+    k = scene.clouds->GetCounters();
+    // The cloud without an impostor was captured; the other one (stale if the exposure changed)
+    // waited and was drawn.
+    EXPECT_EQ(k.impostors_regenerated, 1u);
+    EXPECT_EQ(k.impostors_drawn, 2u);
+    EXPECT_EQ(k.splat_clouds, 0u);
+    return image;
+  };
+  const gltest::Image fresh = secondFrame(EXPOSURE);
+  const double freshVsSplats = cloudlayer::psnrDb(fresh.view(), splats.view());
+  std::cout << "fresh impostors vs splats: PSNR " << freshVsSplats << " dB\n";
+  save(fresh, "cloud_layer_fresh_exposure.png");
+  for (const double captureExposure : { 0.5 * EXPOSURE, 2.0 * EXPOSURE / 3.0, 1.25 * EXPOSURE })
+  {
+    const gltest::Image stale = secondFrame(captureExposure);
+    save(stale, "cloud_layer_stale_exposure_" + std::to_string(int(captureExposure)) + ".png");
+    const double psnr = cloudlayer::psnrDb(stale.view(), fresh.view());
+    const auto diff = cloudlayer::compareImages(stale.view(), fresh.view(), 2);
+    const double vsSplats = cloudlayer::psnrDb(stale.view(), splats.view());
+    std::cout << "impostor captured at exposure " << captureExposure << ", drawn at " << EXPOSURE
+              << ": vs fresh PSNR " << psnr << " dB, max " << diff.maxAbs << ", mean "
+              << diff.meanAbs << "; vs splats " << vsSplats << " dB\n";
+    EXPECT_GE(psnr, MIN_PSNR_STALE_VS_FRESH_DB) << "capture exposure " << captureExposure;
+    EXPECT_GE(vsSplats, freshVsSplats - MAX_PSNR_LOSS_STALE_VS_SPLATS_DB)
+      << "capture exposure " << captureExposure;
+  }
 }
 
 namespace
