@@ -312,6 +312,44 @@ TEST(CloudLayerPass, BudgetAndPoolLimitsDrawTheRestAsSplats)
   EXPECT_EQ(scene.clouds->GetSettings().impostorToleranceDeg, s.impostorToleranceDeg);
 }
 
+// (c'') With the default 0.5 s cross-fade: a cloud that waited for the budget as splats appears
+// as its impostor at once when captured (no fade from the splats: the fade belongs to a switch
+// across the switch distance, CloudDrawMode.h), and the frame agrees with the one where both
+// impostors exist (the bound of (a)).
+TEST(CloudLayerPass, ACloudThatWaitedForTheBudgetIsNotFadedIn)
+{
+  const TestCloud& c = testCloud();
+  const double d = cameraDistance(c.camera);
+  Scene scene(cloudlayer::CloudPassMode::Auto);
+  cloudlayer::CloudPassSettings s = pinned(cloudlayer::CloudPassMode::Auto);
+  s.regenerationPixelBudget = 1; // one capture a frame (the progress rule)
+  s.crossFadeSeconds = cloudlayer::DEFAULT_CROSS_FADE_SECONDS;
+  scene.clouds->SetSettings(s);
+  scene.clouds->SetExposure(EXPOSURE);
+  scene.clouds->AddCloud(c.particles, c.incident, c.phase, c.toSun);
+  scene.clouds->AddCloud(c.particles, c.incident, c.phase, c.toSun, { 150.0, 250.0, 60.0 });
+  applyCamera(scene.renderer, c.camera, 0.05 * d, 3.0 * d);
+  ASSERT_GT(cloudlayer::DEFAULT_CROSS_FADE_SECONDS, 2.0 / 30.0); // a fade would span the frames
+  scene.render();
+  auto k = scene.clouds->GetCounters();
+  ASSERT_EQ(k.impostors_regenerated, 1u);
+  EXPECT_EQ(k.impostors_drawn, 1u);
+  EXPECT_EQ(k.splat_clouds, 1u); // waiting for the budget: splats, weight 1
+  const gltest::Image captured = scene.render();
+  k = scene.clouds->GetCounters();
+  EXPECT_EQ(k.impostors_regenerated, 1u);
+  EXPECT_EQ(k.impostors_drawn, 2u);
+  EXPECT_EQ(k.splat_clouds, 0u); // no cross-fade: no splats left
+  EXPECT_EQ(k.particles_splatted, 0u);
+  const gltest::Image settled = scene.render();
+  k = scene.clouds->GetCounters();
+  EXPECT_EQ(k.impostors_regenerated, 0u);
+  EXPECT_EQ(k.splat_clouds, 0u);
+  const double psnr = cloudlayer::psnrDb(captured.view(), settled.view());
+  std::cout << "frame of the capture vs the next: PSNR " << psnr << " dB\n";
+  EXPECT_GE(psnr, MIN_PSNR_IMPOSTOR_VS_SPLATS_DB);
+}
+
 // (c') A stale impostor waiting for the budget after an exposure change. Each capture holds the
 // exposed colours of its frame (ImpostorExposure.h); when the exposure changes, every impostor
 // is stale and the budget (one capture a frame here) serves the cloud without an impostor first,
