@@ -11,11 +11,12 @@ namespace cloudlayer
 
 std::optional<double> impostorExposureScale(double captureExposure, double exposure)
 {
-  const auto check = [](double value, const char* name) {
+  const auto check = [](double value, const char* name)
+  {
     if (!(std::isfinite(value) && value >= 0.0))
     {
       throw InputError(std::string("impostor exposure: ") + name +
-        ": expected a finite number >= 0, found " + formatNumber(value));
+                       ": expected a finite number >= 0, found " + formatNumber(value));
     }
   };
   check(captureExposure, "captureExposure");
