@@ -8,8 +8,9 @@
 // left of the budget, so that a large urgent capture is not starved by small ones behind it; the
 // first request is always served, even when it alone exceeds the budget, so that every frame
 // makes progress (a budget below one capture's cost would otherwise serve nothing, ever).
-// A stale impostor that is not served is drawn as it is for another frame; a cloud with no
-// impostor that is not served is drawn as splats that frame (the pass's choice).
+// A stale impostor that is not served is drawn as it is for another frame (one captured at
+// another exposure scaled to the new one, ImpostorExposure.h); a cloud with no impostor that is
+// not served is drawn as splats that frame (the pass's choice).
 #include <cstddef>
 #include <cstdint>
 #include <span>
