@@ -10,6 +10,7 @@ add_library(cloudlayer_vtk STATIC
   src/vtkCloudSplatPass.cxx
   src/vtkCloudLayerPass.cxx
   src/SplatDrawer.cxx
+  src/PassState.cxx
 )
 add_library(cloudlayer::vtk ALIAS cloudlayer_vtk)
 

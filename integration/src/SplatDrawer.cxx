@@ -1,5 +1,7 @@
 #include "SplatDrawer.h"
 
+#include "PassState.h"
+
 #include <cstddef>
 
 #include <glm/gtc/type_ptr.hpp>
@@ -83,15 +85,8 @@ bool SplatDrawer::draw(vtkOpenGLRenderWindow* win, std::span<const SplatInstance
     }
     weights = std::span<const float>(this->ones.data(), instances.size());
   }
-  vtkOpenGLState* state = win->GetState();
   vtkOpenGLShaderCache* cache = win->GetShaderCache();
-  vtkShaderProgram* cacheProgram = cache->GetLastShaderBound();
-  GLint savedProgram = 0;
-  GLint savedVao = 0;
-  GLint savedArrayBuffer = 0;
-  state->vtkglGetIntegerv(GL_CURRENT_PROGRAM, &savedProgram);
-  state->vtkglGetIntegerv(GL_VERTEX_ARRAY_BINDING, &savedVao);
-  state->vtkglGetIntegerv(GL_ARRAY_BUFFER_BINDING, &savedArrayBuffer);
+  const ScopedProgramBindings bindings(win); // restored when draw() returns
   bool ok = true;
   vtkShaderProgram* program = cache->ReadyShaderProgram(CLOUD_SPLAT_VS, CLOUD_SPLAT_FS, "");
   if (!program)
@@ -154,23 +149,6 @@ bool SplatDrawer::draw(vtkOpenGLRenderWindow* win, std::span<const SplatInstance
     }
     this->vao->Release();
   }
-  // Program: the shader cache's idea of the bound program, and the GL's, as they were.
-  if (cacheProgram)
-  {
-    cache->ReadyShaderProgram(cacheProgram);
-  }
-  else
-  {
-    cache->ReleaseCurrentShader();
-  }
-  GLint currentProgram = 0;
-  state->vtkglGetIntegerv(GL_CURRENT_PROGRAM, &currentProgram);
-  if (currentProgram != savedProgram)
-  {
-    glUseProgram(GLuint(savedProgram));
-  }
-  glBindVertexArray(GLuint(savedVao));
-  glBindBuffer(GL_ARRAY_BUFFER, GLuint(savedArrayBuffer));
   return ok;
 }
 

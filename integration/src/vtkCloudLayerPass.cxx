@@ -43,6 +43,7 @@
 
 #include "CloudImpostorFS.h" // generated from integration/glsl/
 #include "CloudImpostorVS.h"
+#include "PassState.h"
 #include "SplatDrawer.h"
 
 namespace
@@ -216,29 +217,11 @@ void vtkCloudLayerPass::PrintSelf(ostream& os, vtkIndent indent)
 
 void vtkCloudLayerPass::InstallInto(vtkRenderer* renderer)
 {
-  if (!renderer)
+  const std::string problem = cloudlayer::vtk::installAsTranslucentStep(
+    renderer, this, [this](vtkRenderPass* previous) { this->SetTranslucentPass(previous); });
+  if (!problem.empty())
   {
-    vtkErrorMacro(<< "InstallInto: no renderer");
-    return;
-  }
-  vtkRenderStepsPass* steps = vtkRenderStepsPass::SafeDownCast(renderer->GetPass());
-  if (!steps && renderer->GetPass())
-  {
-    vtkErrorMacro(<< "InstallInto: the renderer's pass is a " << renderer->GetPass()->GetClassName()
-                  << ", not a vtkRenderStepsPass: install the cloud pass as its translucent step "
-                     "by hand");
-    return;
-  }
-  if (!steps)
-  {
-    vtkNew<vtkRenderStepsPass> created;
-    renderer->SetPass(created);
-    steps = created;
-  }
-  if (steps->GetTranslucentPass() != this)
-  {
-    this->SetTranslucentPass(steps->GetTranslucentPass());
-    steps->SetTranslucentPass(this);
+    vtkErrorMacro(<< problem);
   }
 }
 
@@ -848,11 +831,7 @@ void vtkCloudLayerPass::Render(const vtkRenderState* s)
         in.quadVertices.push_back(tex[k][0]);
         in.quadVertices.push_back(tex[k][1]);
       }
-      vtkShaderProgram* cacheProgram = cache->GetLastShaderBound();
-      GLint savedProgram = 0, savedVao = 0, savedArrayBuffer = 0;
-      state->vtkglGetIntegerv(GL_CURRENT_PROGRAM, &savedProgram);
-      state->vtkglGetIntegerv(GL_VERTEX_ARRAY_BINDING, &savedVao);
-      state->vtkglGetIntegerv(GL_ARRAY_BUFFER_BINDING, &savedArrayBuffer);
+      const cloudlayer::vtk::ScopedProgramBindings bindings(win); // restored on return
       vtkShaderProgram* program =
         cache->ReadyShaderProgram(CLOUD_IMPOSTOR_VS, CLOUD_IMPOSTOR_FS, "");
       if (!program)
@@ -903,22 +882,6 @@ void vtkCloudLayerPass::Render(const vtkRenderState* s)
         }
         in.quadVao->Release();
       }
-      if (cacheProgram)
-      {
-        cache->ReadyShaderProgram(cacheProgram);
-      }
-      else
-      {
-        cache->ReleaseCurrentShader();
-      }
-      GLint currentProgram = 0;
-      state->vtkglGetIntegerv(GL_CURRENT_PROGRAM, &currentProgram);
-      if (currentProgram != savedProgram)
-      {
-        glUseProgram(GLuint(savedProgram));
-      }
-      glBindVertexArray(GLuint(savedVao));
-      glBindBuffer(GL_ARRAY_BUFFER, GLuint(savedArrayBuffer));
       return drawn;
     };
     std::vector<cloudlayer::SplatInstance> runInstances;

@@ -31,6 +31,7 @@
 #include "cloudlayer/FrameExposure.h"
 #include "cloudlayer/SplatInstances.h"
 
+#include "PassState.h"
 #include "SplatDrawer.h"
 
 namespace
@@ -97,29 +98,11 @@ void vtkCloudSplatPass::PrintSelf(ostream& os, vtkIndent indent)
 
 void vtkCloudSplatPass::InstallInto(vtkRenderer* renderer)
 {
-  if (!renderer)
+  const std::string problem = cloudlayer::vtk::installAsTranslucentStep(
+    renderer, this, [this](vtkRenderPass* previous) { this->SetTranslucentPass(previous); });
+  if (!problem.empty())
   {
-    vtkErrorMacro(<< "InstallInto: no renderer");
-    return;
-  }
-  vtkRenderStepsPass* steps = vtkRenderStepsPass::SafeDownCast(renderer->GetPass());
-  if (!steps && renderer->GetPass())
-  {
-    vtkErrorMacro(<< "InstallInto: the renderer's pass is a " << renderer->GetPass()->GetClassName()
-                  << ", not a vtkRenderStepsPass: install the cloud pass as its translucent step "
-                     "by hand");
-    return;
-  }
-  if (!steps)
-  {
-    vtkNew<vtkRenderStepsPass> created;
-    renderer->SetPass(created);
-    steps = created;
-  }
-  if (steps->GetTranslucentPass() != this)
-  {
-    this->SetTranslucentPass(steps->GetTranslucentPass());
-    steps->SetTranslucentPass(this);
+    vtkErrorMacro(<< problem);
   }
 }
 
