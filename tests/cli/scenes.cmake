@@ -38,3 +38,7 @@ if(CLOUDLAYER_FFMPEG)
   cli_test(run_scene_video gl 0 run fair_weather_flyby --frames 4 --size 160x90
     --out ${CLI_OUT}/scene_video)
 endif()
+
+# A bad --clouds value: one line, exit 2, before any backend starts.
+set(CLI_DEFS "-DSTDERR_REGEX=^error: sim_demo run: --clouds: expected auto, splats or impostors, found 'bogus'" -DSTDERR_LINES=1)
+cli_test(run_bad_clouds unit 2 run fair_weather_flyby --clouds bogus --frames 1)
