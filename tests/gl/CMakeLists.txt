@@ -1,7 +1,10 @@
 # GL tests (label gl): a small VTK scene through EGL and through OSMesa, forced to Mesa's
 # software renderer, checked against a stored baseline and against each other.
 add_library(gl_test_images STATIC GLTestImages.cxx)
-target_link_libraries(gl_test_images PUBLIC cloudlayer::vtk PRIVATE cloudlayer_warnings)
+target_link_libraries(gl_test_images PUBLIC cloudlayer::vtk GTest::gtest PRIVATE cloudlayer_warnings)
+# Golden images live beside the scene baseline; CLOUDLAYER_UPDATE_GOLDENS=1 rewrites them.
+target_compile_definitions(gl_test_images PRIVATE
+  CLOUDLAYER_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/baselines")
 
 add_executable(gl_scene_test GLSceneTest.cxx)
 target_link_libraries(gl_scene_test PRIVATE cloudlayer::vtk gl_test_images GTest::gtest

@@ -1,6 +1,11 @@
 #include "GLTestImages.h"
 
 #include <cmath>
+#include <cstdlib>
+#include <iostream>
+#include <string_view>
+
+#include "cloudlayer/ImageMetrics.h"
 
 namespace gltest
 {
@@ -18,6 +23,52 @@ int countColoursNear(const Image& image, std::array<double, 3> rgb, double toler
     count += near ? 1 : 0;
   }
   return count;
+}
+
+std::filesystem::path goldenDirectory()
+{
+  return CLOUDLAYER_GOLDEN_DIR;
+}
+
+::testing::AssertionResult matchesGolden(const Image& image, const std::string& name,
+  GoldenThresholds thresholds, const std::filesystem::path& outDir)
+{
+  const std::filesystem::path golden = goldenDirectory() / (name + ".png");
+  if (!outDir.empty())
+  {
+    std::filesystem::create_directories(outDir);
+    cloudlayer::vtk::writePng(image, outDir / (name + ".png"));
+  }
+  const char* update = std::getenv("CLOUDLAYER_UPDATE_GOLDENS");
+  if (update != nullptr && std::string_view(update) == "1")
+  {
+    cloudlayer::vtk::writePng(image, golden);
+    std::cout << "golden written: " << golden.string() << "\n";
+    return ::testing::AssertionSuccess();
+  }
+  if (!std::filesystem::exists(golden))
+  {
+    return ::testing::AssertionFailure()
+      << "no golden at " << golden.string() << " (run with CLOUDLAYER_UPDATE_GOLDENS=1)";
+  }
+  const Image expected = cloudlayer::vtk::readPng(golden);
+  if (expected.width != image.width || expected.height != image.height)
+  {
+    return ::testing::AssertionFailure() << name << ": rendered " << image.width << "x"
+                                         << image.height << ", golden " << expected.width << "x"
+                                         << expected.height;
+  }
+  const auto d = cloudlayer::compareImages(image.view(), expected.view());
+  std::cout << name << " vs golden: max " << d.maxAbs << ", mean " << d.meanAbs << " levels"
+            << " (thresholds " << thresholds.maxLevels << ", " << thresholds.meanLevels << ")\n";
+  if (d.maxAbs > thresholds.maxLevels || d.meanAbs > thresholds.meanLevels)
+  {
+    return ::testing::AssertionFailure()
+      << name << " differs from its golden: max " << d.maxAbs << " (threshold "
+      << thresholds.maxLevels << "), mean " << d.meanAbs << " levels (threshold "
+      << thresholds.meanLevels << ")";
+  }
+  return ::testing::AssertionSuccess();
 }
 
 } // namespace gltest
