@@ -46,7 +46,7 @@ endfunction()
 
 explain_expect(night_moon night_moon.toml
   multiple_forward_scattering off "the sun reaches none of the 1 layer"
-  reshading off "below the 0.25 deg re-shade threshold"
+  reshading off "below the 0.50 deg re-shade threshold"
   impostors on -
   fly_through_splats off "outside the 200 m switch distance"
   split_impostors off "no object"
@@ -58,7 +58,7 @@ explain_expect(night_moon night_moon.toml
   wind_motion off "no layer has wind")
 explain_expect(stratus_inside stratus_inside.toml
   multiple_forward_scattering on "the sun reaches 1 of 1 layer"
-  reshading on "above the 0.25 deg re-shade threshold"
+  reshading on "above the 0.50 deg re-shade threshold"
   fly_through_splats on "inside the 200 m switch distance"
   split_impostors on "object 'radio mast'"
   sheet_fog on "the camera enters layer 0 \\(stratus"

@@ -150,7 +150,7 @@ TEST(EffectPlan, ReshadingOnlyWhenTheSunMovesPastTheThreshold)
   const EffectPlan still = planEffects(in);
   EXPECT_FALSE(still.on("reshading"));
   EXPECT_TRUE(contains(still.at("reshading").reason, "the sun moves 0.100 deg"));
-  EXPECT_TRUE(contains(still.at("reshading").reason, "below the 0.25 deg re-shade threshold"));
+  EXPECT_TRUE(contains(still.at("reshading").reason, "below the 0.50 deg re-shade threshold"));
 
   in.sky = { sky(40.0, -40.0, 1.0, 0.0, 180.0), sky(41.0, -40.0, 1.0, 600.0, 180.0) };
   const EffectPlan moving = planEffects(in);

@@ -68,6 +68,7 @@
 #include "cloudlayer/FlightSegments.h"
 #include "cloudlayer/GeoFrame.h"
 #include "cloudlayer/PhaseFunction.h"
+#include "cloudlayer/ReshadeRule.h"
 #include "cloudlayer/SceneFile.h"
 #include "cloudlayer/UtcTime.h"
 #include "cloudlayer/Weather.h"
@@ -135,7 +136,9 @@ struct PlanObject
 
 struct EffectThresholds
 {
-  double reshadeAngleDeg = 0.25; ///< re-shade when the light moved more than this
+  /// Re-shade when the light moved more than this: ReshadeRule.h's threshold, the one the
+  /// pass's re-shade policy (CloudPassPlan.h) applies, so the plan and the work agree.
+  double reshadeAngleDeg = DEFAULT_RESHADE_THRESHOLD_DEG;
   double switchDistanceM = DEFAULT_SWITCH_DISTANCE_M; ///< fly-through switch distance
   double farFieldDistanceM = 20000.0; ///< beyond it clouds may be far-field impostors
   double assumedVisibilityM = 10000.0; ///< when the weather gives none (METAR's "10 km or more")
