@@ -186,11 +186,13 @@ std::vector<std::pair<std::string, std::string>> extraColumns(const std::string&
       { "rel_rmse_noise_corrected", "rel_rmse, MC noise taken out" },
       { "rel_rmse_with_octaves", "rel_rmse with octaves" } };
   }
-  if (setting == "impostor_tolerance_deg" || setting == "impostor_max_resolution" ||
-      setting == "near_offscreen_scale")
+  if (setting == "impostor_tolerance_deg" || setting == "regeneration_pixel_budget" ||
+      setting == "impostor_max_resolution" || setting == "near_offscreen_scale")
   {
     return { { "psnr_min_db", "psnr min (dB)" },
+      { "psnr_vs_finest_db", "psnr vs finest (dB)" },
       { "p50_ms", "p50 ms" },
+      { "p99_ms", "p99 ms" },
       { "process_cpu_ms", "process CPU ms" },
       { "speedup_vs_splats", "splats ms / ms" },
       { "captures_per_frame", "captures / frame" },

@@ -190,8 +190,12 @@ struct Plan
   int passFrames = 60;
   int passWarmup = 20; // more than the 0.5 s cross-fade of the fly-through switch
   int passCompareEvery = 5;
+  int passRepeats = 3; // flights a value (cloudPassGroups: the median of their mean frame times)
+  // Finest first: each group's first value is its psnr_vs_finest_db reference.
   std::vector<double> passTolerances{ 0.03, 0.0625, 0.125, 0.25, 0.5, 1.0, 2.0 };
-  std::vector<int> passResolutions{ 64, 128, 256, 512 };
+  std::vector<std::uint64_t> passBudgets{ 4096ull * 4096ull, 1024ull * 1024ull, 512ull * 512ull,
+    256ull * 256ull, 128ull * 128ull };
+  std::vector<int> passResolutions{ 512, 256, 128, 64 };
   std::vector<double> passScales{ 1.0, 0.5, 0.25 };
 };
 
@@ -222,8 +226,10 @@ Plan makePlan(bool quick)
   p.passParticles = 300;
   p.passFrames = 20;
   p.passWarmup = 10;
+  p.passRepeats = 1;
   p.passTolerances = { 0.125, 1.0 };
-  p.passResolutions = { 128, 512 };
+  p.passBudgets = { 1024ull * 1024ull, 512ull * 512ull };
+  p.passResolutions = { 512, 128 };
   p.passScales = { 0.5, 0.25 }; // 1 (the costliest: every pixel of the near splats) left out
   return p;
 }
@@ -1021,6 +1027,10 @@ constexpr double PASS_FOV_DEG = 60.0;
 // of the order of sceneEyeSettings's at a 35-degree sun; with the default octaves the clouds
 // look as the scenes' do (without them a sunlit side seen from the sun's side is near black).
 const glm::vec3 PASS_AMBIENT{ 0.03f, 0.04f, 0.06f };
+// The impostor tolerance group lifts the per-frame capture budget to this (64 maximal captures
+// a frame: every cloud of the field), so that the tolerance alone decides what is captured; the
+// budget has its own group.
+constexpr std::uint64_t PASS_UNBOUNDED_BUDGET = 64ull * 512ull * 512ull;
 
 cloudlayer::EyeScatteringSettings passEyeSettings()
 {
@@ -1180,6 +1190,12 @@ void cloudPassGroups(Study& study, const Plan& plan)
       defaults.impostorToleranceDeg,
       "CloudPassSettings::impostorToleranceDeg (DEFAULT_IMPOSTOR_TOLERANCE_DEG, ImpostorRule.h)",
       "ImpostorRule.h: SkyWorks's 0.125 degrees" },
+    { "regeneration_pixel_budget",
+      "Impostor captures a frame by pixel cost (texels, resolution^2)",
+      false,
+      defaults.regenerationPixelBudget,
+      "CloudPassSettings::regenerationPixelBudget",
+      "CloudPassSettings.h: 512^2, one maximal capture or 16 of 128^2 a frame" },
     { "impostor_max_resolution",
       "Impostor texture resolution cap (texels a side)",
       false,
@@ -1302,6 +1318,13 @@ void cloudPassGroups(Study& study, const Plan& plan)
           "Pareto front uses -psnr_db)" },
       { "default", g.defaultValue },
       { "default_of", g.defaultOf },
+      { "other_settings",
+        g.setting == "impostor_tolerance_deg"
+          ? "the defaults, but regeneration_pixel_budget lifted to " +
+              std::to_string(PASS_UNBOUNDED_BUDGET) +
+              " (64 maximal captures a frame, every cloud) so that the tolerance alone decides "
+              "the captures"
+          : std::string("the defaults (CloudPassSettings{})") },
       { "default_why", g.defaultWhy } };
     if (!gl)
     {
@@ -1319,85 +1342,130 @@ void cloudPassGroups(Study& study, const Plan& plan)
     return;
   }
 
-  auto compare = [&](const std::string& setting,
-                   const ordered_json& value,
-                   const cloudlayer::CloudPassSettings& settings,
-                   const PassRun& reference,
-                   const PassPath& path,
-                   bool isDefault)
+  // One group: every value's flight once with its frames read back, then `passRepeats - 1`
+  // more rounds of timing only, each round in a shuffled order, so that a change in the shared
+  // machine's load hits every value alike; a row's ms is the median of its flights' mean frame
+  // times. The error is against the splat reference; psnr_vs_finest_db is against the group's
+  // first (most accurate) value, the error the setting itself adds.
+  struct Value
   {
-    const PassRun run = flyPass(*gl, field, toSun, settings, path, plan, false);
-    double sum = 0.0;
-    double worst = cloudlayer::PSNR_CAP_DB;
-    const std::size_t n = std::min(run.images.size(), reference.images.size());
-    for (std::size_t i = 0; i < n; ++i)
+    ordered_json value;
+    cloudlayer::CloudPassSettings settings;
+    bool isDefault = false;
+  };
+  auto runGroup = [&](const std::string& setting,
+                    const std::vector<Value>& values,
+                    const PassRun& reference,
+                    const PassPath& path)
+  {
+    std::vector<PassRun> first;
+    std::vector<std::vector<double>> flightMs(values.size());
+    for (const Value& v : values)
     {
-      const double p = cloudlayer::psnrDb(run.images[i].view(), reference.images[i].view());
-      sum += p;
-      worst = std::min(worst, p);
+      first.push_back(flyPass(*gl, field, toSun, v.settings, path, plan, false));
+      flightMs[first.size() - 1].push_back(mean(first.back().ms));
     }
+    std::vector<std::size_t> order(values.size());
+    std::iota(order.begin(), order.end(), std::size_t(0));
+    cloudlayer::Random rng = cloudlayer::Random::stream(2, 0);
+    for (int round = 1; round < plan.passRepeats; ++round)
+    {
+      for (std::size_t k = order.size(); k > 1; --k)
+      {
+        std::swap(order[k - 1], order[std::min(k - 1, std::size_t(rng.uniform() * double(k)))]);
+      }
+      for (const std::size_t i : order)
+      {
+        PassRun timed = flyPass(*gl, field, toSun, values[i].settings, path, plan, false);
+        flightMs[i].push_back(mean(timed.ms));
+      }
+    }
+    auto meanPsnr = [](const PassRun& run, const PassRun& against, double& worst)
+    {
+      double sum = 0.0;
+      worst = cloudlayer::PSNR_CAP_DB;
+      const std::size_t n = std::min(run.images.size(), against.images.size());
+      for (std::size_t i = 0; i < n; ++i)
+      {
+        const double p = cloudlayer::psnrDb(run.images[i].view(), against.images[i].view());
+        sum += p;
+        worst = std::min(worst, p);
+      }
+      return n > 0 ? sum / double(n) : 0.0;
+    };
     const double refMs = mean(reference.ms);
-    const double ms = mean(run.ms);
-    study.rowPsnr(setting,
-      value,
-      ms,
-      n > 0 ? sum / double(n) : 0.0,
-      isDefault,
-      { { "p50_ms", cloudlayer::percentile(run.ms, 50.0) },
-        { "process_cpu_ms", mean(run.cpuMs) },
-        { "psnr_min_db", worst },
-        { "frames", run.ms.size() },
-        { "compared_frames", n },
-        { "reference_ms", refMs },
-        { "speedup_vs_splats", ms > 0.0 ? refMs / ms : 0.0 },
-        { "captures_per_frame", run.capturesPerFrame },
-        { "impostors_per_frame", run.impostorsPerFrame },
-        { "splat_clouds_per_frame", run.splatCloudsPerFrame },
-        { "texture_bytes", run.textureBytes },
-        { "largest_impostor_texels", run.maxImpostorResolution } });
+    for (std::size_t i = 0; i < values.size(); ++i)
+    {
+      const PassRun& run = first[i];
+      double worst = 0.0;
+      const double psnr = meanPsnr(run, reference, worst);
+      double worstFinest = 0.0;
+      const double finest = meanPsnr(run, first.front(), worstFinest);
+      const double ms = cloudlayer::percentile(flightMs[i], 50.0);
+      study.rowPsnr(setting,
+        values[i].value,
+        ms,
+        psnr,
+        values[i].isDefault,
+        { { "p50_ms", cloudlayer::percentile(run.ms, 50.0) },
+          { "p99_ms", cloudlayer::percentile(run.ms, 99.0) },
+          { "flights", flightMs[i].size() },
+          { "flight_ms", flightMs[i] },
+          { "process_cpu_ms", mean(run.cpuMs) },
+          { "psnr_min_db", worst },
+          { "psnr_vs_finest_db", finest },
+          { "frames", run.ms.size() },
+          { "compared_frames", std::min(run.images.size(), reference.images.size()) },
+          { "reference_ms", refMs },
+          { "speedup_vs_splats", ms > 0.0 ? refMs / ms : 0.0 },
+          { "captures_per_frame", run.capturesPerFrame },
+          { "impostors_per_frame", run.impostorsPerFrame },
+          { "splat_clouds_per_frame", run.splatCloudsPerFrame },
+          { "texture_bytes", run.textureBytes },
+          { "largest_impostor_texels", run.maxImpostorResolution } });
+    }
   };
   cloudlayer::CloudPassSettings splats;
   splats.mode = cloudlayer::CloudPassMode::Splats;
   study.progress("cloud pass: " + std::to_string(plan.passClouds) + " clouds x " +
                  std::to_string(plan.passParticles) + " particles, " + std::to_string(width) +
                  "x" + std::to_string(height) + ", " + std::to_string(plan.passFrames) +
-                 " frames a flight");
+                 " frames a flight, " + std::to_string(plan.passRepeats) + " flights a value");
   const PassRun outsideReference = flyPass(*gl, field, toSun, splats, outside, plan, true);
+  std::vector<Value> values;
   for (double tolerance : plan.passTolerances)
   {
-    cloudlayer::CloudPassSettings s;
-    s.impostorToleranceDeg = tolerance;
-    compare("impostor_tolerance_deg",
-      tolerance,
-      s,
-      outsideReference,
-      outside,
-      tolerance == defaults.impostorToleranceDeg);
+    Value v{ tolerance, {}, tolerance == defaults.impostorToleranceDeg };
+    v.settings.regenerationPixelBudget = PASS_UNBOUNDED_BUDGET;
+    values.push_back(v);
   }
+  runGroup("impostor_tolerance_deg", values, outsideReference, outside);
+  values.clear();
+  for (std::uint64_t budget : plan.passBudgets)
+  {
+    Value v{ budget, {}, budget == defaults.regenerationPixelBudget };
+    v.settings.regenerationPixelBudget = budget;
+    values.push_back(v);
+  }
+  runGroup("regeneration_pixel_budget", values, outsideReference, outside);
+  values.clear();
   for (int cap : plan.passResolutions)
   {
-    cloudlayer::CloudPassSettings s;
-    s.maxImpostorResolution = cap;
-    s.minImpostorResolution = std::min(s.minImpostorResolution, cap);
-    compare("impostor_max_resolution",
-      cap,
-      s,
-      outsideReference,
-      outside,
-      cap == defaults.maxImpostorResolution);
+    Value v{ cap, {}, cap == defaults.maxImpostorResolution };
+    v.settings.maxImpostorResolution = cap;
+    v.settings.minImpostorResolution = std::min(v.settings.minImpostorResolution, cap);
+    values.push_back(v);
   }
+  runGroup("impostor_max_resolution", values, outsideReference, outside);
+  values.clear();
   const PassRun insideReference = flyPass(*gl, field, toSun, splats, through, plan, true);
   for (double scale : plan.passScales)
   {
-    cloudlayer::CloudPassSettings s;
-    s.nearOffscreenScale = scale;
-    compare("near_offscreen_scale",
-      scale,
-      s,
-      insideReference,
-      through,
-      scale == defaults.nearOffscreenScale);
+    Value v{ scale, {}, scale == defaults.nearOffscreenScale };
+    v.settings.nearOffscreenScale = scale;
+    values.push_back(v);
   }
+  runGroup("near_offscreen_scale", values, insideReference, through);
 }
 
 } // namespace

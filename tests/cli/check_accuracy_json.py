@@ -11,7 +11,12 @@ import sys
 
 GROUPS = ["raster", "shading_method", "particles", "scattering", "gamma_sr", "reshade_threshold_deg"]
 # The cloud pass groups: rows with psnr_db, measured only with a GL context.
-PASS_GROUPS = ["impostor_tolerance_deg", "impostor_max_resolution", "near_offscreen_scale"]
+PASS_GROUPS = [
+    "impostor_tolerance_deg",
+    "regeneration_pixel_budget",
+    "impostor_max_resolution",
+    "near_offscreen_scale",
+]
 
 
 def fail(message):

@@ -46,6 +46,7 @@
 #include "cloudlayer/ForwardScattering.h"
 #include "cloudlayer/ImageMetrics.h"
 #include "cloudlayer/ImpostorRule.h"
+#include "cloudlayer/MultipleScatteringAmbient.h"
 #include "cloudlayer/SplatImage.h"
 #include "cloudlayer/vtk/RenderContext.h"
 #include "cloudlayer/vtk/vtkCloudLayerPass.h"
@@ -1031,6 +1032,129 @@ TEST(CloudLayerPass, InstallIntoChainsVtksTranslucentPassOnce)
   clouds->InstallInto(renderer);
   EXPECT_EQ(steps->GetTranslucentPass(), clouds.Get());
   EXPECT_EQ(clouds->GetTranslucentPass(), delegate);
+}
+
+// Goldens (#7's tests; tests/baselines/cloud_layer_*.png, gltest::matchesGolden): the pass's
+// output pinned for a field seen from outside (impostors) and for the camera inside a cloud
+// (splats through the quarter-resolution offscreen target, the default path). Settings are
+// pinned explicitly. Thresholds: the same Mesa (llvmpipe) renders both backends alike to a
+// level or two (gl_backends_agree); another CPU's llvmpipe code paths round a few pixels of a
+// blended particle stack differently, so a max of 24 levels, and a mean under half a level,
+// which a moved quad, a wrong exposure or a lost cloud each exceed many times over.
+constexpr gltest::GoldenThresholds CLOUD_GOLDEN{ 24, 0.5 };
+
+struct GoldenField
+{
+  std::vector<cloudlayer::Particles> particles;
+  std::vector<std::vector<glm::vec3>> incident;
+  std::vector<glm::dvec3> origin;
+};
+
+// Five humilis 1.2 to 3 km north of the camera, spread east-west, lit from the south-east.
+const GoldenField& goldenField()
+{
+  static const GoldenField field = [] {
+    GoldenField f;
+    const glm::dvec3 toSun = glm::normalize(glm::dvec3(0.6, -0.5, 0.6));
+    cloudlayer::ForwardScatteringSettings settings;
+    settings.phase = cloudlayer::PhaseFunction::cloudDroplets();
+    const glm::dvec3 origins[5] = { { -1100.0, 2600.0, 0.0 }, { 900.0, 3000.0, 100.0 },
+      { -200.0, 2000.0, -50.0 }, { 500.0, 1400.0, -150.0 }, { -600.0, 1200.0, 80.0 } };
+    for (int k = 0; k < 5; ++k)
+    {
+      cloudlayer::CloudBuildOptions options;
+      options.type = cloudlayer::CloudType::CumulusHumilis;
+      options.seed = std::uint64_t(21 + k);
+      options.particleCount = 800;
+      f.particles.push_back(cloudlayer::buildCloud(options));
+      f.incident.push_back(
+        cloudlayer::computeForwardScattering(f.particles.back(), toSun, settings).incident);
+      f.origin.push_back(origins[k]);
+    }
+    return f;
+  }();
+  return field;
+}
+
+// The eye pass as the scenes run it: the default octaves and a clear sky's ambient (the
+// accuracy study's), exposure 8; without them a cloud seen from the sun's side is near black.
+constexpr double GOLDEN_EXPOSURE = 8.0;
+
+cloudlayer::EyeScatteringSettings goldenEyeSettings()
+{
+  cloudlayer::EyeScatteringSettings eye;
+  eye.multipleScattering = cloudlayer::MultipleScatteringOctaves{};
+  eye.ambientRadiance = { 0.03f, 0.04f, 0.06f };
+  return eye;
+}
+
+void addGoldenField(vtkCloudLayerPass* pass)
+{
+  const GoldenField& f = goldenField();
+  const glm::dvec3 toSun = glm::normalize(glm::dvec3(0.6, -0.5, 0.6));
+  for (std::size_t i = 0; i < f.particles.size(); ++i)
+  {
+    const int index = pass->AddCloud(
+      f.particles[i], f.incident[i], cloudlayer::PhaseFunction::cloudDroplets(), toSun, f.origin[i]);
+    pass->SetCloudEyeSettings(index, goldenEyeSettings());
+  }
+}
+
+TEST(CloudLayerPassGolden, FieldFromOutside)
+{
+  Scene scene(cloudlayer::CloudPassMode::Auto);
+  scene.renderer->SetBackground(0.25, 0.4, 0.65);
+  scene.clouds->SetExposure(GOLDEN_EXPOSURE);
+  addGoldenField(scene.clouds);
+  cloudlayer::PinholeCamera camera;
+  camera.eye = { 0.0, 0.0, -100.0 };
+  camera.target = { 0.0, 1000.0, 0.0 };
+  camera.up = { 0.0, 0.0, 1.0 };
+  camera.fovYDeg = 60.0;
+  applyCamera(scene.renderer, camera, 1.0, 10000.0);
+  gltest::Image image;
+  for (int frame = 0; frame < 4; ++frame) // the budget captures every impostor by frame 4
+  {
+    image = scene.render();
+  }
+  const cloudlayer::CloudPassCounters k = scene.clouds->GetCounters();
+  EXPECT_EQ(k.impostors_drawn, 5u);
+  EXPECT_EQ(k.splat_clouds, 0u);
+  EXPECT_EQ(k.impostors_regenerated, 0u); // a static eye keeps them
+  const std::uint8_t sky[3] = { 64, 102, 166 };
+  const double cover = cloudlayer::nonBackgroundFraction(image.view(), sky, 8);
+  std::cout << "field from outside: " << 100.0 * cover << "% of the frame is cloud\n";
+  EXPECT_GT(cover, 0.05);
+  EXPECT_TRUE(gltest::matchesGolden(image, "cloud_layer_field_outside", CLOUD_GOLDEN, gOut));
+}
+
+TEST(CloudLayerPassGolden, CameraInsideACloud)
+{
+  const TestCloud& c = testCloud();
+  Scene scene(cloudlayer::CloudPassMode::Auto);
+  scene.renderer->SetBackground(0.25, 0.4, 0.65);
+  cloudlayer::CloudPassSettings s = pinned(cloudlayer::CloudPassMode::Auto);
+  s.nearOffscreenScale = 0.25; // the default path inside a cloud
+  scene.clouds->SetSettings(s);
+  scene.clouds->SetExposure(GOLDEN_EXPOSURE);
+  scene.clouds->SetCloudEyeSettings(
+    scene.clouds->AddCloud(c.particles, c.incident, c.phase, c.toSun), goldenEyeSettings());
+  cloudlayer::PinholeCamera camera;
+  camera.eye = c.bounds.centre;
+  camera.target = c.bounds.centre + glm::dvec3(1000.0, 300.0, 50.0);
+  camera.up = { 0.0, 0.0, 1.0 };
+  camera.fovYDeg = 60.0;
+  ASSERT_TRUE(c.bounds.contains(camera.eye));
+  applyCamera(scene.renderer, camera, 0.5, 10000.0);
+  const gltest::Image image = scene.render();
+  EXPECT_EQ(scene.clouds->GetCloudDrawMode(0), cloudlayer::CloudDrawMode::Splats);
+  EXPECT_EQ(scene.clouds->GetCounters().splat_clouds, 1u);
+  EXPECT_EQ(scene.clouds->GetCounters().impostors_drawn, 0u);
+  const std::uint8_t sky[3] = { 64, 102, 166 };
+  const double cover = cloudlayer::nonBackgroundFraction(image.view(), sky, 8);
+  std::cout << "inside a cloud: " << 100.0 * cover << "% of the frame is cloud\n";
+  EXPECT_GT(cover, 0.3);
+  EXPECT_TRUE(gltest::matchesGolden(image, "cloud_layer_inside_cloud", CLOUD_GOLDEN, gOut));
 }
 
 int main(int argc, char** argv)
