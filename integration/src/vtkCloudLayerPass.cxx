@@ -108,6 +108,14 @@ bool finiteVec(const glm::dvec3& v)
 {
   return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
 }
+
+// A cloud's depth item (GetCloudDepthItems): its bounding sphere along the view.
+cloudlayer::DepthItem depthItemOf(
+  const LayerCloud& c, const glm::dvec3& eye, const glm::dvec3& forward)
+{
+  const double z = glm::dot(c.centreWorld - eye, forward);
+  return { z - c.radiusM, z + c.radiusM, z, true };
+}
 } // namespace
 
 struct vtkCloudLayerPass::Internals
@@ -139,6 +147,11 @@ struct vtkCloudLayerPass::Internals
   int nearW = 0;
   int nearH = 0;
   GLenum nearDepthFormat = GL_NONE;
+  // Depth partitions (SetDepthPartitions): none when empty; the regeneration budget left in the
+  // frame the partitions' Renders share.
+  std::vector<cloudlayer::DepthPartition> partitions;
+  std::size_t partition = 0;
+  std::uint64_t budgetLeft = 0;
 
   void releaseNear()
   {
@@ -412,6 +425,36 @@ std::size_t vtkCloudLayerPass::GetNumberOfTextures() const
   return this->Internal->glTextures.size();
 }
 
+void vtkCloudLayerPass::SetDepthPartitions(
+  std::span<const cloudlayer::DepthPartition> partitions, std::size_t current)
+{
+  if (current >= partitions.size())
+  {
+    throw cloudlayer::InputError("cloud layer: depth partition " + std::to_string(current) +
+      ": expected one in [0, " + std::to_string(partitions.size()) + ")");
+  }
+  this->Internal->partitions.assign(partitions.begin(), partitions.end());
+  this->Internal->partition = current;
+}
+
+void vtkCloudLayerPass::ClearDepthPartitions()
+{
+  this->Internal->partitions.clear();
+  this->Internal->partition = 0;
+}
+
+std::vector<cloudlayer::DepthItem> vtkCloudLayerPass::GetCloudDepthItems(
+  const glm::dvec3& eye, const glm::dvec3& forward) const
+{
+  std::vector<cloudlayer::DepthItem> items;
+  items.reserve(this->Internal->clouds.size());
+  for (const LayerCloud& c : this->Internal->clouds)
+  {
+    items.push_back(depthItemOf(c, eye, forward));
+  }
+  return items;
+}
+
 void vtkCloudLayerPass::ReleaseGraphicsResources(vtkWindow* w)
 {
   Internals& in = *this->Internal;
@@ -461,10 +504,12 @@ std::array<glm::dvec4, 6> frustumPlanes(const glm::dmat4& m)
   return { r3 + r0, r3 - r0, r3 + r1, r3 - r1, r3 + r2, r3 - r2 };
 }
 
-bool sphereVisible(const std::array<glm::dvec4, 6>& planes, const glm::dvec3& c, double r)
+bool sphereVisible(
+  const std::array<glm::dvec4, 6>& planes, const glm::dvec3& c, double r, std::size_t count = 6)
 {
-  for (const glm::dvec4& p : planes)
+  for (std::size_t k = 0; k < count; ++k)
   {
+    const glm::dvec4& p = planes[k];
     const double n = glm::length(glm::dvec3(p));
     if (n > 0.0 && (glm::dot(glm::dvec3(p), c) + p.w) / n < -r)
     {
@@ -485,7 +530,12 @@ void vtkCloudLayerPass::Render(const vtkRenderState* s)
     this->NumberOfRenderedProps += this->TranslucentPass->GetNumberOfRenderedProps();
   }
   Internals& in = *this->Internal;
-  cloudlayer::CloudPassCounters counters;
+  // Depth partitions: the Renders of one frame run farthest partition first, nearest last.
+  const bool partitioned = !in.partitions.empty();
+  const bool continuesFrame = partitioned && in.partition + 1 < in.partitions.size();
+  const bool endsFrame = !partitioned || in.partition == 0;
+  cloudlayer::CloudPassCounters counters =
+    continuesFrame ? in.counters : cloudlayer::CloudPassCounters{};
   counters.reshades = in.reshades;
   const auto start = Clock::now();
   // Textures the pool no longer knows (RemoveAllClouds, a new pool): delete them now.
@@ -515,17 +565,20 @@ void vtkCloudLayerPass::Render(const vtkRenderState* s)
     vtkErrorMacro(<< "needs a vtkOpenGLRenderer in a vtkOpenGLRenderWindow with a camera");
     return;
   }
-  ++in.frame;
-  const auto now = Clock::now();
-  if (this->FrameSeconds > 0.0)
+  if (!continuesFrame)
   {
-    in.clock += this->FrameSeconds;
+    ++in.frame;
+    const auto now = Clock::now();
+    if (this->FrameSeconds > 0.0)
+    {
+      in.clock += this->FrameSeconds;
+    }
+    else if (in.lastRender)
+    {
+      in.clock += std::chrono::duration<double>(now - *in.lastRender).count();
+    }
+    in.lastRender = now;
   }
-  else if (in.lastRender)
-  {
-    in.clock += std::chrono::duration<double>(now - *in.lastRender).count();
-  }
-  in.lastRender = now;
   const cloudlayer::CloudPassSettings& set = in.settings;
 
   vtkMatrix4x4* wcvcKey = nullptr;
@@ -547,6 +600,7 @@ void vtkCloudLayerPass::Render(const vtkRenderState* s)
   const glm::dvec3 eye(position[0], position[1], position[2]);
   const glm::dvec3 upHint(viewUp[0], viewUp[1], viewUp[2]);
   const cloudlayer::SortViewpoint viewpoint{ eye, { direction[0], direction[1], direction[2] } };
+  const glm::dvec3 forward = glm::normalize(glm::dvec3(direction[0], direction[1], direction[2]));
   const double fovy = camera->GetParallelProjection() ? 30.0 : camera->GetViewAngle();
   double shadingMs = 0.0;
 
@@ -585,9 +639,23 @@ void vtkCloudLayerPass::Render(const vtkRenderState* s)
         c.mode = mode;
         c.switchTime = in.clock;
       }
-      if (!sphereVisible(planes, c.centreWorld, c.radiusM))
+      // Partitioned: the side planes only (the partition's near and far are not the view's).
+      if (!sphereVisible(planes, c.centreWorld, c.radiusM, partitioned ? 4 : 6))
       {
         continue; // not drawn: its texture ages in the pool
+      }
+      if (partitioned)
+      {
+        const cloudlayer::DepthAssignment a =
+          cloudlayer::assignDepthItem(in.partitions, depthItemOf(c, eye, forward));
+        if (!a.visible || a.first != in.partition)
+        {
+          if (c.capture)
+          {
+            in.pool.markUsed(i, in.frame); // in view: drawn in its own partition
+          }
+          continue;
+        }
       }
       DrawItem item;
       item.cloud = i;
@@ -624,10 +692,13 @@ void vtkCloudLayerPass::Render(const vtkRenderState* s)
       }
       items.push_back(item);
     }
-    // 2. Out-of-view clouds return their textures; the budget picks the captures.
-    for (const std::size_t i : in.pool.releaseOutOfView(in.frame))
+    // 2. Out-of-view clouds return their textures (once a frame); the budget picks the captures.
+    if (!continuesFrame)
     {
-      in.dropTexture(in.clouds[i]);
+      for (const std::size_t i : in.pool.releaseOutOfView(in.frame))
+      {
+        in.dropTexture(in.clouds[i]);
+      }
     }
   }
   catch (const std::exception& e)
@@ -635,8 +706,19 @@ void vtkCloudLayerPass::Render(const vtkRenderState* s)
     vtkErrorMacro(<< e.what());
     return;
   }
-  const std::vector<std::size_t> served =
-    cloudlayer::chooseImpostorRegenerations(requests, set.regenerationPixelBudget);
+  // One budget a frame: the partitions' Renders share it (farthest first).
+  const std::uint64_t budget = continuesFrame ? in.budgetLeft : set.regenerationPixelBudget;
+  const std::vector<std::size_t> served = (continuesFrame && budget == 0)
+    ? std::vector<std::size_t>{}
+    : cloudlayer::chooseImpostorRegenerations(requests, budget);
+  {
+    std::uint64_t spent = 0;
+    for (const std::size_t r : served)
+    {
+      spent += cloudlayer::impostorPixelCost(requests[r].resolution);
+    }
+    in.budgetLeft = budget > spent ? budget - spent : 0;
+  }
 
   vtkOpenGLState* state = win->GetState();
   GLint savedEquationRgb = GL_FUNC_ADD;
@@ -1190,7 +1272,7 @@ void vtkCloudLayerPass::Render(const vtkRenderState* s)
     state->vtkglBlendEquationSeparate(GLenum(savedEquationRgb), GLenum(savedEquationAlpha));
   } // the scoped savers restore blend, depth, culling, scissor and the active texture unit
   units->Free(unit);
-  for (auto it = in.runOrders.begin(); it != in.runOrders.end();)
+  for (auto it = in.runOrders.begin(); endsFrame && it != in.runOrders.end();)
   {
     if (!it->second.used)
     {
@@ -1203,8 +1285,8 @@ void vtkCloudLayerPass::Render(const vtkRenderState* s)
     }
   }
   counters.texture_bytes = in.pool.bytes();
-  counters.shading_ms = shadingMs;
-  counters.cloud_pass_ms = msSince(start);
+  counters.shading_ms += shadingMs;
+  counters.cloud_pass_ms += msSince(start);
   in.counters = counters;
   vtkOpenGLCheckErrorMacro("failed after Render");
 }

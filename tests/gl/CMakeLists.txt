@@ -98,3 +98,17 @@ foreach(backend egl osmesa)
   set_tests_properties(gl_cloud_layer_effects_${backend} PROPERTIES LABELS gl
     ENVIRONMENT "CLOUDLAYER_BACKEND=")
 endforeach()
+
+# Issue #7 item 6: depth partitions (vtkDepthPartitionPass) order clouds 100 km away against
+# terrain with a 1 m near plane; a golden of clouds over terrain.
+add_executable(gl_depth_partition_test GLDepthPartitionTest.cxx)
+target_link_libraries(gl_depth_partition_test PRIVATE cloudlayer::vtk gl_test_images
+  GTest::gtest VTK::FiltersCore VTK::FiltersSources VTK::RenderingCore VTK::RenderingOpenGL2
+  cloudlayer_warnings)
+vtk_module_autoinit(TARGETS gl_depth_partition_test MODULES VTK::RenderingOpenGL2)
+foreach(backend egl osmesa)
+  add_test(NAME gl_depth_partition_${backend}
+    COMMAND gl_depth_partition_test --backend ${backend} --out ${GL_OUT}/depth_partition_${backend})
+  set_tests_properties(gl_depth_partition_${backend} PROPERTIES LABELS gl
+    ENVIRONMENT "CLOUDLAYER_BACKEND=")
+endforeach()

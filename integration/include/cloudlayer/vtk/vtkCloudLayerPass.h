@@ -32,6 +32,7 @@
 #include <cstddef>
 #include <memory>
 #include <span>
+#include <vector>
 
 #include <glm/vec3.hpp>
 #include <vtkRenderPass.h>
@@ -40,6 +41,7 @@
 #include "cloudlayer/CloudDrawMode.h"
 #include "cloudlayer/CloudPassCounters.h"
 #include "cloudlayer/CloudPassSettings.h"
+#include "cloudlayer/DepthPartitions.h"
 #include "cloudlayer/EyeScattering.h"
 #include "cloudlayer/PhaseFunction.h"
 #include "cloudlayer/SplatOrder.h"
@@ -118,6 +120,23 @@ public:
   int GetCloudImpostorResolution(int index) const;
   /// GL textures the pass holds now (impostors, held and free): bounded by the pool's cap.
   std::size_t GetNumberOfTextures() const;
+
+  ///@{
+  /// Depth partitions (vtkDepthPartitionPass, DepthPartitions.h). While set, a Render draws only
+  /// the clouds that cloudlayer::assignDepthItem puts into partition `current` of `partitions`
+  /// (their items as GetCloudDepthItems makes them for the camera of that Render). One frame is
+  /// the Renders from the farthest partition (current = size - 1, which starts the frame: clock,
+  /// frame count, counters and regeneration budget start anew) to the nearest (current = 0);
+  /// the counters add up over them. Throws cloudlayer::InputError for current >= size.
+  void SetDepthPartitions(std::span<const cloudlayer::DepthPartition> partitions, std::size_t current);
+  /// Back to one Render per frame drawing every cloud (the default).
+  void ClearDepthPartitions();
+  /// Each cloud's depth item seen from `eye` along unit `forward`: translucent, its bounding
+  /// sphere's extent (every splat quad inside it), the reference depth its centre's (where its
+  /// impostor quad and its sort distance are).
+  std::vector<cloudlayer::DepthItem> GetCloudDepthItems(
+    const glm::dvec3& eye, const glm::dvec3& forward) const;
+  ///@}
 
 protected:
   vtkCloudLayerPass();
