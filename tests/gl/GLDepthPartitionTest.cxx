@@ -13,6 +13,8 @@
 //   gl_depth_partition_test --backend egl|osmesa [--out DIR]
 #include <algorithm>
 #include <chrono>
+#include <cstdint>
+#include <utility>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
@@ -26,14 +28,16 @@
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
 #include <vtkCubeSource.h>
+#include <vtkPointData.h>
+#include <vtkUnsignedCharArray.h>
 #include <vtkNew.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
-#include <vtkPolyDataNormals.h>
 #include <vtkProperty.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
+#include <vtkSmartPointer.h>
 
 #include "cloudlayer/CloudBuilder.h"
 #include "cloudlayer/DepthPartitions.h"
@@ -62,18 +66,18 @@ struct TestCloud
   cloudlayer::Particles particles;
   std::vector<glm::vec3> incident;
   cloudlayer::PhaseFunction phase = cloudlayer::PhaseFunction::cloudDroplets();
-  glm::dvec3 toSun{ 0.5, -1.0, 0.8 };
+  glm::dvec3 toSun{ 0.3, 0.6, 0.75 }; // ahead of the eye: the clouds' bright forward lobe
   glm::dvec3 centre{ 0.0 }; // of its bounds, cloud frame
   double radiusM = 0.0;     // of its bounds
 };
 
-const TestCloud& testCloud()
+TestCloud makeCloud(double sizeScale, std::uint64_t seed)
 {
-  static const TestCloud cloud = [] {
     TestCloud c;
     cloudlayer::CloudBuildOptions options;
     options.type = cloudlayer::CloudType::CumulusHumilis;
-    options.seed = 11;
+    options.seed = seed;
+    options.sizeScale = sizeScale;
     options.particleCount = 800;
     c.particles = cloudlayer::buildCloud(options);
     cloudlayer::ForwardScatteringSettings settings;
@@ -83,7 +87,11 @@ const TestCloud& testCloud()
     c.centre = box.centre;
     c.radiusM = box.boundingRadiusM();
     return c;
-  }();
+}
+
+const TestCloud& testCloud()
+{
+  static const TestCloud cloud = makeCloud(1.0, 11);
   return cloud;
 }
 
@@ -141,9 +149,8 @@ struct Scene
   Scene(const Scene&) = delete;
   Scene& operator=(const Scene&) = delete;
 
-  void addCloud(const glm::dvec3& centreWorld)
+  void addCloud(const glm::dvec3& centreWorld, const TestCloud& c = testCloud())
   {
-    const TestCloud& c = testCloud();
     const int index = clouds->AddCloud(c.particles, c.incident, c.phase, c.toSun, centreWorld - c.centre);
     (void)index;
   }
@@ -324,6 +331,228 @@ TEST(DepthPartitions, CloudInFrontOfARidgeAtOneHundredKilometresCoversIt)
   // Every ridge pixel the cloud covers over black changes over the ridge too (a pixel or two
   // at the fringe, where the blend over green rounds within 2 levels, may not).
   EXPECT_GE(double(with.changed), 0.98 * double(with.expected));
+}
+
+TEST(DepthPartitions, PartitionsOfAFrameAreOneFrameOfTheCloudPass)
+{
+  // A small cloud 400 m away (nearest partition) and one at 100 km (the far one).
+  const TestCloud small = makeCloud(0.25, 5);
+  const glm::dvec3 eye(0.0, 0.0, EYE_Z_M);
+  Scene s(true);
+  addRidge(s.renderer);
+  s.addCloud({ 0.0, 400.0, EYE_Z_M }, small);
+  s.addCloud({ 0.0, RIDGE_Y_M - 250.0, EYE_Z_M });
+  s.look(eye, { 0.0, 1000.0, EYE_Z_M }, 60.0);
+  (void)s.render();
+  const std::vector<cloudlayer::DepthPartition> parts = s.depth->GetPartitions();
+  ASSERT_EQ(parts.size(), 2u);
+  // The boundary moved off the near cloud's extent: it lies wholly in the nearest partition.
+  const cloudlayer::DepthItem nearItem =
+    s.clouds->GetCloudDepthItems(eye, { 0.0, 1.0, 0.0 }).at(0);
+  EXPECT_TRUE(parts[0].farM >= nearItem.farM || parts[0].farM <= nearItem.nearM)
+    << parts[0].farM << " in (" << nearItem.nearM << ", " << nearItem.farM << ")";
+  EXPECT_EQ(s.depth->GetNumberOfClippedClouds(), 0u);
+  auto k = s.clouds->GetCounters();
+  EXPECT_EQ(k.impostors_regenerated, 2u); // each once, not once per partition
+  EXPECT_EQ(k.impostors_drawn, 2u);
+  EXPECT_EQ(s.clouds->GetNumberOfTextures(), 2u);
+  (void)s.render();
+  k = s.clouds->GetCounters();
+  EXPECT_EQ(k.impostors_regenerated, 0u); // kept: the eye did not move
+  EXPECT_EQ(k.impostors_drawn, 2u);
+  // Camera and renderer as they were.
+  double range[2];
+  s.renderer->GetActiveCamera()->GetClippingRange(range);
+  EXPECT_EQ(range[0], NEAR_M);
+  EXPECT_EQ(range[1], FAR_M);
+  EXPECT_FALSE(s.renderer->GetPreserveColorBuffer());
+  EXPECT_FALSE(s.renderer->GetPreserveDepthBuffer());
+  // Turned off: one Render with the camera's range.
+  s.depth->EnabledOff();
+  (void)s.render();
+  EXPECT_EQ(s.depth->GetPartitions().size(), 1u);
+  EXPECT_EQ(s.clouds->GetCounters().impostors_drawn, 2u);
+}
+
+namespace
+{
+// Median milliseconds of `frames` renders of each scene, interleaved (the machine is shared).
+std::pair<double, double> medianFrameMs(Scene& a, Scene& b, int frames)
+{
+  std::vector<double> ta, tb;
+  for (int f = 0; f < frames; ++f)
+  {
+    for (Scene* s : { &a, &b })
+    {
+      gContext->renderWindow()->RemoveRenderer(a.renderer);
+      gContext->renderWindow()->RemoveRenderer(b.renderer);
+      gContext->renderWindow()->AddRenderer(s->renderer);
+      const auto t0 = std::chrono::steady_clock::now();
+      gContext->renderWindow()->Render();
+      gContext->finish();
+      const double ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+      (s == &a ? ta : tb).push_back(ms);
+    }
+  }
+  gContext->renderWindow()->AddRenderer(a.renderer);
+  auto median = [](std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return v[v.size() / 2];
+  };
+  return { median(ta), median(tb) };
+}
+
+void addFieldOfClouds(Scene& s, double farthestM)
+{
+  for (int i = 0; i < 6; ++i)
+  {
+    const double y = farthestM * (0.3 + 0.7 * i / 5.0);
+    s.addCloud({ (i % 2 ? 1.0 : -1.0) * 0.15 * y, y, EYE_Z_M + 200.0 * (i % 3) });
+  }
+}
+} // namespace
+
+TEST(DepthPartitions, NearSceneIsOnePartitionAndUnchanged)
+{
+  // Far plane 10 km: 1e4 <= R = 16,778 (0.1 % at 24 bits), one partition.
+  const glm::dvec3 eye(0.0, 0.0, EYE_Z_M);
+  Scene without(false);
+  Scene with(true);
+  for (Scene* s : { &without, &with })
+  {
+    addFieldOfClouds(*s, 8000.0);
+    s->look(eye, { 0.0, 1000.0, EYE_Z_M - 50.0 }, 60.0);
+    s->renderer->GetActiveCamera()->SetClippingRange(NEAR_M, 10000.0);
+  }
+  gContext->renderWindow()->RemoveRenderer(with.renderer);
+  const gltest::Image a = without.render();
+  gContext->renderWindow()->RemoveRenderer(without.renderer);
+  gContext->renderWindow()->AddRenderer(with.renderer);
+  const gltest::Image b = with.render();
+  EXPECT_EQ(with.depth->GetPartitions().size(), 1u);
+  EXPECT_TRUE(a.rgb == b.rgb) << "the one-partition path changed the image";
+  save(b, "near_scene");
+  gContext->renderWindow()->AddRenderer(without.renderer);
+  const auto [msWithout, msWith] = medianFrameMs(without, with, 15);
+  std::cout << "near scene (one partition), median of 15 frames: without the pass " << msWithout
+            << " ms, with it " << msWith << " ms, ratio " << msWith / msWithout << "\n";
+}
+
+TEST(DepthPartitions, FarSceneFrameTimeOfTwoPartitions)
+{
+  // Not a bound (the machine is shared): the cost of the second partition, printed.
+  const glm::dvec3 eye(0.0, 0.0, EYE_Z_M);
+  Scene without(false);
+  Scene with(true);
+  for (Scene* s : { &without, &with })
+  {
+    addRidge(s->renderer);
+    addFieldOfClouds(*s, RIDGE_Y_M);
+    s->look(eye, { 0.0, 1000.0, EYE_Z_M }, 60.0);
+  }
+  gContext->renderWindow()->RemoveRenderer(with.renderer);
+  (void)without.render();
+  gContext->renderWindow()->RemoveRenderer(without.renderer);
+  gContext->renderWindow()->AddRenderer(with.renderer);
+  (void)with.render();
+  EXPECT_EQ(with.depth->GetPartitions().size(), 2u);
+  gContext->renderWindow()->AddRenderer(without.renderer);
+  const auto [msWithout, msWith] = medianFrameMs(without, with, 15);
+  std::cout << "far scene (two partitions), median of 15 frames: without the pass " << msWithout
+            << " ms, with it " << msWith << " ms, ratio " << msWith / msWithout << "\n";
+}
+
+namespace
+{
+// A terrain mesh: a height field over x in [-60, 60] km, y in [0, 160] km of rolling hills and a
+// ridge whose crest runs at y = 100 km; vertex colours from height and a fixed sun (unlit).
+vtkSmartPointer<vtkActor> makeTerrain()
+{
+  constexpr int NX = 121;
+  constexpr int NY = 161;
+  auto height = [](double x, double y) {
+    const double hills = 250.0 * (1.0 + std::sin(x / 6000.0) * std::cos(y / 8000.0));
+    const double ridge = 1400.0 * std::exp(-std::pow((y - RIDGE_Y_M) / 2500.0, 2.0)) *
+      (0.8 + 0.2 * std::cos(x / 9000.0));
+    return hills + ridge;
+  };
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkUnsignedCharArray> colours;
+  colours->SetNumberOfComponents(3);
+  colours->SetName("colour");
+  const glm::dvec3 sun = glm::normalize(glm::dvec3(0.5, -1.0, 0.8));
+  for (int j = 0; j < NY; ++j)
+  {
+    for (int i = 0; i < NX; ++i)
+    {
+      const double x = -60000.0 + 120000.0 * i / (NX - 1);
+      const double y = 160000.0 * j / (NY - 1);
+      const double z = height(x, y);
+      points->InsertNextPoint(x, y, z);
+      const double e = 50.0;
+      const glm::dvec3 n = glm::normalize(glm::dvec3(
+        -(height(x + e, y) - height(x - e, y)) / (2 * e),
+        -(height(x, y + e) - height(x, y - e)) / (2 * e), 1.0));
+      const double lit = 0.35 + 0.65 * std::max(0.0, glm::dot(n, sun));
+      const double t = std::clamp(z / 1800.0, 0.0, 1.0); // green low, brown high
+      const double rgb[3] = { (0.18 + 0.25 * t) * lit, (0.38 - 0.1 * t) * lit, (0.12 + 0.08 * t) * lit };
+      for (int c = 0; c < 3; ++c)
+      {
+        colours->InsertNextValue(static_cast<unsigned char>(std::lround(255.0 * rgb[c])));
+      }
+    }
+  }
+  vtkNew<vtkCellArray> cells;
+  for (int j = 0; j + 1 < NY; ++j)
+  {
+    for (int i = 0; i + 1 < NX; ++i)
+    {
+      const vtkIdType a = j * NX + i;
+      const vtkIdType tri1[3] = { a, a + 1, a + NX + 1 };
+      const vtkIdType tri2[3] = { a, a + NX + 1, a + NX };
+      cells->InsertNextCell(3, tri1);
+      cells->InsertNextCell(3, tri2);
+    }
+  }
+  vtkNew<vtkPolyData> mesh;
+  mesh->SetPoints(points);
+  mesh->SetPolys(cells);
+  mesh->GetPointData()->SetScalars(colours);
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputData(mesh);
+  mapper->SetColorModeToDirectScalars();
+  mapper->ScalarVisibilityOn();
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  actor->GetProperty()->LightingOff();
+  return actor;
+}
+} // namespace
+
+// Thresholds: the brief's suggestion for llvmpipe goldens (max 24 levels: another CPU's llvmpipe
+// rounds a few edge pixels differently; mean 0.5 levels). Measured here: egl and osmesa both
+// match the golden exactly.
+TEST(DepthPartitions, GoldenCloudsOverTerrain)
+{
+  const TestCloud far = makeCloud(8.0, 21);
+  const TestCloud mid = makeCloud(3.0, 23);
+  const TestCloud small = makeCloud(0.6, 22);
+  Scene s(true);
+  s.renderer->SetBackground(0.45, 0.6, 0.85);
+  s.renderer->AddActor(makeTerrain());
+  // Near to far: 6 km, 30 km, and two at 100 km, one 600 m in front of the crest (over the
+  // ridge), one 600 m behind it (its lower part hidden by the ridge).
+  s.clouds->SetExposure(2.0 * EXPOSURE);
+  s.addCloud({ 450.0, 6000.0, 900.0 }, small);
+  s.addCloud({ -2600.0, 30000.0, 1400.0 }, mid);
+  s.addCloud({ -1000.0, RIDGE_Y_M - 600.0, 1800.0 }, far);
+  s.addCloud({ 5000.0, RIDGE_Y_M + 600.0, 1800.0 }, far);
+  s.look({ 0.0, 0.0, 600.0 }, { 0.0, RIDGE_Y_M, 900.0 }, 10.0);
+  const gltest::Image image = s.render();
+  EXPECT_EQ(s.depth->GetPartitions().size(), 2u);
+  EXPECT_EQ(s.clouds->GetCounters().impostors_drawn, 4u);
+  EXPECT_TRUE(gltest::matchesGolden(image, "clouds_over_terrain", { 24, 0.5 }, gOut));
 }
 
 int main(int argc, char** argv)
