@@ -12,6 +12,7 @@ add_library(cloudlayer_vtk STATIC
   src/SplatDrawer.cxx
   src/PassState.cxx
   src/vtkDepthPartitionPass.cxx
+  src/SoftDepthTexture.cxx
 )
 add_library(cloudlayer::vtk ALIAS cloudlayer_vtk)
 

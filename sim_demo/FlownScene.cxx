@@ -265,6 +265,9 @@ FlownScene::FlownScene(const cloudlayer::Scene& scene,
         (mPath ? mPath->totalLengthM() : 0.0));
   }
   mClouds->InstallInto(mRenderer);
+  mDepth = vtkSmartPointer<vtkDepthPartitionPass>::New();
+  mDepth->SetCloudLayer(mClouds);
+  mDepth->InstallInto(mRenderer);
   mMeterExposure = options.meterExposure;
   // The far plane: past the farthest cloud and the ground's corner.
   mFarM = std::max(farthest, std::sqrt(2.0) * groundHalf + std::abs(eye0.z)) * 1.05;

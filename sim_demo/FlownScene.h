@@ -43,6 +43,7 @@
 #include "cloudlayer/vtk/SkyBackground.h"
 #include "cloudlayer/CloudPassSettings.h"
 #include "cloudlayer/vtk/vtkCloudLayerPass.h"
+#include "cloudlayer/vtk/vtkDepthPartitionPass.h"
 
 
 namespace sim_demo
@@ -171,6 +172,9 @@ private:
   vtkWeakPointer<vtkRenderWindow> mWindow;
   vtkSmartPointer<vtkRenderer> mRenderer;
   vtkSmartPointer<vtkCloudLayerPass> mClouds;
+  // Depth partitions around the renderer's steps: the far plane reaches past 100 km with a 1 m
+  // near plane (vtkDepthPartitionPass.h).
+  vtkSmartPointer<vtkDepthPartitionPass> mDepth;
   std::vector<cloudlayer::OrientedBox> mBounds;
   std::vector<cloudlayer::EyeScatteringSettings> mCloudEyes; // as shaded, before the air
   // The air each cloud was last given (AirRefreshRule.h); empty: none yet (after AddCloud).

@@ -5,6 +5,7 @@
 
 #include "cloudlayer/ConfigReader.h"
 #include "cloudlayer/Errors.h"
+#include "cloudlayer/SoftDepth.h"
 
 namespace cloudlayer
 {
@@ -102,6 +103,7 @@ void validateCloudPassSettings(const CloudPassSettings& s)
   {
     bad("outOfViewFrames", "an integer in [1, 1000000]", std::to_string(s.outOfViewFrames));
   }
+  checkRange("softDepthDistanceM", s.softDepthDistanceM, 0.0, MAX_SOFT_DEPTH_DISTANCE_M, false);
 }
 
 } // namespace cloudlayer

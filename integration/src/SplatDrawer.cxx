@@ -145,6 +145,7 @@ bool SplatDrawer::draw(vtkOpenGLRenderWindow* win, std::span<const SplatInstance
       program->SetUniformMatrix4x4("VCDCMatrix", glm::value_ptr(vcdc));
       program->SetUniformf("exposure", exposure);
       program->SetUniformf("opacityScale", opacityScale);
+      softDepth.apply(program);
       glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, GLsizei(instances.size()));
     }
     this->vao->Release();

@@ -15,6 +15,8 @@
 
 #include "cloudlayer/SplatInstances.h"
 
+#include "SoftDepthTexture.h"
+
 class vtkOpenGLBufferObject;
 class vtkOpenGLRenderWindow;
 class vtkOpenGLVertexArrayObject;
@@ -47,7 +49,11 @@ public:
 
   void releaseGraphicsResources();
 
+  /// Soft depth for the next draws (SoftDepthTexture.h; default off, as for captures).
+  void setSoftDepth(const SoftDepthUniforms& uniforms) { softDepth = uniforms; }
+
 private:
+  SoftDepthUniforms softDepth;
   vtkSmartPointer<vtkOpenGLBufferObject> corners;
   vtkSmartPointer<vtkOpenGLBufferObject> instanceBuffer;
   vtkSmartPointer<vtkOpenGLBufferObject> weightBuffer;

@@ -44,6 +44,7 @@
 #include "CloudImpostorFS.h" // generated from integration/glsl/
 #include "CloudImpostorVS.h"
 #include "PassState.h"
+#include "SoftDepthTexture.h"
 #include "SplatDrawer.h"
 
 namespace
@@ -152,6 +153,8 @@ struct vtkCloudLayerPass::Internals
   std::vector<cloudlayer::DepthPartition> partitions;
   std::size_t partition = 0;
   std::uint64_t budgetLeft = 0;
+  // Soft depth (CloudPassSettings::softDepthDistanceM > 0): the opaque scene's depth.
+  cloudlayer::vtk::SoftDepthTexture softDepthTexture;
 
   void releaseNear()
   {
@@ -486,6 +489,7 @@ void vtkCloudLayerPass::ReleaseGraphicsResources(vtkWindow* w)
     in.fbo = 0;
   }
   in.releaseNear();
+  in.softDepthTexture.release();
   if (this->TranslucentPass)
   {
     this->TranslucentPass->ReleaseGraphicsResources(w);
@@ -899,6 +903,42 @@ void vtkCloudLayerPass::Render(const vtkRenderState* s)
     state->vtkglDepthFunc(GL_LEQUAL);
     state->vtkglDepthMask(GL_FALSE);
     vtkOpenGLShaderCache* cache = win->GetShaderCache();
+    // Soft depth (SoftDepth.h): the opaque scene's depth copied for the splat and impostor
+    // shaders, on its own texture unit; quadSoft is what drawQuad applies (off for the
+    // full-target quads).
+    cloudlayer::vtk::SoftDepthUniforms soft;
+    cloudlayer::vtk::SoftDepthUniforms quadSoft;
+    int softUnit = -1;
+    GLint savedSoftTexture = 0;
+    if (set.softDepthDistanceM > 0.0 && !camera->GetParallelProjection())
+    {
+      softUnit = units->Allocate();
+      if (softUnit < 0)
+      {
+        vtkErrorMacro(<< "no free texture unit for the soft depth");
+      }
+      else if (!in.softDepthTexture.capture(state, viewX, viewY, viewW, viewH, error))
+      {
+        vtkErrorMacro(<< error);
+      }
+      else
+      {
+        double range[2];
+        camera->GetClippingRange(range);
+        soft.on = true;
+        soft.unit = softUnit;
+        soft.texelOffset[0] = -float(viewX);
+        soft.texelOffset[1] = -float(viewY);
+        soft.nearM = float(range[0]);
+        soft.farM = float(range[1]);
+        soft.fadeDistanceM = float(set.softDepthDistanceM);
+        state->vtkglActiveTexture(GL_TEXTURE0 + GLenum(softUnit));
+        glGetIntegerv(GL_TEXTURE_BINDING_2D, &savedSoftTexture);
+        glBindTexture(GL_TEXTURE_2D, in.softDepthTexture.texture());
+        state->vtkglActiveTexture(GL_TEXTURE0 + GLenum(unit));
+      }
+    }
+    in.drawer.setSoftDepth(soft);
     // A textured quad (premultiplied RGBA times weight) with the given matrices.
     auto drawQuad = [&](const glm::dvec3 (&corners)[4], GLuint texture, float weight,
                       const glm::mat4& quadWcvc, const glm::mat4& quadVcdc, float colourScale) {
@@ -958,6 +998,7 @@ void vtkCloudLayerPass::Render(const vtkRenderState* s)
           program->SetUniformi("impostor", unit);
           program->SetUniformf("weight", weight);
           program->SetUniformf("colourScale", colourScale);
+          quadSoft.apply(program);
           glBindTexture(GL_TEXTURE_2D, texture);
           glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
           drawn = true;
@@ -1074,8 +1115,15 @@ void vtkCloudLayerPass::Render(const vtkRenderState* s)
         state->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
         state->vtkglClearColor(0.0f, 0.0f, 0.0f, 0.0f);
         state->vtkglClear(GL_COLOR_BUFFER_BIT);
+        // Soft depth in the target: its pixels to the frame's depth texels.
+        cloudlayer::vtk::SoftDepthUniforms scaled = soft;
+        scaled.texelScale[0] = float(viewW) / float(ow);
+        scaled.texelScale[1] = float(viewH) / float(oh);
+        scaled.texelOffset[0] = scaled.texelOffset[1] = 0.0f;
+        in.drawer.setSoftDepth(scaled);
         ok = in.drawer.draw(win, runInstances, runWeights, worldToView, viewToClip,
           float(this->Exposure), runWeight, error);
+        in.drawer.setSoftDepth(soft);
         if (ok && fadeCloud)
         {
           // A linear cross-fade in the target: L = w S + (1 - w) I. Scale the splats by w (a
@@ -1101,9 +1149,11 @@ void vtkCloudLayerPass::Render(const vtkRenderState* s)
           const glm::dvec3 u = q.up * q.halfSizeM;
           const glm::dvec3 corners[4] = { q.centre - r - u, q.centre + r - u, q.centre - r + u,
             q.centre + r + u };
+          quadSoft = scaled;
           ok = ok &&
             drawQuad(corners, fc.texture, 1.0f - fadeSplatWeight, worldToView, viewToClip,
               colourScaleOf(fc).value_or(1.0f));
+          quadSoft = {};
           state->vtkglBlendFuncSeparate(
             GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
           glBlendColor(savedBlendColour[0], savedBlendColour[1], savedBlendColour[2],
@@ -1255,11 +1305,13 @@ void vtkCloudLayerPass::Render(const vtkRenderState* s)
         const glm::dvec3 u = q.up * q.halfSizeM;
         const glm::dvec3 corners[4] = { q.centre - r - u, q.centre + r - u, q.centre - r + u,
           q.centre + r + u };
+        quadSoft = soft;
         if (drawQuad(corners, c.texture, item.impostorWeight, worldToView, viewToClip,
               colourScaleOf(c).value_or(1.0f)))
         {
           ++counters.impostors_drawn;
         }
+        quadSoft = {};
       }
     }
       flushRun();
@@ -1269,6 +1321,17 @@ void vtkCloudLayerPass::Render(const vtkRenderState* s)
       vtkErrorMacro(<< e.what());
     }
     glBindTexture(GL_TEXTURE_2D, GLuint(savedTexture));
+    in.drawer.setSoftDepth({}); // captures draw without
+    if (soft.on)
+    {
+      state->vtkglActiveTexture(GL_TEXTURE0 + GLenum(softUnit));
+      glBindTexture(GL_TEXTURE_2D, GLuint(savedSoftTexture));
+      state->vtkglActiveTexture(GL_TEXTURE0 + GLenum(unit));
+    }
+    if (softUnit >= 0)
+    {
+      units->Free(softUnit);
+    }
     state->vtkglBlendEquationSeparate(GLenum(savedEquationRgb), GLenum(savedEquationAlpha));
   } // the scoped savers restore blend, depth, culling, scissor and the active texture unit
   units->Free(unit);

@@ -112,3 +112,15 @@ foreach(backend egl osmesa)
   set_tests_properties(gl_depth_partition_${backend} PROPERTIES LABELS gl
     ENVIRONMENT "CLOUDLAYER_BACKEND=")
 endforeach()
+
+# Issue #7 item 2: soft depth against terrain (SoftDepth.h in the cloud shaders).
+add_executable(gl_soft_depth_test GLSoftDepthTest.cxx)
+target_link_libraries(gl_soft_depth_test PRIVATE cloudlayer::vtk gl_test_images
+  GTest::gtest VTK::FiltersSources VTK::RenderingCore VTK::RenderingOpenGL2 cloudlayer_warnings)
+vtk_module_autoinit(TARGETS gl_soft_depth_test MODULES VTK::RenderingOpenGL2)
+foreach(backend egl osmesa)
+  add_test(NAME gl_soft_depth_${backend}
+    COMMAND gl_soft_depth_test --backend ${backend} --out ${GL_OUT}/soft_depth_${backend})
+  set_tests_properties(gl_soft_depth_${backend} PROPERTIES LABELS gl
+    ENVIRONMENT "CLOUDLAYER_BACKEND=")
+endforeach()

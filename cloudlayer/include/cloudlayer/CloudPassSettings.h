@@ -64,6 +64,11 @@ struct CloudPassSettings
   /// Frames out of view after which a cloud returns its impostor texture, in [1, 1e6]. Default
   /// 100 (SkyWorks).
   int outOfViewFrames = DEFAULT_OUT_OF_VIEW_FRAMES;
+  /// Soft depth against the opaque scene (SoftDepth.h: its fadeDistanceM), metres in [0, 1e4];
+  /// 0 = off (the hard line where a cloud meets terrain). Default 0, so that frames, goldens and
+  /// timings of scenes that do not ask stay as they were; SoftDepth.h's default (100 m) is the
+  /// value to use when on.
+  double softDepthDistanceM = 0.0;
 
   DrawModeRule drawModeRule() const { return { this->switchDistanceM, this->hysteresisM }; }
 };
