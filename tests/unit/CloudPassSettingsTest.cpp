@@ -95,3 +95,18 @@ TEST(CloudPassCounters, FieldsCarryTheContractNamesInOrder)
   EXPECT_EQ(f[0].second, 3.0);
   EXPECT_EQ(f[9].second, 1.5);
 }
+
+TEST(CloudPassSettings, SoftDepthDistanceDefaultsOffAndIsRanged)
+{
+  EXPECT_EQ(CloudPassSettings{}.softDepthDistanceM, 0.0);
+  for (const double bad : { -1.0, 1.0e4 + 1.0, std::nan("") })
+  {
+    CloudPassSettings s;
+    s.softDepthDistanceM = bad;
+    const std::string m = messageOf(s);
+    EXPECT_EQ(m.rfind("error: cloud pass: softDepthDistanceM: expected", 0), 0u) << m;
+  }
+  CloudPassSettings ok;
+  ok.softDepthDistanceM = 100.0;
+  EXPECT_NO_THROW(validateCloudPassSettings(ok));
+}
