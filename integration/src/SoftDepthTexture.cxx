@@ -8,7 +8,6 @@ namespace cloudlayer::vtk
 
 void SoftDepthUniforms::apply(vtkShaderProgram* program) const
 {
-  program->SetUniformi("softDepthOn", this->on ? 1 : 0);
   if (!this->on)
   {
     return;
@@ -19,6 +18,16 @@ void SoftDepthUniforms::apply(vtkShaderProgram* program) const
   program->SetUniform4f("softDepthTexel", texel);
   const float range[3] = { this->nearM, this->farM, 1.0f / this->fadeDistanceM };
   program->SetUniform3f("softDepthRange", range);
+}
+
+std::string withSoftDepth(const char* fragmentShader)
+{
+  std::string fs = fragmentShader;
+  const std::string marker = "//VTK::System::Dec";
+  const std::size_t at = fs.find(marker);
+  const std::size_t insert = at == std::string::npos ? 0 : at + marker.size();
+  fs.insert(insert, "\n#define CLOUD_SOFT_DEPTH\n");
+  return fs;
 }
 
 namespace

@@ -3,8 +3,10 @@
 // opaque scene's depth copied into a texture before the clouds are drawn (the depth attachment
 // itself is bound for the depth test and cannot be sampled at the same time), and the uniforms
 // with which the splat and impostor fragment shaders evaluate SoftDepth.h (1) per fragment:
-//   sceneDepth (sampler2D), softDepthOn (int), softDepthTexel (vec4: texel = gl_FragCoord.xy *
-//   zw + xy), softDepthRange (vec3: near, far, 1 / fade distance).
+//   sceneDepth (sampler2D), softDepthTexel (vec4: texel = gl_FragCoord.xy * zw + xy),
+//   softDepthRange (vec3: near, far, 1 / fade distance).
+// Those shaders compile the soft depth in only when CLOUD_SOFT_DEPTH is defined (withSoftDepth):
+// off, the program is the plain one (a branch on a uniform cost llvmpipe ~2x on splat fill).
 #include <string>
 
 #include <vtk_glew.h>
@@ -25,9 +27,12 @@ struct SoftDepthUniforms
   float farM = 2.0f;
   float fadeDistanceM = 0.0f; ///< D of SoftDepth.h (1), > 0 when on
 
-  /// Sets every soft-depth uniform of `program` (off: softDepthOn 0, the rest untouched).
+  /// Sets the soft-depth uniforms of `program` (a withSoftDepth program); nothing when off.
   void apply(vtkShaderProgram* program) const;
 };
+
+/// `fragmentShader` (with a //VTK::System::Dec line) with CLOUD_SOFT_DEPTH defined after it.
+std::string withSoftDepth(const char* fragmentShader);
 
 class SoftDepthTexture
 {

@@ -88,7 +88,9 @@ bool SplatDrawer::draw(vtkOpenGLRenderWindow* win, std::span<const SplatInstance
   vtkOpenGLShaderCache* cache = win->GetShaderCache();
   const ScopedProgramBindings bindings(win); // restored when draw() returns
   bool ok = true;
-  vtkShaderProgram* program = cache->ReadyShaderProgram(CLOUD_SPLAT_VS, CLOUD_SPLAT_FS, "");
+  static const std::string softFs = withSoftDepth(CLOUD_SPLAT_FS);
+  vtkShaderProgram* program = cache->ReadyShaderProgram(
+    CLOUD_SPLAT_VS, softDepth.on ? softFs.c_str() : CLOUD_SPLAT_FS, "");
   if (!program)
   {
     error = "the cloud splat shaders failed to compile or link";

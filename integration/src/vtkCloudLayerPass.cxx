@@ -954,8 +954,9 @@ void vtkCloudLayerPass::Render(const vtkRenderState* s)
         in.quadVertices.push_back(tex[k][1]);
       }
       const cloudlayer::vtk::ScopedProgramBindings bindings(win); // restored on return
-      vtkShaderProgram* program =
-        cache->ReadyShaderProgram(CLOUD_IMPOSTOR_VS, CLOUD_IMPOSTOR_FS, "");
+      static const std::string softFs = cloudlayer::vtk::withSoftDepth(CLOUD_IMPOSTOR_FS);
+      vtkShaderProgram* program = cache->ReadyShaderProgram(
+        CLOUD_IMPOSTOR_VS, quadSoft.on ? softFs.c_str() : CLOUD_IMPOSTOR_FS, "");
       if (!program)
       {
         vtkErrorMacro(<< "the cloud impostor shaders failed to compile or link");
