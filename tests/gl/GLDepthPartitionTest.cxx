@@ -555,6 +555,42 @@ TEST(DepthPartitions, GoldenCloudsOverTerrain)
   EXPECT_TRUE(gltest::matchesGolden(image, "clouds_over_terrain", { 24, 0.5 }, gOut));
 }
 
+TEST(DepthPartitions, TerrainAcrossABoundaryHasNoCrack)
+{
+  // The ground seen from 100 m, the partition boundary (447 m for [1 m, 200 km]) across the
+  // view: the ground drawn in both partitions, clipped at the same plane, meets without a gap
+  // (a background pixel between) or a seam (a changed ground colour).
+  gltest::Image single, split;
+  for (const bool partitions : { false, true })
+  {
+    Scene s(partitions);
+    s.renderer->SetBackground(1.0, 0.0, 1.0);
+    s.renderer->AddActor(makeTerrain());
+    s.look({ 0.0, 1000.0, 350.0 }, { 0.0, 1500.0, 200.0 }, 60.0);
+    (partitions ? split : single) = s.render();
+    if (partitions)
+    {
+      ASSERT_EQ(s.depth->GetPartitions().size(), 2u);
+    }
+  }
+  save(split, "terrain_boundary");
+  std::size_t background = 0, differing = 0;
+  for (std::size_t p = 0; p < std::size_t(WIDTH) * HEIGHT; ++p)
+  {
+    const bool magenta = split.rgb[3 * p] == 255 && split.rgb[3 * p + 1] == 0 && split.rgb[3 * p + 2] == 255;
+    const bool magentaBefore =
+      single.rgb[3 * p] == 255 && single.rgb[3 * p + 1] == 0 && single.rgb[3 * p + 2] == 255;
+    background += (magenta && !magentaBefore) ? 1u : 0u;
+    differing += maxChannelDiff(single, split, p) > 1 ? 1u : 0u;
+  }
+  std::cout << "terrain across the boundary: new background pixels " << background
+            << ", pixels differing by more than 1 level " << differing << "\n";
+  EXPECT_EQ(background, 0u);
+  // Colours interpolated over a clipped triangle round by at most one level (0 tolerated here:
+  // a seam would be a row of pixels, ~WIDTH of them).
+  EXPECT_LT(differing, std::size_t(WIDTH / 4));
+}
+
 int main(int argc, char** argv)
 {
   testing::InitGoogleTest(&argc, argv);

@@ -15,6 +15,10 @@
 // (vtkCloudLayerPass::SetDepthPartitions). Opaque props are drawn in each partition their
 // extent reaches, clipped by its planes. The camera's clipping range, the renderer's
 // preserve-buffer flags and the steps are put back afterwards.
+// Only a vtkCloudLayerPass can be told its partition: a vtkCloudSplatPass (or VTK translucent
+// geometry) among the steps is drawn whole in every partition, clipped by each partition's planes.
+// A frame costs one Render of the steps per partition: opaque geometry is drawn (clipped) once
+// per partition it reaches; the clouds once in all.
 //
 //   vtkNew<vtkCloudLayerPass> clouds;
 //   clouds->InstallInto(renderer);      // first: the cloud pass as the translucent step
