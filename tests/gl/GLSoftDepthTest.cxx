@@ -7,6 +7,7 @@
 //
 //   gl_soft_depth_test --backend egl|osmesa [--out DIR]
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
@@ -251,6 +252,69 @@ TEST(SoftDepth, SplatsMeetingTheGroundHaveNoHardEdge)
   ASSERT_GE(g.off, 0.0) << "the cloud does not cover the middle of the image";
   EXPECT_GT(g.off, MAX_SOFT_EDGE_LEVELS_SPLATS);
   EXPECT_LT(g.on, MAX_SOFT_EDGE_LEVELS_SPLATS);
+}
+
+TEST(SoftDepth, FrameTimeOnAgainstOff)
+{
+  // Not a bound (the machine is shared): the cost of the depth copy and the per-fragment read,
+  // medians of 15 frames each, interleaved, the cloud of the impostor case drawn as splats and
+  // as an impostor over the ground.
+  const TestCloud& c = testCloud(false);
+  for (const cloudlayer::CloudPassMode mode :
+    { cloudlayer::CloudPassMode::Splats, cloudlayer::CloudPassMode::Impostors })
+  {
+    vtkNew<vtkRenderer> renderer;
+    gContext->renderWindow()->AddRenderer(renderer);
+    vtkNew<vtkCloudLayerPass> clouds;
+    clouds->InstallInto(renderer);
+    clouds->SetSettings(pinned(mode, 0.0));
+    clouds->SetExposure(EXPOSURE);
+    const glm::dvec3 centre(0.0, DISTANCE_M, 0.0);
+    clouds->AddCloud(c.particles, c.incident, c.phase, c.toSun, centre - c.centre);
+    vtkNew<vtkPlaneSource> plane;
+    plane->SetOrigin(-20000.0, -20000.0, 0.0);
+    plane->SetPoint1(20000.0, -20000.0, 0.0);
+    plane->SetPoint2(-20000.0, 20000.0, 0.0);
+    vtkNew<vtkPolyDataMapper> mapper;
+    mapper->SetInputConnection(plane->GetOutputPort());
+    vtkNew<vtkActor> actor;
+    actor->SetMapper(mapper);
+    renderer->AddActor(actor);
+    vtkCamera* camera = renderer->GetActiveCamera();
+    camera->SetPosition(0.0, 0.0, EYE_HEIGHT_M);
+    camera->SetFocalPoint(centre.x, centre.y, centre.z);
+    camera->SetViewUp(0.0, 0.0, 1.0);
+    camera->SetViewAngle(2.0 * std::atan(1.4 * c.radiusM / std::hypot(DISTANCE_M, EYE_HEIGHT_M)) * 180.0 / M_PI);
+    camera->SetClippingRange(1.0, 20000.0);
+    std::vector<double> off, on;
+    for (int f = 0; f < 16; ++f)
+    {
+      for (const bool soft : { false, true })
+      {
+        clouds->SetSettings(pinned(mode, soft ? cloudlayer::DEFAULT_SOFT_DEPTH_DISTANCE_M : 0.0));
+        const auto t0 = std::chrono::steady_clock::now();
+        gContext->renderWindow()->Render();
+        gContext->finish();
+        const double ms =
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+        if (f > 0) // the first frame compiles the shaders and captures
+        {
+          (soft ? on : off).push_back(ms);
+        }
+      }
+    }
+    std::sort(off.begin(), off.end());
+    std::sort(on.begin(), on.end());
+    const double mOff = off[off.size() / 2];
+    const double mOn = on[on.size() / 2];
+    std::cout << "soft depth " << cloudlayer::cloudPassModeName(mode) << " " << WIDTH << "x"
+              << HEIGHT << ": off " << mOff << " ms, on " << mOn << " ms, ratio " << mOn / mOff
+              << "\n";
+    // The frames drew the one cloud, in the mode asked.
+    const cloudlayer::CloudPassCounters k = clouds->GetCounters();
+    EXPECT_EQ(mode == cloudlayer::CloudPassMode::Splats ? k.splat_clouds : k.impostors_drawn, 1u);
+    gContext->renderWindow()->RemoveRenderer(renderer);
+  }
 }
 
 int main(int argc, char** argv)
