@@ -72,6 +72,22 @@ std::string errorCell(const ordered_json& row)
   return s.str();
 }
 
+// Frame pacing: a cloud-pass setting whose flight outside the clouds has p99 above this many
+// times its p50 stutters (issue #7's benchmark target for the flyby's outside segment; the inside
+// segment has none), however cheap its mean.
+constexpr double MAX_P99_OVER_P50 = 2.5;
+
+bool pacedWithinTarget(const ordered_json& group, const ordered_json& row)
+{
+  const bool inside = group.contains("camera") && group["camera"].contains("inside_frames");
+  if (inside || !row.contains("p99_ms") || !row.contains("p50_ms"))
+  {
+    return true;
+  }
+  const double p50 = row["p50_ms"].get<double>();
+  return p50 > 0.0 && row["p99_ms"].get<double>() <= MAX_P99_OVER_P50 * p50;
+}
+
 bool isCandidate(const ordered_json& row)
 {
   const std::string v = row["value"].is_string() ? row["value"].get<std::string>() : "";
@@ -131,7 +147,7 @@ Verdict judge(const ordered_json& group, const std::vector<const ordered_json*>&
     {
       v.primaryDefault = r;
     }
-    if (isCandidate(*r))
+    if (isCandidate(*r) && pacedWithinTarget(group, *r))
     {
       candidates.push_back(r);
     }
@@ -420,7 +436,10 @@ std::string accuracyReportMarkdown(const ordered_json& study,
         "rel_rmse is within "
      << TOLERANCE.absoluteError
      << " of the group's best (1% of the image's RMS radiance), for the psnr_db groups within "
-     << PSNR_TOLERANCE.absoluteError << " dB of the best PSNR; the references "
+     << PSNR_TOLERANCE.absoluteError << " dB of the best PSNR and only among values whose "
+        "flight outside the clouds keeps p99 within "
+     << MAX_P99_OVER_P50 << "x p50 (issue #7's pacing target: a value that saves time by "
+        "bunching its captures into a few frames stutters); the references "
         "themselves are not candidates. Where a group's error has a floor that no value of the "
         "setting removes "
         "(the splat model against the ray marcher), the rule says which values are as good as the "

@@ -1188,21 +1188,26 @@ void cloudPassGroups(Study& study, const Plan& plan)
       "Impostor angular error tolerance (degrees)",
       false,
       defaults.impostorToleranceDeg,
-      "CloudPassSettings::impostorToleranceDeg (DEFAULT_IMPOSTOR_TOLERANCE_DEG, ImpostorRule.h)",
-      "ImpostorRule.h: SkyWorks's 0.125 degrees" },
+      "CloudPassSettings::impostorToleranceDeg (DEFAULT_PASS_IMPOSTOR_TOLERANCE_DEG)",
+      "CloudPassSettings.h: twice SkyWorks' 0.125 degrees, from this study's front: the cheapest "
+      "value within 1 dB of the best PSNR whose flight keeps p99 within 2.5x p50 (a larger "
+      "tolerance captures less often but in bursts)" },
     { "regeneration_pixel_budget",
       "Impostor captures a frame by pixel cost (texels, resolution^2)",
       false,
       defaults.regenerationPixelBudget,
       "CloudPassSettings::regenerationPixelBudget",
-      "CloudPassSettings.h: 512^2, one maximal capture or 16 of 128^2 a frame" },
+      "CloudPassSettings.h: 512^2, one maximal capture or 16 of 128^2 a frame; on this study's "
+      "front the cheapest budget whose flight keeps p99 within 2.5x p50 (a quarter of it is "
+      "cheaper but, waiting longer, captures in bursts)" },
     { "impostor_max_resolution",
       "Impostor texture resolution cap (texels a side)",
       false,
       defaults.maxImpostorResolution,
       "CloudPassSettings::maxImpostorResolution",
       "CloudPassSettings.h: 512 texels, one maximal capture a frame within the default pixel "
-      "budget" },
+      "budget; a lower cap makes each capture cheaper in texels, so the budget serves more of "
+      "them a frame and the flight costs more (256) or stutters (128, 64)" },
     { "near_offscreen_scale",
       "Offscreen resolution scale of the near (fly-through) clouds' splats",
       true,
@@ -1436,6 +1441,7 @@ void cloudPassGroups(Study& study, const Plan& plan)
   for (double tolerance : plan.passTolerances)
   {
     Value v{ tolerance, {}, tolerance == defaults.impostorToleranceDeg };
+    v.settings.impostorToleranceDeg = tolerance;
     v.settings.regenerationPixelBudget = PASS_UNBOUNDED_BUDGET;
     values.push_back(v);
   }

@@ -26,11 +26,22 @@ std::string_view cloudPassModeName(CloudPassMode mode);
 /// The mode named `name`, empty for an unknown name.
 std::optional<CloudPassMode> parseCloudPassMode(std::string_view name);
 
+/// The pass's impostor tolerance (degrees): twice SkyWorks' 0.125 (ImpostorRule.h's
+/// DEFAULT_IMPOSTOR_TOLERANCE_DEG), chosen from `sim_demo accuracy`'s front (16 humilis, 480x270,
+/// 80 m/s, 700 m from the field, budget lifted so the tolerance alone decides; llvmpipe, load
+/// 10): 0.03 / 0.125 / 0.25 / 0.5 / 2 degrees capture 10.9 / 4.9 / 3.1 / 1.6 / 0.3 impostors a
+/// frame at 523 / 381 / 285 / 170 / 45 ms, all within 0.4 dB of each other against splats (40.7
+/// dB, the impostors' own floor) and 100 / 62.5 / 60.2 / 56.6 / 51.6 dB against the finest; 0.25
+/// is the cheapest whose flight keeps p99 within 2.5x p50 (2.05; 0.5 gives 2.73, 2 gives 7.0:
+/// fewer captures bunch into stutters).
+inline constexpr double DEFAULT_PASS_IMPOSTOR_TOLERANCE_DEG = 0.25;
+
 struct CloudPassSettings
 {
   CloudPassMode mode = CloudPassMode::Auto;
-  /// Angular error tolerance of impostors (degrees), in (0, 10]. Default 0.125 (SkyWorks).
-  double impostorToleranceDeg = DEFAULT_IMPOSTOR_TOLERANCE_DEG;
+  /// Angular error tolerance of impostors (degrees), in (0, 10]. Default
+  /// DEFAULT_PASS_IMPOSTOR_TOLERANCE_DEG (0.25), chosen from `sim_demo accuracy`'s front.
+  double impostorToleranceDeg = DEFAULT_PASS_IMPOSTOR_TOLERANCE_DEG;
   /// Impostor texture sides (texels): powers of two, 4 <= min <= max <= 4096.
   int minImpostorResolution = 16;
   int maxImpostorResolution = 512;
