@@ -102,6 +102,7 @@ void validateCloudPassSettings(const CloudPassSettings& s)
   {
     bad("outOfViewFrames", "an integer in [1, 1000000]", std::to_string(s.outOfViewFrames));
   }
+  checkRange("splitToleranceM", s.splitToleranceM, 0.0, 1.0e4, false);
 }
 
 } // namespace cloudlayer

@@ -64,6 +64,8 @@ TEST(CloudPassSettings, EachBadSettingIsNamed)
     { [](CloudPassSettings& s) { s.nearOffscreenScale = 0.3; }, "nearOffscreenScale" },
     { [](CloudPassSettings& s) { s.outOfViewFrames = 0; }, "outOfViewFrames" },
     { [](CloudPassSettings& s) { s.mode = CloudPassMode(7); }, "mode" },
+    { [](CloudPassSettings& s) { s.splitToleranceM = -0.5; }, "splitToleranceM" },
+    { [](CloudPassSettings& s) { s.splitToleranceM = std::nan(""); }, "splitToleranceM" },
   };
   for (const Case& c : cases)
   {

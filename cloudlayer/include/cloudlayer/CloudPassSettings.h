@@ -10,6 +10,7 @@
 #include "cloudlayer/CloudDrawMode.h"
 #include "cloudlayer/ImpostorPool.h"
 #include "cloudlayer/ImpostorRule.h"
+#include "cloudlayer/SplitImpostor.h"
 
 namespace cloudlayer
 {
@@ -64,6 +65,10 @@ struct CloudPassSettings
   /// Frames out of view after which a cloud returns its impostor texture, in [1, 1e6]. Default
   /// 100 (SkyWorks).
   int outOfViewFrames = DEFAULT_OUT_OF_VIEW_FRAMES;
+  /// Split impostors (SplitImpostor.h): how far (metres, in [0, 1e4]) an object's centre may
+  /// move off a split cloud's captured split plane before its two parts are captured again.
+  /// Default 5 m (DEFAULT_SPLIT_TOLERANCE_M).
+  double splitToleranceM = DEFAULT_SPLIT_TOLERANCE_M;
 
   DrawModeRule drawModeRule() const { return { this->switchDistanceM, this->hysteresisM }; }
 };
