@@ -25,6 +25,7 @@
 #include <vtkOpenGLShaderCache.h>
 #include <vtkOpenGLState.h>
 #include <vtkOpenGLVertexArrayObject.h>
+#include <vtkProp3D.h>
 #include <vtkRenderState.h>
 #include <vtkRenderStepsPass.h>
 #include <vtkShaderProgram.h>
@@ -32,6 +33,7 @@
 #include <vtkTextureUnitManager.h>
 #include <vtk_glew.h>
 
+#include "cloudlayer/CloudSplit.h"
 #include "cloudlayer/Errors.h"
 #include "cloudlayer/FrameExposure.h"
 #include "cloudlayer/ImpostorBudget.h"
@@ -40,11 +42,13 @@
 #include "cloudlayer/ImpostorRule.h"
 #include "cloudlayer/NearSplatFade.h"
 #include "cloudlayer/SplatInstances.h"
+#include "cloudlayer/SplitImpostor.h"
 
 #include "CloudImpostorFS.h" // generated from integration/glsl/
 #include "CloudImpostorVS.h"
 #include "PassState.h"
 #include "SplatDrawer.h"
+#include "SplitImpostors.h"
 
 namespace
 {
@@ -102,6 +106,8 @@ struct DrawItem
   double distance = 0.0;
   float splatWeight = 0.0f;    // 0: no splats
   float impostorWeight = 0.0f; // 0: no impostor
+  int splitObject = -1;        // the object it is split around (>= 0: drawn as a split pair)
+  int splitResolution = 0;
 };
 
 bool finiteVec(const glm::dvec3& v)
@@ -139,6 +145,10 @@ struct vtkCloudLayerPass::Internals
   int nearW = 0;
   int nearH = 0;
   GLenum nearDepthFormat = GL_NONE;
+  // Objects the clouds split around (SetObjects, AddObject) and the split pairs.
+  std::vector<cloudlayer::OrientedBox> objectBoxes;
+  std::vector<vtkSmartPointer<vtkProp3D>> objectProps;
+  cloudlayer::vtk::SplitImpostors split;
 
   void releaseNear()
   {
@@ -339,6 +349,7 @@ void vtkCloudLayerPass::RemoveAllClouds()
   in.clouds.clear();
   in.particleCount = 0;
   in.runOrders.clear();
+  in.split.forget();
   this->Modified();
 }
 
@@ -409,7 +420,39 @@ int vtkCloudLayerPass::GetCloudImpostorResolution(int index) const
 
 std::size_t vtkCloudLayerPass::GetNumberOfTextures() const
 {
-  return this->Internal->glTextures.size();
+  return this->Internal->glTextures.size() + this->Internal->split.textures();
+}
+
+void vtkCloudLayerPass::SetObjects(std::span<const cloudlayer::OrientedBox> boxes)
+{
+  for (const cloudlayer::OrientedBox& b : boxes)
+  {
+    if (!finiteVec(b.centre) || !finiteVec(b.halfExtentsM) || b.halfExtentsM.x < 0.0 ||
+      b.halfExtentsM.y < 0.0 || b.halfExtentsM.z < 0.0 || !finiteVec(b.axes[0]) ||
+      !finiteVec(b.axes[1]) || !finiteVec(b.axes[2]))
+    {
+      throw cloudlayer::InputError(
+        "cloud layer: object box: expected a finite centre, axes and half extents >= 0");
+    }
+  }
+  this->Internal->objectBoxes.assign(boxes.begin(), boxes.end());
+  this->Modified();
+}
+
+void vtkCloudLayerPass::AddObject(vtkProp3D* prop)
+{
+  if (prop)
+  {
+    this->Internal->objectProps.emplace_back(prop);
+    this->Modified();
+  }
+}
+
+void vtkCloudLayerPass::RemoveAllObjects()
+{
+  this->Internal->objectBoxes.clear();
+  this->Internal->objectProps.clear();
+  this->Modified();
 }
 
 void vtkCloudLayerPass::ReleaseGraphicsResources(vtkWindow* w)
@@ -443,6 +486,7 @@ void vtkCloudLayerPass::ReleaseGraphicsResources(vtkWindow* w)
     in.fbo = 0;
   }
   in.releaseNear();
+  in.split.releaseGraphicsResources();
   if (this->TranslucentPass)
   {
     this->TranslucentPass->ReleaseGraphicsResources(w);
@@ -502,6 +546,7 @@ void vtkCloudLayerPass::Render(const vtkRenderState* s)
   }
   if (in.clouds.empty())
   {
+    in.split.endFrame();
     counters.texture_bytes = in.pool.bytes();
     in.counters = counters;
     return;
@@ -549,6 +594,21 @@ void vtkCloudLayerPass::Render(const vtkRenderState* s)
   const cloudlayer::SortViewpoint viewpoint{ eye, { direction[0], direction[1], direction[2] } };
   const double fovy = camera->GetParallelProjection() ? 30.0 : camera->GetViewAngle();
   double shadingMs = 0.0;
+  // The objects this frame: the explicit boxes, then the visible props' world bounds.
+  std::vector<cloudlayer::OrientedBox> objects = in.objectBoxes;
+  for (const vtkSmartPointer<vtkProp3D>& prop : in.objectProps)
+  {
+    const double* b = prop->GetVisibility() ? prop->GetBounds() : nullptr;
+    if (b && b[0] <= b[1] && b[2] <= b[3] && b[4] <= b[5])
+    {
+      objects.push_back(cloudlayer::axisAlignedBox({ b[0], b[2], b[4] }, { b[1], b[3], b[5] }));
+    }
+  }
+  double clippingRange[2] = { 0.0, 0.0 };
+  camera->GetClippingRange(clippingRange);
+  // The near split quad at least twice the near clipping distance ahead of the eye (along the
+  // capture axis; the quad's corners off the view axis come nearer in view depth).
+  const double splitMinAheadM = std::max(2.0 * clippingRange[0], 1.0e-3);
 
   std::vector<DrawItem> items;
   std::vector<cloudlayer::ImpostorRequest> requests;
@@ -608,8 +668,20 @@ void vtkCloudLayerPass::Render(const vtkRenderState* s)
         item.splatWeight = w < 1.0 ? float(1.0 - w) : 0.0f;
         const int res = cloudlayer::requiredImpostorResolution(c.radiusM, d, std::max(1, viewH),
           fovy, set.minImpostorResolution, set.maxImpostorResolution);
-        const cloudlayer::ImpostorDecision decision = cloudlayer::decideImpostor(
-          c.capture, eye, res, c.shadingVersion, set.impostorToleranceDeg);
+        // An object in the cloud (CloudSplit.h): drawn as a split pair instead of its whole
+        // impostor (not while cross-fading), which it then does not need.
+        for (std::size_t o = 0; w >= 1.0 && o < objects.size() && item.splitObject < 0; ++o)
+        {
+          if (cloudlayer::objectInCloud(objects[o], c.boundsWorld) !=
+            cloudlayer::ObjectInCloud::Apart)
+          {
+            item.splitObject = int(o);
+            item.splitResolution = res;
+          }
+        }
+        const cloudlayer::ImpostorDecision decision = item.splitObject >= 0
+          ? cloudlayer::ImpostorDecision{}
+          : cloudlayer::decideImpostor(c.capture, eye, res, c.shadingVersion, set.impostorToleranceDeg);
         if (decision.regenerate)
         {
           // A capture that cannot be shown at this exposure is as good as none.
@@ -780,6 +852,32 @@ void vtkCloudLayerPass::Render(const vtkRenderState* s)
       vtkErrorMacro(<< e.what());
     }
 
+    // 3b. Split pairs (SplitImpostors.h) of the clouds holding an object, captured when stale.
+    try
+    {
+      for (DrawItem& item : items)
+      {
+        if (item.splitObject < 0)
+        {
+          continue;
+        }
+        const LayerCloud& c = in.clouds[item.cloud];
+        const cloudlayer::vtk::SplitCloudView view{ c.particles, c.incident, c.eye,
+          c.directionToSun, c.originM, c.centresWorld, c.centreWorld, c.radiusM,
+          c.shadingVersion };
+        if (!in.split.update(win, in.drawer, item.cloud, view, objects[std::size_t(item.splitObject)],
+              eye, upHint, item.splitResolution, set.impostorToleranceDeg, set.splitToleranceM,
+              this->Exposure, counters, shadingMs, error))
+        {
+          vtkErrorMacro(<< error);
+        }
+      }
+    }
+    catch (const std::exception& e)
+    {
+      vtkErrorMacro(<< e.what());
+    }
+
     // 4. Items back to front; a cloud whose impostor is missing (or cannot be shown at this
     // exposure) draws as splats.
     // The factor on an impostor's colours: a capture at another exposure, waiting for the budget
@@ -796,7 +894,13 @@ void vtkCloudLayerPass::Render(const vtkRenderState* s)
     for (DrawItem& item : items)
     {
       LayerCloud& c = in.clouds[item.cloud];
-      if (item.impostorWeight > 0.0f && !colourScaleOf(c))
+      if (item.splitObject >= 0 && !in.split.has(item.cloud))
+      {
+        item.splitObject = -1; // its capture failed: splats this frame
+        item.impostorWeight = 0.0f;
+        item.splatWeight = 1.0f;
+      }
+      if (item.splitObject < 0 && item.impostorWeight > 0.0f && !colourScaleOf(c))
       {
         item.impostorWeight = 0.0f;
         item.splatWeight = 1.0f;
@@ -1142,6 +1246,23 @@ void vtkCloudLayerPass::Render(const vtkRenderState* s)
     for (const DrawItem& item : items)
     {
       LayerCloud& c = in.clouds[item.cloud];
+      if (item.splitObject >= 0)
+      {
+        // A split pair: far part (behind the object), then near part (in front of it).
+        flushRun();
+        const std::optional<cloudlayer::vtk::SplitQuadPair> pair = in.split.quads(
+          item.cloud, objects[std::size_t(item.splitObject)], eye, splitMinAheadM);
+        if (pair)
+        {
+          counters.impostors_drawn +=
+            (drawQuad(pair->farCorners, pair->farTexture, item.impostorWeight, worldToView,
+               viewToClip, 1.0f) ? 1 : 0) +
+            (drawQuad(pair->nearCorners, pair->nearTexture, item.impostorWeight, worldToView,
+               viewToClip, 1.0f) ? 1 : 0);
+          ++counters.split_clouds;
+        }
+        continue;
+      }
       if (item.splatWeight > 0.0f && item.impostorWeight > 0.0f && c.capture)
       {
         // Cross-fading: this cloud alone, splats and impostor blended linearly offscreen.
@@ -1190,6 +1311,7 @@ void vtkCloudLayerPass::Render(const vtkRenderState* s)
     state->vtkglBlendEquationSeparate(GLenum(savedEquationRgb), GLenum(savedEquationAlpha));
   } // the scoped savers restore blend, depth, culling, scissor and the active texture unit
   units->Free(unit);
+  in.split.endFrame();
   for (auto it = in.runOrders.begin(); it != in.runOrders.end();)
   {
     if (!it->second.used)
@@ -1202,7 +1324,7 @@ void vtkCloudLayerPass::Render(const vtkRenderState* s)
       ++it;
     }
   }
-  counters.texture_bytes = in.pool.bytes();
+  counters.texture_bytes = in.pool.bytes() + in.split.bytes();
   counters.shading_ms = shadingMs;
   counters.cloud_pass_ms = msSince(start);
   in.counters = counters;

@@ -98,3 +98,15 @@ foreach(backend egl osmesa)
   set_tests_properties(gl_cloud_layer_effects_${backend} PROPERTIES LABELS gl
     ENVIRONMENT "CLOUDLAYER_BACKEND=")
 endforeach()
+
+# Split impostors (issue #7 item 4): an aircraft inside, behind and in front of an impostor cloud.
+add_executable(gl_split_impostors_test GLSplitImpostorsTest.cxx)
+target_link_libraries(gl_split_impostors_test PRIVATE cloudlayer::vtk gl_test_images GTest::gtest
+  VTK::FiltersSources VTK::RenderingCore VTK::RenderingOpenGL2 cloudlayer_warnings)
+vtk_module_autoinit(TARGETS gl_split_impostors_test MODULES VTK::RenderingOpenGL2)
+foreach(backend egl osmesa)
+  add_test(NAME gl_split_impostors_${backend}
+    COMMAND gl_split_impostors_test --backend ${backend} --out ${GL_OUT}/split_impostors_${backend})
+  set_tests_properties(gl_split_impostors_${backend} PROPERTIES LABELS gl
+    ENVIRONMENT "CLOUDLAYER_BACKEND=")
+endforeach()

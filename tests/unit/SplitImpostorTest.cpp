@@ -141,3 +141,14 @@ TEST(SplitImpostor, QuadsLieBehindAndInFrontOfTheObjectBox)
   EXPECT_GE(q.farM, q.nearM);
   EXPECT_THROW(splitQuadDistances(c, AIRCRAFT, EYE, 0.0), InputError);
 }
+
+TEST(SplitImpostor, AxisAlignedBoxFromBounds)
+{
+  const OrientedBox b = axisAlignedBox({ -1.0, 2.0, 10.0 }, { 3.0, 2.0, 14.0 });
+  EXPECT_EQ(b.centre, glm::dvec3(1.0, 2.0, 12.0));
+  EXPECT_EQ(b.halfExtentsM, glm::dvec3(2.0, 0.0, 2.0));
+  EXPECT_EQ(b.axes, glm::dmat3(1.0));
+  EXPECT_TRUE(b.contains({ 3.0, 2.0, 10.0 }));
+  EXPECT_THROW(axisAlignedBox({ 1.0, 0.0, 0.0 }, { 0.0, 1.0, 1.0 }), InputError);
+  EXPECT_THROW(axisAlignedBox({ 0.0, 0.0, 0.0 }, { INFINITY, 1.0, 1.0 }), InputError);
+}

@@ -23,6 +23,8 @@
 //    nearFadeDistanceM > 0 particles near the camera fade out (NearSplatFade.h).
 //  - Order: impostor quads and splat clouds back to front by the distance of the cloud's centre
 //    from the eye; consecutive splat clouds are merged and their particles sorted together.
+//  - Objects (SetObjects, AddObject): a cloud drawn as an impostor that holds one is split into
+//    a far-part and a near-part impostor around it (split_clouds counts them).
 // Settings: cloudlayer::CloudPassSettings (mode auto | splats | impostors, ...). Counters of the
 // last frame: GetCounters() (CONTRACTS.md §7).
 //
@@ -44,6 +46,7 @@
 #include "cloudlayer/PhaseFunction.h"
 #include "cloudlayer/SplatOrder.h"
 
+class vtkProp3D;
 class vtkRenderer;
 
 class vtkCloudLayerPass : public vtkRenderPass
@@ -118,6 +121,23 @@ public:
   int GetCloudImpostorResolution(int index) const;
   /// GL textures the pass holds now (impostors, held and free): bounded by the pool's cap.
   std::size_t GetNumberOfTextures() const;
+
+  ///@{
+  /// Objects (aircraft) the clouds are split around (DESIGN.md §2 "Objects in clouds";
+  /// SplitImpostor.h): a cloud drawn as an impostor whose bounds meet an object's box
+  /// (CloudSplit.h) is drawn as a far part behind the object and a near part in front of it,
+  /// each its own impostor, so that the opaque object is veiled by the cloud in front of it and
+  /// hides the cloud behind it. Clouds drawn as splats need no split (each particle is depth
+  /// tested). SetObjects replaces the explicit boxes (world frame, metres: the frame of the
+  /// camera) and keeps them until changed; AddObject adds a prop whose world bounds
+  /// (vtkProp3D::GetBounds, an axis-aligned box) are read at every Render while it is visible.
+  /// A cloud meeting several objects is split around the first (the boxes, then the props, in
+  /// the order given). Throws cloudlayer::InputError for a box with a non-finite or negative
+  /// extent.
+  void SetObjects(std::span<const cloudlayer::OrientedBox> boxes);
+  void AddObject(vtkProp3D* prop);
+  void RemoveAllObjects();
+  ///@}
 
 protected:
   vtkCloudLayerPass();
