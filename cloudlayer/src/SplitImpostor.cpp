@@ -19,6 +19,18 @@ bool finite(const glm::dvec3& v)
 }
 } // namespace
 
+OrientedBox axisAlignedBox(const glm::dvec3& lo, const glm::dvec3& hi)
+{
+  if (!finite(lo) || !finite(hi) || hi.x < lo.x || hi.y < lo.y || hi.z < lo.z)
+  {
+    throw InputError("object box: expected finite corners with lo <= hi on every axis");
+  }
+  OrientedBox b;
+  b.centre = 0.5 * (lo + hi);
+  b.halfExtentsM = 0.5 * (hi - lo);
+  return b;
+}
+
 SplitPlane splitPlaneFor(const glm::dvec3& eye, const glm::dvec3& cloudCentre,
   const OrientedBox& object)
 {

@@ -38,6 +38,10 @@ namespace cloudlayer
 /// straight along the view through a still cloud.
 inline constexpr double DEFAULT_SPLIT_TOLERANCE_M = 5.0;
 
+/// The axis-aligned box [lo, hi] (e.g. a VTK prop's world bounds) as an OrientedBox. Throws
+/// InputError for a non-finite corner or hi < lo on an axis.
+OrientedBox axisAlignedBox(const glm::dvec3& lo, const glm::dvec3& hi);
+
 /// The split plane of a cloud for an object, seen from `eye`: the unit capture axis (eye ->
 /// `cloudCentre`), the object's centre depth along it and the object's depth extent along it.
 struct SplitPlane
