@@ -8,8 +8,8 @@
 //      splat_clouds 0 and particles_splatted 0 on every frame, impostors_drawn > 0;
 //  (b) a track through a cloud: fly_through_splats on -> mode auto -> splat_clouds > 0 on the
 //      frames inside it, 0 on those far from every cloud;
-//  (c) no object: split_impostors off -> split_clouds 0 (the pass has no split yet, so this
-//      cannot fail until CloudSplit lands: the gap is in CloudPassPlan.h);
+//  (c) no object: split_impostors off -> split_clouds 0 (and (h): with an object in a cloud,
+//      split_clouds > 0);
 //  (d) a static camera and sun: after the first frame impostors_regenerated 0, sorts 0,
 //      reshades not growing; the same static camera inside a cloud sorts once;
 //  (e) a sun moving less than the re-shade threshold over the span: plan reshading off -> no
@@ -20,6 +20,8 @@
 //      cannot frame an impostor from reaches past the bounds) as its switch distance: "off"
 //      means zero splats; between 200 m and the reach the plan keeps the fly-through and the
 //      pass does splat.
+//  (h) an object outside every cloud: plan split_impostors off, split_clouds 0 and no extra
+//      capture; inside a cloud: on, split_clouds 1.
 //
 //   gl_cloud_layer_effects_test --backend egl|osmesa
 #include <algorithm>
@@ -531,6 +533,59 @@ TEST(CloudLayerEffects, PlanMadeWithTheSplatReachMeansZeroSplats)
     std::cout << "250 m above the band: the plan at 200 m says fly_through_splats "
               << (defaultPlanOn ? "on" : "off") << ", at " << planDistance << " m on; the pass splats on "
               << n << " of " << frames.size() << " frames\n";
+  }
+}
+
+// (h) Objects (#7 item 4): the plan's split_impostors is off with no object in a layer's band,
+// and the pass then splits nothing (an object outside every cloud costs no extra capture); an
+// object inside cloud 0 turns the plan on and the pass splits that cloud (split_clouds > 0,
+// two captures for its pair).
+TEST(CloudLayerEffects, SplitCloudsOnlyWithAnObjectInACloud)
+{
+  const std::vector<Frame> frames(4, highTrack(1).front());
+  CloudPassSettings settings;
+  settings.mode = CloudPassMode::Impostors;
+  const OrientedBox& cloud0 = field().bounds[0];
+  // An aircraft-sized box (40 x 36 x 8 m) 300 m above the band (no cloud holds it), then at
+  // cloud 0's centre.
+  OrientedBox aircraft;
+  aircraft.halfExtentsM = { 20.0, 18.0, 4.0 };
+  aircraft.centre = cloud0.centre + glm::dvec3(0.0, 0.0, field().bandTopM - 1500.0 + 300.0);
+  for (const bool inCloud : { false, true })
+  {
+    if (inCloud)
+    {
+      aircraft.centre = cloud0.centre;
+    }
+    EffectPlanInputs in = planInputs(frames);
+    in.objects = { { "aircraft", aircraft.centre, aircraft.halfExtentsM } };
+    const EffectPlan plan = planEffects(in);
+    EXPECT_EQ(plan.on("split_impostors"), inCloud) << plan.at("split_impostors").reason;
+    PassScene scene(settings);
+    scene.clouds->SetObjects(std::span<const OrientedBox>(&aircraft, 1));
+    for (std::size_t i = 0; i < frames.size(); ++i)
+    {
+      const CloudPassCounters k = scene.render(frames[i]);
+      if (i == 0)
+      {
+        print(inCloud ? "object in cloud 0" : "object above the band", 0, k);
+        // One capture per cloud; cloud 0's pair counts two (its whole impostor is not needed).
+        EXPECT_EQ(k.impostors_regenerated, field().origins.size() + (inCloud ? 1u : 0u));
+        EXPECT_EQ(k.impostors_drawn, field().origins.size() + (inCloud ? 1u : 0u));
+      }
+      else
+      {
+        EXPECT_EQ(k.impostors_regenerated, 0u) << "frame " << i;
+      }
+      if (inCloud)
+      {
+        EXPECT_EQ(k.split_clouds, 1u) << "frame " << i;
+      }
+      else
+      {
+        EXPECT_EQ(k.split_clouds, 0u) << "frame " << i;
+      }
+    }
   }
 }
 

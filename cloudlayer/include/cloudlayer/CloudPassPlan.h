@@ -31,8 +31,10 @@
 //    "off" for a track 210 to 300 m above its band where the pass does draw splats). Make the
 //    plan with thresholds.switchDistanceM >= max(pass switch distance, the largest reach) for
 //    "off" to mean zero splats (the budget fallback aside).
-//  - split_impostors: not implemented by the pass (split_clouds is always 0; the decisions are
-//    in CloudSplit.h, not yet used by the pass); nothing to switch.
+//  - split_impostors: nothing to switch: the pass splits only a cloud drawn as an impostor whose
+//    bounds meet an object it was given (vtkCloudLayerPass::SetObjects / AddObject;
+//    SplitImpostor.h), so with no object in a cloud split_clouds is 0 and no extra capture is
+//    made. Give the pass the plan's objects (in the render frame) for "on" to split.
 //  - far_field_impostors, sheet_fog: decisions in FarFieldImpostors.h and CloudSheetTiles.h, not
 //    yet used by the pass (no setting, no counter). inter_cloud_shadows: not implemented.
 //  - multiple_forward_scattering (pass 1), moonlight, sky_ambient, eye_phase_anisotropy,
