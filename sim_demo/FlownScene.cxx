@@ -215,6 +215,7 @@ FlownScene::FlownScene(const cloudlayer::Scene& scene,
   mRenderer->AddActor(ground);
 
   // Objects, placed from the scene's ENU frame into the render frame.
+  std::vector<vtkActor*> objectActors; // held by the renderer
   for (const SceneObject& object : scene.objects)
   {
     const glm::dvec3 centre = glm::dvec3(mOrigin->toRender(
@@ -240,12 +241,18 @@ FlownScene::FlownScene(const cloudlayer::Scene& scene,
     actor->SetMapper(mapper);
     actor->SetPosition(centre.x, centre.y, centre.z);
     mRenderer->AddActor(actor);
+    objectActors.push_back(actor);
     mObjects.push_back({ actor->GetProperty(), OBJECT_ALBEDO, centre, AerialPerspective{} });
   }
 
   // Clouds, in the render frame.
   mClouds = vtkSmartPointer<vtkCloudLayerPass>::New();
   setCloudMode(options.cloudMode);
+  // A cloud drawn as an impostor that holds an object is split around it (split impostors).
+  for (vtkActor* actor : objectActors)
+  {
+    mClouds->AddObject(actor);
+  }
   double farthest = groundHalf;
   const glm::dvec3 eye0 = start.position;
   for (const ShadedCloud& cloud : shaded)

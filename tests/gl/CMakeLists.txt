@@ -102,7 +102,7 @@ endforeach()
 # Split impostors (issue #7 item 4): an aircraft inside, behind and in front of an impostor cloud.
 add_executable(gl_split_impostors_test GLSplitImpostorsTest.cxx)
 target_link_libraries(gl_split_impostors_test PRIVATE cloudlayer::vtk gl_test_images GTest::gtest
-  VTK::FiltersSources VTK::RenderingCore VTK::RenderingOpenGL2 cloudlayer_warnings)
+  VTK::FiltersSources VTK::RenderingCore VTK::RenderingOpenGL2 VTK::glew cloudlayer_warnings)
 vtk_module_autoinit(TARGETS gl_split_impostors_test MODULES VTK::RenderingOpenGL2)
 foreach(backend egl osmesa)
   add_test(NAME gl_split_impostors_${backend}

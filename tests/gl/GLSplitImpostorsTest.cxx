@@ -13,7 +13,8 @@
 //    within a stated PSNR, better than the whole impostor does (no objects given to the pass);
 //  - the pair is kept while the aircraft moves within the split tolerance and captured again
 //    past it; its textures go when the aircraft leaves the cloud; splat clouds are never split;
-//  - AddObject(prop) (the prop's bounds read each frame) draws what SetObjects does.
+//  - AddObject(prop) (the prop's bounds read each frame) draws what SetObjects does;
+//  - split frames leave the GL state as they found it.
 //
 //   gl_split_impostors_test --backend egl|osmesa [--out DIR]
 #include <algorithm>
@@ -31,6 +32,13 @@
 #include <vtkCamera.h>
 #include <vtkCubeSource.h>
 #include <vtkNew.h>
+#include <vtkObjectFactory.h>
+#include <vtkOpenGLRenderWindow.h>
+#include <vtkOpenGLState.h>
+#include <vtkRenderPass.h>
+#include <vtkRenderState.h>
+#include <vtkRenderStepsPass.h>
+#include <vtk_glew.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
 #include <vtkRenderWindow.h>
@@ -516,6 +524,107 @@ TEST(SplitImpostors, PropBoundsDrawWhatTheExplicitBoxDraws)
       p->SetObjects(std::span<const OrientedBox>(&bad, 1));
     },
     InputError);
+}
+
+namespace
+{
+// The GL state the pass must put back (a subset of gl_cloud_layer_test's snapshot: what the
+// split captures and quads touch).
+struct StateSnapshot
+{
+  GLboolean blend = 0, depthTest = 0, depthMask = 0, scissor = 0;
+  GLint depthFunc = 0, srcRgb = 0, dstRgb = 0, program = 0, vao = 0, arrayBuffer = 0;
+  GLint drawFbo = 0, readFbo = 0, activeTexture = 0, texture = 0;
+  GLint viewport[4] = { 0, 0, 0, 0 };
+
+  static StateSnapshot take()
+  {
+    StateSnapshot s;
+    s.blend = glIsEnabled(GL_BLEND);
+    s.depthTest = glIsEnabled(GL_DEPTH_TEST);
+    s.scissor = glIsEnabled(GL_SCISSOR_TEST);
+    glGetBooleanv(GL_DEPTH_WRITEMASK, &s.depthMask);
+    glGetIntegerv(GL_DEPTH_FUNC, &s.depthFunc);
+    glGetIntegerv(GL_BLEND_SRC_RGB, &s.srcRgb);
+    glGetIntegerv(GL_BLEND_DST_RGB, &s.dstRgb);
+    glGetIntegerv(GL_CURRENT_PROGRAM, &s.program);
+    glGetIntegerv(GL_VERTEX_ARRAY_BINDING, &s.vao);
+    glGetIntegerv(GL_ARRAY_BUFFER_BINDING, &s.arrayBuffer);
+    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &s.drawFbo);
+    glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &s.readFbo);
+    glGetIntegerv(GL_ACTIVE_TEXTURE, &s.activeTexture);
+    glGetIntegerv(GL_TEXTURE_BINDING_2D, &s.texture);
+    glGetIntegerv(GL_VIEWPORT, s.viewport);
+    return s;
+  }
+  bool operator==(const StateSnapshot& o) const
+  {
+    return blend == o.blend && depthTest == o.depthTest && depthMask == o.depthMask &&
+      scissor == o.scissor && depthFunc == o.depthFunc && srcRgb == o.srcRgb &&
+      dstRgb == o.dstRgb && program == o.program && vao == o.vao &&
+      arrayBuffer == o.arrayBuffer && drawFbo == o.drawFbo && readFbo == o.readFbo &&
+      activeTexture == o.activeTexture && texture == o.texture &&
+      std::equal(viewport, viewport + 4, o.viewport);
+  }
+};
+
+// Wraps the cloud pass: sets a state unlike the pass's own, snapshots it around the pass.
+class ProbePass : public vtkRenderPass
+{
+public:
+  static ProbePass* New();
+  vtkTypeMacro(ProbePass, vtkRenderPass);
+  vtkSmartPointer<vtkRenderPass> delegate;
+  StateSnapshot before, after;
+
+  void Render(const vtkRenderState* s) override
+  {
+    auto* win = vtkOpenGLRenderWindow::SafeDownCast(s->GetRenderer()->GetRenderWindow());
+    vtkOpenGLState* state = win->GetState();
+    vtkOpenGLState::ScopedglEnableDisable blendSaver(state, GL_BLEND);
+    vtkOpenGLState::ScopedglEnableDisable depthSaver(state, GL_DEPTH_TEST);
+    vtkOpenGLState::ScopedglBlendFuncSeparate blendFuncSaver(state);
+    vtkOpenGLState::ScopedglDepthMask depthMaskSaver(state);
+    vtkOpenGLState::ScopedglDepthFunc depthFuncSaver(state);
+    state->vtkglDisable(GL_BLEND);
+    state->vtkglBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
+    state->vtkglEnable(GL_DEPTH_TEST);
+    state->vtkglDepthMask(GL_TRUE);
+    state->vtkglDepthFunc(GL_LESS);
+    before = StateSnapshot::take();
+    delegate->Render(s);
+    after = StateSnapshot::take();
+  }
+
+protected:
+  ProbePass() = default;
+  ~ProbePass() override = default;
+};
+vtkStandardNewMacro(ProbePass);
+} // namespace
+
+TEST(SplitImpostors, SplitFramesLeaveTheGLStateAsFound)
+{
+  Scene s(CloudPassMode::Impostors, true, true);
+  vtkNew<vtkRenderStepsPass> steps;
+  s.clouds->SetTranslucentPass(steps->GetTranslucentPass());
+  vtkNew<ProbePass> probe;
+  probe->delegate = s.clouds.Get();
+  steps->SetTranslucentPass(probe);
+  s.renderer->SetPass(steps);
+  s.placeAircraft(insideAt(), true);
+  // A capture frame, a kept frame, and a recapture past the tolerance.
+  for (const double dz : { 0.0, 0.0, -6.0 })
+  {
+    s.placeAircraft(insideAt() + glm::dvec3(0.0, 0.0, dz), true);
+    (void)s.render();
+    EXPECT_EQ(s.clouds->GetCounters().split_clouds, 1u);
+    EXPECT_TRUE(probe->after == probe->before) << "dz " << dz;
+    EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+  }
+  // Released with the context current: no texture left.
+  s.clouds->ReleaseGraphicsResources(gContext->renderWindow());
+  EXPECT_EQ(s.clouds->GetNumberOfTextures(), 0u);
 }
 
 int main(int argc, char** argv)
