@@ -339,6 +339,15 @@ TEST(SplitImpostors, AircraftInFrontOfACloudIsNotVeiled)
 {
   const References ref = references(frontAt());
   ASSERT_GT(ref.mask.size(), 1000u) << "the aircraft must cover enough pixels";
+  {
+    std::vector<float> r = theCloud().particles.radiusM;
+    std::sort(r.begin(), r.end());
+    std::cout << "the cloud: " << r.size() << " particles, radius min " << r.front()
+              << " median " << r[r.size() / 2] << " m; bounding radius " << theCloud().radiusM
+              << " m; split tolerance " << DEFAULT_SPLIT_TOLERANCE_M << " m\n";
+    // The split tolerance's premise (SplitImpostor.h): well under a particle's size.
+    EXPECT_LT(DEFAULT_SPLIT_TOLERANCE_M, 0.5 * r[r.size() / 2]);
+  }
   Scene s(CloudPassMode::Impostors, true, true);
   s.placeAircraft(frontAt(), true);
   const gltest::Image frame = s.render();

@@ -32,8 +32,9 @@ namespace cloudlayer
 
 /// How far (metres) the object's centre may move off the captured split plane before the parts
 /// are captured again. 5 m: a particle of the builders' cumulus is tens of metres across (the
-/// gl tests' cumulus humilis: see gl_split_impostors_test's output), so a particle centre that
-/// crossed the plane by less than this lies mostly on the side it was put on; an aircraft at
+/// 1,500-particle cumulus humilis of gl_split_impostors_test: radius median 48 m, min 12.5 m),
+/// so a particle centre that crossed the plane by less than this lies mostly on the side it
+/// was put on; an aircraft at
 /// 80 m/s moves 2.7 m a frame at 30 Hz, so a recapture at most every second frame when it flies
 /// straight along the view through a still cloud.
 inline constexpr double DEFAULT_SPLIT_TOLERANCE_M = 5.0;
