@@ -18,6 +18,7 @@
 //
 //   gl_split_impostors_test --backend egl|osmesa [--out DIR]
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
@@ -533,6 +534,49 @@ TEST(SplitImpostors, PropBoundsDrawWhatTheExplicitBoxDraws)
       p->SetObjects(std::span<const OrientedBox>(&bad, 1));
     },
     InputError);
+}
+
+// The cost of a split, printed for the report (frame wall time, Render + glFinish, medians of
+// 15 frames each, llvmpipe; not a threshold: the machine is shared): frames that capture (a
+// shading change every frame) and frames that keep, split against whole. Asserted: the capture
+// counts of each kind of frame.
+TEST(SplitImpostors, SplitCostPerFrame)
+{
+  const auto median = [](std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return v[v.size() / 2];
+  };
+  double ms[2][2] = { { 0, 0 }, { 0, 0 } }; // [split][capturing]
+  for (const bool split : { false, true })
+  {
+    Scene s(CloudPassMode::Impostors, true, true);
+    s.placeAircraft(insideAt(), split);
+    (void)s.render();
+    for (const bool capturing : { true, false })
+    {
+      std::vector<double> t;
+      for (int i = 0; i < 15; ++i)
+      {
+        if (capturing)
+        {
+          s.clouds->MarkCloudShadingChanged(0);
+        }
+        const auto start = std::chrono::steady_clock::now();
+        (void)s.render();
+        const double wallMs =
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+        const CloudPassCounters k = s.clouds->GetCounters();
+        EXPECT_EQ(k.impostors_regenerated, capturing ? (split ? 2u : 1u) : 0u);
+        EXPECT_EQ(k.split_clouds, split ? 1u : 0u);
+        t.push_back(wallMs);
+      }
+      ms[split][capturing] = median(t);
+    }
+  }
+  std::cout << "frame ms (Render + finish + read back), medians of 15 frames at " << WIDTH << "x" << HEIGHT
+            << ": capturing whole " << ms[0][1] << ", split " << ms[1][1] << " (ratio "
+            << ms[1][1] / ms[0][1] << "); kept whole " << ms[0][0] << ", split " << ms[1][0]
+            << " (ratio " << ms[1][0] / ms[0][0] << ")\n";
 }
 
 namespace
