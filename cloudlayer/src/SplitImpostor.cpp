@@ -31,11 +31,12 @@ OrientedBox axisAlignedBox(const glm::dvec3& lo, const glm::dvec3& hi)
   return b;
 }
 
-SplitPlane splitPlaneFor(const glm::dvec3& eye, const glm::dvec3& cloudCentre,
+SplitPlane splitPlaneFor(const glm::dvec3& eye,
+  const glm::dvec3& cloudCentre,
   const OrientedBox& object)
 {
   if (!finite(eye) || !finite(cloudCentre) || !finite(object.centre) ||
-    !finite(object.halfExtentsM))
+      !finite(object.halfExtentsM))
   {
     throw InputError("split impostor: expected a finite eye, cloud centre and object box");
   }
@@ -54,22 +55,30 @@ SplitPlane splitPlaneFor(const glm::dvec3& eye, const glm::dvec3& cloudCentre,
 
 double splitPlaneOffsetM(const SplitImpostorCapture& capture, const OrientedBox& object)
 {
-  return std::abs(glm::dot(object.centre - capture.capture.eye, capture.axis) - capture.splitDepthM);
+  return std::abs(
+    glm::dot(object.centre - capture.capture.eye, capture.axis) - capture.splitDepthM);
 }
 
 SplitImpostorDecision decideSplitImpostor(const std::optional<SplitImpostorCapture>& capture,
-  const glm::dvec3& eye, int requiredResolution, std::uint64_t shadingVersion,
-  double toleranceDeg, const OrientedBox& object, double splitToleranceM)
+  const glm::dvec3& eye,
+  int requiredResolution,
+  std::uint64_t shadingVersion,
+  double toleranceDeg,
+  const OrientedBox& object,
+  double splitToleranceM)
 {
   if (!(splitToleranceM >= 0.0 && std::isfinite(splitToleranceM)))
   {
     throw InputError("split impostor: split tolerance: expected a finite number >= 0, found " +
-      std::to_string(splitToleranceM));
+                     std::to_string(splitToleranceM));
   }
   SplitImpostorDecision out;
-  out.impostor = decideImpostor(capture ? std::optional<ImpostorCapture>(capture->capture)
-                                        : std::nullopt,
-    eye, requiredResolution, shadingVersion, toleranceDeg);
+  out.impostor =
+    decideImpostor(capture ? std::optional<ImpostorCapture>(capture->capture) : std::nullopt,
+      eye,
+      requiredResolution,
+      shadingVersion,
+      toleranceDeg);
   if (out.impostor.regenerate)
   {
     out.regenerate = true;
@@ -86,7 +95,9 @@ SplitImpostorDecision decideSplitImpostor(const std::optional<SplitImpostorCaptu
 }
 
 SplitQuadDistances splitQuadDistances(const SplitImpostorCapture& capture,
-  const OrientedBox& object, const glm::dvec3& eye, double minAheadM)
+  const OrientedBox& object,
+  const glm::dvec3& eye,
+  double minAheadM)
 {
   if (!(minAheadM > 0.0 && std::isfinite(minAheadM)) || !finite(eye))
   {

@@ -31,8 +31,8 @@ GLuint newTexture(int resolution)
   GLuint texture = 0;
   glGenTextures(1, &texture);
   glBindTexture(GL_TEXTURE_2D, texture);
-  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, resolution, resolution, 0, GL_RGBA, GL_UNSIGNED_BYTE,
-    nullptr);
+  glTexImage2D(
+    GL_TEXTURE_2D, 0, GL_RGBA8, resolution, resolution, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
@@ -41,10 +41,19 @@ GLuint newTexture(int resolution)
 }
 } // namespace
 
-bool SplitImpostors::update(vtkOpenGLRenderWindow* window, SplatDrawer& drawer,
-  std::size_t cloud, const SplitCloudView& view, const OrientedBox& object,
-  const glm::dvec3& eye, const glm::dvec3& upHint, int resolution, double toleranceDeg,
-  double splitToleranceM, double exposure, CloudPassCounters& counters, double& shadingMs,
+bool SplitImpostors::update(vtkOpenGLRenderWindow* window,
+  SplatDrawer& drawer,
+  std::size_t cloud,
+  const SplitCloudView& view,
+  const OrientedBox& object,
+  const glm::dvec3& eye,
+  const glm::dvec3& upHint,
+  int resolution,
+  double toleranceDeg,
+  double splitToleranceM,
+  double exposure,
+  CloudPassCounters& counters,
+  double& shadingMs,
   std::string& error)
 {
   this->deletePending();
@@ -63,8 +72,18 @@ bool SplitImpostors::update(vtkOpenGLRenderWindow* window, SplatDrawer& drawer,
   {
     return true;
   }
-  if (this->capture(window, drawer, pair, view, object, eye, upHint, resolution, exposure,
-        counters, shadingMs, error))
+  if (this->capture(window,
+        drawer,
+        pair,
+        view,
+        object,
+        eye,
+        upHint,
+        resolution,
+        exposure,
+        counters,
+        shadingMs,
+        error))
   {
     return true;
   }
@@ -75,10 +94,18 @@ bool SplitImpostors::update(vtkOpenGLRenderWindow* window, SplatDrawer& drawer,
   return false;
 }
 
-bool SplitImpostors::capture(vtkOpenGLRenderWindow* window, SplatDrawer& drawer, Pair& pair,
-  const SplitCloudView& view, const OrientedBox& object, const glm::dvec3& eye,
-  const glm::dvec3& upHint, int resolution, double exposure, CloudPassCounters& counters,
-  double& shadingMs, std::string& error)
+bool SplitImpostors::capture(vtkOpenGLRenderWindow* window,
+  SplatDrawer& drawer,
+  Pair& pair,
+  const SplitCloudView& view,
+  const OrientedBox& object,
+  const glm::dvec3& eye,
+  const glm::dvec3& upHint,
+  int resolution,
+  double exposure,
+  CloudPassCounters& counters,
+  double& shadingMs,
+  std::string& error)
 {
   const SplitPlane plane = splitPlaneFor(eye, view.centreWorld, object);
   const glm::dvec3 f = plane.axis;
@@ -96,14 +123,15 @@ bool SplitImpostors::capture(vtkOpenGLRenderWindow* window, SplatDrawer& drawer,
   const double nearM = std::max(d - view.radiusM, 1.0e-3 * d);
   const double farM = d + view.radiusM;
   const glm::dmat4 viewMatrix = glm::lookAt(eye, view.centreWorld, up);
-  const glm::dmat4 proj = glm::frustum(-tanHalf * nearM, tanHalf * nearM, -tanHalf * nearM,
-    tanHalf * nearM, nearM, farM);
+  const glm::dmat4 proj =
+    glm::frustum(-tanHalf * nearM, tanHalf * nearM, -tanHalf * nearM, tanHalf * nearM, nearM, farM);
 
   const auto shadeStart = std::chrono::steady_clock::now();
   const std::vector<glm::vec3> colours = computeEyeScattering(
     view.particles, view.incident, view.directionToSun, eye - view.originM, view.eye);
-  shadingMs += std::chrono::duration<double, std::milli>(
-    std::chrono::steady_clock::now() - shadeStart).count();
+  shadingMs +=
+    std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - shadeStart)
+      .count();
   const CloudSplitParts parts =
     splitCloudParticles(view.particles, eye - view.originM, f, plane.depthM);
 
@@ -158,8 +186,14 @@ bool SplitImpostors::capture(vtkOpenGLRenderWindow* window, SplatDrawer& drawer,
       state->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
       state->vtkglClearColor(0.0f, 0.0f, 0.0f, 0.0f);
       state->vtkglClear(GL_COLOR_BUFFER_BIT);
-      ok = drawer.draw(window, instances, {}, glm::mat4(viewMatrix), glm::mat4(proj),
-        float(exposure), 1.0f, error);
+      ok = drawer.draw(window,
+        instances,
+        {},
+        glm::mat4(viewMatrix),
+        glm::mat4(proj),
+        float(exposure),
+        1.0f,
+        error);
     }
     else
     {
@@ -186,8 +220,10 @@ bool SplitImpostors::capture(vtkOpenGLRenderWindow* window, SplatDrawer& drawer,
   return true;
 }
 
-std::optional<SplitQuadPair> SplitImpostors::quads(std::size_t cloud, const OrientedBox& object,
-  const glm::dvec3& eye, double minAheadM) const
+std::optional<SplitQuadPair> SplitImpostors::quads(std::size_t cloud,
+  const OrientedBox& object,
+  const glm::dvec3& eye,
+  double minAheadM) const
 {
   const auto it = this->pairs.find(cloud);
   if (it == this->pairs.end() || !it->second.farTexture)
@@ -199,7 +235,8 @@ std::optional<SplitQuadPair> SplitImpostors::quads(std::size_t cloud, const Orie
   SplitQuadPair out;
   out.farTexture = pair.farTexture;
   out.nearTexture = pair.nearTexture;
-  const auto corners = [&](double distance, glm::dvec3 (&c)[4]) {
+  const auto corners = [&](double distance, glm::dvec3(&c)[4])
+  {
     const glm::dvec3 centre = pair.capture.capture.eye + pair.capture.axis * distance;
     const glm::dvec3 r = pair.right * (distance * pair.tanHalf);
     const glm::dvec3 u = pair.up * (distance * pair.tanHalf);

@@ -50,7 +50,7 @@ struct SplitCloudView
 /// The two quads of a split cloud for this frame, back (far) first.
 struct SplitQuadPair
 {
-  glm::dvec3 farCorners[4];  ///< (-r -u), (+r -u), (-r +u), (+r +u): texture (0,0) (1,0) (0,1) (1,1)
+  glm::dvec3 farCorners[4]; ///< (-r -u), (+r -u), (-r +u), (+r +u): texture (0,0) (1,0) (0,1) (1,1)
   glm::dvec3 nearCorners[4];
   GLuint farTexture = 0;
   GLuint nearTexture = 0;
@@ -70,16 +70,28 @@ public:
   /// depth test (off), scissor (off) and the bound texture. Returns false with `error` set when
   /// a capture failed (the cloud's pair is then dropped). Throws cloudlayer::InputError for bad
   /// input (decisions).
-  bool update(vtkOpenGLRenderWindow* window, SplatDrawer& drawer, std::size_t cloud,
-    const SplitCloudView& view, const OrientedBox& object, const glm::dvec3& eye,
-    const glm::dvec3& upHint, int resolution, double toleranceDeg, double splitToleranceM,
-    double exposure, CloudPassCounters& counters, double& shadingMs, std::string& error);
+  bool update(vtkOpenGLRenderWindow* window,
+    SplatDrawer& drawer,
+    std::size_t cloud,
+    const SplitCloudView& view,
+    const OrientedBox& object,
+    const glm::dvec3& eye,
+    const glm::dvec3& upHint,
+    int resolution,
+    double toleranceDeg,
+    double splitToleranceM,
+    double exposure,
+    CloudPassCounters& counters,
+    double& shadingMs,
+    std::string& error);
 
   /// The quads of cloud `cloud` for the object's current box from the current eye (`minAheadM`:
   /// the near quad at least that far ahead of the eye, e.g. the camera's near distance); empty
   /// when the cloud has no pair.
-  std::optional<SplitQuadPair> quads(std::size_t cloud, const OrientedBox& object,
-    const glm::dvec3& eye, double minAheadM) const;
+  std::optional<SplitQuadPair> quads(std::size_t cloud,
+    const OrientedBox& object,
+    const glm::dvec3& eye,
+    double minAheadM) const;
 
   /// Whether cloud `cloud` has a captured pair.
   bool has(std::size_t cloud) const;
@@ -100,16 +112,24 @@ private:
     SplitImpostorCapture capture;
     glm::dvec3 right{ 1.0, 0.0, 0.0 }; ///< the capture frustum's axes (unit)
     glm::dvec3 up{ 0.0, 0.0, 1.0 };
-    double tanHalf = 0.0;              ///< tan of the frustum's half angle
+    double tanHalf = 0.0; ///< tan of the frustum's half angle
     GLuint farTexture = 0;
     GLuint nearTexture = 0;
     int resolution = 0;
     bool used = false;
   };
-  bool capture(vtkOpenGLRenderWindow* window, SplatDrawer& drawer, Pair& pair,
-    const SplitCloudView& view, const OrientedBox& object, const glm::dvec3& eye,
-    const glm::dvec3& upHint, int resolution, double exposure, CloudPassCounters& counters,
-    double& shadingMs, std::string& error);
+  bool capture(vtkOpenGLRenderWindow* window,
+    SplatDrawer& drawer,
+    Pair& pair,
+    const SplitCloudView& view,
+    const OrientedBox& object,
+    const glm::dvec3& eye,
+    const glm::dvec3& upHint,
+    int resolution,
+    double exposure,
+    CloudPassCounters& counters,
+    double& shadingMs,
+    std::string& error);
   void deletePending();
 
   std::map<std::size_t, Pair> pairs;

@@ -681,7 +681,8 @@ void vtkCloudLayerPass::Render(const vtkRenderState* s)
         }
         const cloudlayer::ImpostorDecision decision = item.splitObject >= 0
           ? cloudlayer::ImpostorDecision{}
-          : cloudlayer::decideImpostor(c.capture, eye, res, c.shadingVersion, set.impostorToleranceDeg);
+          : cloudlayer::decideImpostor(
+              c.capture, eye, res, c.shadingVersion, set.impostorToleranceDeg);
         if (decision.regenerate)
         {
           // A capture that cannot be shown at this exposure is as good as none.
@@ -865,9 +866,10 @@ void vtkCloudLayerPass::Render(const vtkRenderState* s)
         const cloudlayer::vtk::SplitCloudView view{ c.particles, c.incident, c.eye,
           c.directionToSun, c.originM, c.centresWorld, c.centreWorld, c.radiusM,
           c.shadingVersion };
-        if (!in.split.update(win, in.drawer, item.cloud, view, objects[std::size_t(item.splitObject)],
-              eye, upHint, item.splitResolution, set.impostorToleranceDeg, set.splitToleranceM,
-              this->Exposure, counters, shadingMs, error))
+        if (!in.split.update(win, in.drawer, item.cloud, view,
+              objects[std::size_t(item.splitObject)], eye, upHint, item.splitResolution,
+              set.impostorToleranceDeg, set.splitToleranceM, this->Exposure, counters,
+              shadingMs, error))
         {
           vtkErrorMacro(<< error);
         }

@@ -91,7 +91,8 @@ struct TheCloud
 
 const TheCloud& theCloud()
 {
-  static const TheCloud c = [] {
+  static const TheCloud c = []
+  {
     TheCloud x;
     CloudBuildOptions options;
     options.type = CloudType::CumulusHumilis;
@@ -147,14 +148,17 @@ glm::dvec3 behindAt()
 {
   // Also 0.3 R to the side, so that a wing reaches out past the cloud's edge (seen there).
   const OrientedBox& b = theCloud().bounds;
-  return b.centre + glm::dvec3(0.3 * theCloud().radiusM, 0.0,
-    -(b.halfExtentsM.z + aircraftShape().fuselageHalf.z + 0.05 * theCloud().radiusM));
+  return b.centre +
+         glm::dvec3(0.3 * theCloud().radiusM,
+           0.0,
+           -(b.halfExtentsM.z + aircraftShape().fuselageHalf.z + 0.05 * theCloud().radiusM));
 }
 glm::dvec3 frontAt()
 {
   const OrientedBox& b = theCloud().bounds;
-  return b.centre + glm::dvec3(0.0, 0.0, b.halfExtentsM.z + aircraftShape().fuselageHalf.z +
-    0.05 * theCloud().radiusM);
+  return b.centre +
+         glm::dvec3(
+           0.0, 0.0, b.halfExtentsM.z + aircraftShape().fuselageHalf.z + 0.05 * theCloud().radiusM);
 }
 
 // Every setting pinned (the goldens depend on them).
@@ -196,8 +200,8 @@ struct Scene
     clouds->SetExposure(60.0);
     if (withCloud)
     {
-      clouds->AddCloud(theCloud().particles, theCloud().incident, theCloud().phase, SUN,
-        theCloud().origin);
+      clouds->AddCloud(
+        theCloud().particles, theCloud().incident, theCloud().phase, SUN, theCloud().origin);
     }
     const AircraftShape a = aircraftShape();
     fuselageSource->SetXLength(2.0 * a.fuselageHalf.x);
@@ -230,7 +234,8 @@ struct Scene
   {
     aircraft->SetPosition(at.x, at.y, at.z);
     const OrientedBox box = aircraftBox(at);
-    clouds->SetObjects(tell ? std::span<const OrientedBox>(&box, 1) : std::span<const OrientedBox>());
+    clouds->SetObjects(
+      tell ? std::span<const OrientedBox>(&box, 1) : std::span<const OrientedBox>());
   }
 
   gltest::Image render(const glm::dvec3& background = glm::dvec3(0.0))
@@ -271,7 +276,8 @@ struct Difference
   int max = 0;
 };
 
-Difference differenceOver(const gltest::Image& a, const gltest::Image& b,
+Difference differenceOver(const gltest::Image& a,
+  const gltest::Image& b,
   const std::vector<std::size_t>& pixels)
 {
   Difference d;
@@ -322,7 +328,8 @@ double cloudOpacity(const References& r, std::size_t p)
   double t = 0.0;
   for (int k = 0; k < 3; ++k)
   {
-    t += (double(r.cloudOnGrey.rgb[3 * p + k]) - double(r.cloudOnly.rgb[3 * p + k])) / (0.4 * 255.0);
+    t +=
+      (double(r.cloudOnGrey.rgb[3 * p + k]) - double(r.cloudOnly.rgb[3 * p + k])) / (0.4 * 255.0);
   }
   return 1.0 - t / 3.0;
 }
@@ -343,8 +350,8 @@ TEST(SplitImpostors, AircraftInFrontOfACloudIsNotVeiled)
   {
     std::vector<float> r = theCloud().particles.radiusM;
     std::sort(r.begin(), r.end());
-    std::cout << "the cloud: " << r.size() << " particles, radius min " << r.front()
-              << " median " << r[r.size() / 2] << " m; bounding radius " << theCloud().radiusM
+    std::cout << "the cloud: " << r.size() << " particles, radius min " << r.front() << " median "
+              << r[r.size() / 2] << " m; bounding radius " << theCloud().radiusM
               << " m; split tolerance " << DEFAULT_SPLIT_TOLERANCE_M << " m\n";
     // The split tolerance's premise (SplitImpostor.h): well under a particle's size.
     EXPECT_LT(DEFAULT_SPLIT_TOLERANCE_M, 0.5 * r[r.size() / 2]);
@@ -417,8 +424,8 @@ TEST(SplitImpostors, AircraftInsideACloudIsSplitAndPartlyVeiled)
   const gltest::Image frame = s.render();
   const CloudPassCounters k = s.clouds->GetCounters();
   EXPECT_EQ(k.split_clouds, 1u);
-  EXPECT_EQ(k.impostors_drawn, 2u);       // far part and near part
-  EXPECT_EQ(k.impostors_regenerated, 2u); // each captured from its own particles
+  EXPECT_EQ(k.impostors_drawn, 2u);               // far part and near part
+  EXPECT_EQ(k.impostors_regenerated, 2u);         // each captured from its own particles
   EXPECT_EQ(s.clouds->GetNumberOfTextures(), 2u); // the whole impostor is not captured
   EXPECT_EQ(s.clouds->GetCloudImpostorResolution(0), 0);
   EXPECT_TRUE(gltest::matchesGolden(frame, "split_aircraft_inside", GOLDEN, gOut));
@@ -542,7 +549,8 @@ TEST(SplitImpostors, PropBoundsDrawWhatTheExplicitBoxDraws)
 // counts of each kind of frame.
 TEST(SplitImpostors, SplitCostPerFrame)
 {
-  const auto median = [](std::vector<double> v) {
+  const auto median = [](std::vector<double> v)
+  {
     std::sort(v.begin(), v.end());
     return v[v.size() / 2];
   };
@@ -564,7 +572,8 @@ TEST(SplitImpostors, SplitCostPerFrame)
         const auto start = std::chrono::steady_clock::now();
         (void)s.render();
         const double wallMs =
-          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+            .count();
         const CloudPassCounters k = s.clouds->GetCounters();
         EXPECT_EQ(k.impostors_regenerated, capturing ? (split ? 2u : 1u) : 0u);
         EXPECT_EQ(k.split_clouds, split ? 1u : 0u);
@@ -573,8 +582,8 @@ TEST(SplitImpostors, SplitCostPerFrame)
       ms[split][capturing] = median(t);
     }
   }
-  std::cout << "frame ms (Render + finish + read back), medians of 15 frames at " << WIDTH << "x" << HEIGHT
-            << ": capturing whole " << ms[0][1] << ", split " << ms[1][1] << " (ratio "
+  std::cout << "frame ms (Render + finish + read back), medians of 15 frames at " << WIDTH << "x"
+            << HEIGHT << ": capturing whole " << ms[0][1] << ", split " << ms[1][1] << " (ratio "
             << ms[1][1] / ms[0][1] << "); kept whole " << ms[0][0] << ", split " << ms[1][0]
             << " (ratio " << ms[1][0] / ms[0][0] << ")\n";
 }
@@ -613,11 +622,11 @@ struct StateSnapshot
   bool operator==(const StateSnapshot& o) const
   {
     return blend == o.blend && depthTest == o.depthTest && depthMask == o.depthMask &&
-      scissor == o.scissor && depthFunc == o.depthFunc && srcRgb == o.srcRgb &&
-      dstRgb == o.dstRgb && program == o.program && vao == o.vao &&
-      arrayBuffer == o.arrayBuffer && drawFbo == o.drawFbo && readFbo == o.readFbo &&
-      activeTexture == o.activeTexture && texture == o.texture &&
-      std::equal(viewport, viewport + 4, o.viewport);
+           scissor == o.scissor && depthFunc == o.depthFunc && srcRgb == o.srcRgb &&
+           dstRgb == o.dstRgb && program == o.program && vao == o.vao &&
+           arrayBuffer == o.arrayBuffer && drawFbo == o.drawFbo && readFbo == o.readFbo &&
+           activeTexture == o.activeTexture && texture == o.texture &&
+           std::equal(viewport, viewport + 4, o.viewport);
   }
 };
 

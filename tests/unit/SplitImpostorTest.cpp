@@ -95,8 +95,7 @@ TEST(SplitImpostor, StaleWhenTheObjectMovesOffThePlaneByMoreThanTheTolerance)
 TEST(SplitImpostor, WholeCloudReasonsComeFirst)
 {
   const std::optional<SplitImpostorCapture> c = captureAt(EYE, AIRCRAFT);
-  SplitImpostorDecision d =
-    decideSplitImpostor(std::nullopt, EYE, 256, 3, 0.125, AIRCRAFT, 5.0);
+  SplitImpostorDecision d = decideSplitImpostor(std::nullopt, EYE, 256, 3, 0.125, AIRCRAFT, 5.0);
   EXPECT_TRUE(d.regenerate);
   EXPECT_EQ(d.reason, SplitReason::Impostor);
   EXPECT_EQ(d.impostor.reason, ImpostorReason::NoCapture);

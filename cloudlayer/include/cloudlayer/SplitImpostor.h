@@ -53,7 +53,8 @@ struct SplitPlane
 };
 
 /// Throws InputError for a non-finite input or an eye at the cloud's centre.
-SplitPlane splitPlaneFor(const glm::dvec3& eye, const glm::dvec3& cloudCentre,
+SplitPlane splitPlaneFor(const glm::dvec3& eye,
+  const glm::dvec3& cloudCentre,
   const OrientedBox& object);
 
 /// What is remembered of a split capture: the whole cloud's capture record (eye, sphere,
@@ -70,9 +71,9 @@ double splitPlaneOffsetM(const SplitImpostorCapture& capture, const OrientedBox&
 
 enum class SplitReason
 {
-  Valid,         ///< keep
-  Impostor,      ///< the whole-cloud rule says regenerate (see `impostor.reason`)
-  SplitMoved,    ///< the object moved more than the tolerance off the split plane
+  Valid,      ///< keep
+  Impostor,   ///< the whole-cloud rule says regenerate (see `impostor.reason`)
+  SplitMoved, ///< the object moved more than the tolerance off the split plane
 };
 
 struct SplitImpostorDecision
@@ -88,8 +89,12 @@ struct SplitImpostorDecision
 /// split plane offset against `splitToleranceM` (>= 0; an offset equal to it keeps). Throws
 /// InputError for a bad tolerance.
 SplitImpostorDecision decideSplitImpostor(const std::optional<SplitImpostorCapture>& capture,
-  const glm::dvec3& eye, int requiredResolution, std::uint64_t shadingVersion,
-  double toleranceDeg, const OrientedBox& object, double splitToleranceM);
+  const glm::dvec3& eye,
+  int requiredResolution,
+  std::uint64_t shadingVersion,
+  double toleranceDeg,
+  const OrientedBox& object,
+  double splitToleranceM);
 
 /// Where the two quads lie, as distances along the capture axis from the capture eye (metres).
 struct SplitQuadDistances
@@ -106,6 +111,8 @@ struct SplitQuadDistances
 /// near planes the pass is used with), near at least `minAheadM` (> 0, e.g. the camera's near
 /// clipping distance) ahead of the eye along the axis, far at least near + margin.
 SplitQuadDistances splitQuadDistances(const SplitImpostorCapture& capture,
-  const OrientedBox& object, const glm::dvec3& eye, double minAheadM);
+  const OrientedBox& object,
+  const glm::dvec3& eye,
+  double minAheadM);
 
 } // namespace cloudlayer
