@@ -13,6 +13,7 @@ add_library(cloudlayer_vtk STATIC
   src/PassState.cxx
   src/vtkDepthPartitionPass.cxx
   src/SoftDepthTexture.cxx
+  src/SplitImpostors.cxx
 )
 add_library(cloudlayer::vtk ALIAS cloudlayer_vtk)
 

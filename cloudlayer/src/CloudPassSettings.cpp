@@ -104,6 +104,7 @@ void validateCloudPassSettings(const CloudPassSettings& s)
     bad("outOfViewFrames", "an integer in [1, 1000000]", std::to_string(s.outOfViewFrames));
   }
   checkRange("softDepthDistanceM", s.softDepthDistanceM, 0.0, MAX_SOFT_DEPTH_DISTANCE_M, false);
+  checkRange("splitToleranceM", s.splitToleranceM, 0.0, 1.0e4, false);
 }
 
 } // namespace cloudlayer

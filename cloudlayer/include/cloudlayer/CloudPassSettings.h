@@ -10,6 +10,7 @@
 #include "cloudlayer/CloudDrawMode.h"
 #include "cloudlayer/ImpostorPool.h"
 #include "cloudlayer/ImpostorRule.h"
+#include "cloudlayer/SplitImpostor.h"
 
 namespace cloudlayer
 {
@@ -80,6 +81,10 @@ struct CloudPassSettings
   /// timings of scenes that do not ask stay as they were; SoftDepth.h's default (100 m) is the
   /// value to use when on.
   double softDepthDistanceM = 0.0;
+  /// Split impostors (SplitImpostor.h): how far (metres, in [0, 1e4]) an object's centre may
+  /// move off a split cloud's captured split plane before its two parts are captured again.
+  /// Default 5 m (DEFAULT_SPLIT_TOLERANCE_M).
+  double splitToleranceM = DEFAULT_SPLIT_TOLERANCE_M;
 
   DrawModeRule drawModeRule() const { return { this->switchDistanceM, this->hysteresisM }; }
 };
