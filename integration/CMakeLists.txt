@@ -11,6 +11,7 @@ add_library(cloudlayer_vtk STATIC
   src/vtkCloudLayerPass.cxx
   src/SplatDrawer.cxx
   src/PassState.cxx
+  src/SheetFog.cxx
 )
 add_library(cloudlayer::vtk ALIAS cloudlayer_vtk)
 
@@ -38,6 +39,14 @@ foreach(shader IN ITEMS VS FS)
     COMMENT "Embedding vtkCloudImpostor${shader}.glsl")
   list(APPEND CLOUD_SPLAT_SHADERS ${header})
 endforeach()
+# The sheets' in-cloud fog (SheetFog.cxx).
+add_custom_command(OUTPUT ${CLOUDLAYER_VTK_GENERATED}/CloudSheetFogFS.h
+  COMMAND ${CMAKE_COMMAND} -DINPUT=${CMAKE_CURRENT_SOURCE_DIR}/glsl/vtkCloudSheetFogFS.glsl
+    -DOUTPUT=${CLOUDLAYER_VTK_GENERATED}/CloudSheetFogFS.h -DNAME=CLOUD_SHEET_FOG_FS
+    -P ${CLOUDLAYER_EMBED}
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/glsl/vtkCloudSheetFogFS.glsl ${CLOUDLAYER_EMBED}
+  COMMENT "Embedding vtkCloudSheetFogFS.glsl")
+list(APPEND CLOUD_SPLAT_SHADERS ${CLOUDLAYER_VTK_GENERATED}/CloudSheetFogFS.h)
 target_sources(cloudlayer_vtk PRIVATE ${CLOUD_SPLAT_SHADERS})
 target_include_directories(cloudlayer_vtk PRIVATE ${CLOUDLAYER_VTK_GENERATED})
 set_target_properties(cloudlayer_vtk PROPERTIES EXPORT_NAME vtk)

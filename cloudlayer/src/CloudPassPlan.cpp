@@ -28,6 +28,10 @@ CloudPassSettings cloudPassSettingsForPlan(
   {
     base.mode = CloudPassMode::Impostors;
   }
+  if (!plan.on("sheet_fog"))
+  {
+    base.sheetFog = false;
+  }
   return base;
 }
 
@@ -108,7 +112,7 @@ const std::vector<EffectCounterProof>& effectCounterProofs()
     { "impostors", H::PassSettings, "impostors_drawn, impostors_regenerated, texture_bytes" },
     { "fly_through_splats", H::PassSettings, "splat_clouds, particles_splatted" },
     { "split_impostors", H::NotImplemented, "split_clouds" },
-    { "sheet_fog", H::NotImplemented, "" },
+    { "sheet_fog", H::PassSettings, "" },
     { "far_field_impostors", H::NotImplemented, "" },
     { "inter_cloud_shadows", H::NotImplemented, "" },
     { "moonlight", H::Caller, "" },

@@ -275,4 +275,24 @@ double inCloudVisibilityM(const Particles& particles,
   return -std::log(contrastThreshold) / beta;
 }
 
+bool cameraInSheet(const glm::dvec3& cameraM,
+  const SheetLayerBand& band,
+  std::span<const OrientedBox> tileBounds)
+{
+  validateSheetLayerBand(band);
+  if (!cameraInsideLayer(cameraM.z, band))
+  {
+    return false;
+  }
+  for (const OrientedBox& box : tileBounds)
+  {
+    // The camera moved along z to the box's mid-height: inside the box iff over its footprint.
+    if (box.contains(glm::dvec3(cameraM.x, cameraM.y, box.centre.z)))
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
 } // namespace cloudlayer

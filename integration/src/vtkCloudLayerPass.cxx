@@ -32,6 +32,7 @@
 #include <vtkTextureUnitManager.h>
 #include <vtk_glew.h>
 
+#include "cloudlayer/CloudSheetTiles.h"
 #include "cloudlayer/Errors.h"
 #include "cloudlayer/FrameExposure.h"
 #include "cloudlayer/ImpostorBudget.h"
@@ -44,6 +45,7 @@
 #include "CloudImpostorFS.h" // generated from integration/glsl/
 #include "CloudImpostorVS.h"
 #include "PassState.h"
+#include "SheetFog.h"
 #include "SplatDrawer.h"
 
 namespace
@@ -108,6 +110,14 @@ bool finiteVec(const glm::dvec3& v)
 {
   return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
 }
+
+// A sheet (AddSheet): its tiles' cloud indices and world bounds, its band in the world frame.
+struct LayerSheet
+{
+  cloudlayer::SheetLayerBand band;
+  std::vector<std::size_t> clouds;
+  std::vector<cloudlayer::OrientedBox> boundsWorld;
+};
 } // namespace
 
 struct vtkCloudLayerPass::Internals
@@ -127,6 +137,10 @@ struct vtkCloudLayerPass::Internals
   std::optional<Clock::time_point> lastRender;
 
   cloudlayer::vtk::SplatDrawer drawer;
+  std::vector<LayerSheet> sheets;
+  cloudlayer::vtk::SheetFogDrawer fogDrawer;
+  int fogDraws = 0;
+  cloudlayer::SheetFog lastFog;
   GLuint fbo = 0;
   vtkSmartPointer<vtkOpenGLBufferObject> quadBuffer;
   vtkSmartPointer<vtkOpenGLVertexArrayObject> quadVao;
@@ -337,6 +351,7 @@ void vtkCloudLayerPass::RemoveAllClouds()
     (void)h;
   }
   in.clouds.clear();
+  in.sheets.clear();
   in.particleCount = 0;
   in.runOrders.clear();
   this->Modified();
@@ -412,10 +427,92 @@ std::size_t vtkCloudLayerPass::GetNumberOfTextures() const
   return this->Internal->glTextures.size();
 }
 
+int vtkCloudLayerPass::AddSheet(const cloudlayer::Particles& particles,
+  std::span<const glm::vec3> incident, const cloudlayer::PhaseFunction& phase,
+  const glm::dvec3& directionToSun, const cloudlayer::SheetLayerBand& band,
+  const glm::dvec3& originM, double tileSizeM)
+{
+  cloudlayer::validateSheetLayerBand(band);
+  cloudlayer::validateParticles(particles);
+  if (incident.size() != particles.size())
+  {
+    throw cloudlayer::InputError("cloud layer: sheet: expected one incident light per particle (" +
+      std::to_string(particles.size()) + "), found " + std::to_string(incident.size()));
+  }
+  if (!finiteVec(originM))
+  {
+    throw cloudlayer::InputError("cloud layer: sheet: expected a finite origin");
+  }
+  const std::vector<cloudlayer::SheetTile> tiles = cloudlayer::tileSheet(particles, tileSizeM);
+  if (tiles.empty())
+  {
+    throw cloudlayer::InputError("cloud layer: expected a sheet with at least one particle");
+  }
+  LayerSheet sheet;
+  sheet.band = band;
+  sheet.band.baseM += originM.z;
+  sheet.band.topM += originM.z;
+  cloudlayer::validateSheetLayerBand(sheet.band);
+  // All tiles are checked (AddCloud's checks) before the first is added.
+  std::vector<cloudlayer::Particles> parts;
+  std::vector<std::vector<glm::vec3>> lights;
+  for (const cloudlayer::SheetTile& tile : tiles)
+  {
+    parts.push_back(cloudlayer::tileParticles(particles, tile));
+    std::vector<glm::vec3>& light = lights.emplace_back();
+    for (const std::uint32_t k : tile.particles)
+    {
+      light.push_back(incident[k]);
+    }
+  }
+  for (std::size_t t = 0; t < tiles.size(); ++t)
+  {
+    const int index = this->AddCloud(parts[t], lights[t], phase, directionToSun, originM);
+    sheet.clouds.push_back(std::size_t(index));
+    cloudlayer::OrientedBox b = tiles[t].bounds;
+    b.centre += originM;
+    sheet.boundsWorld.push_back(b);
+  }
+  this->Internal->sheets.push_back(std::move(sheet));
+  return int(this->Internal->sheets.size()) - 1;
+}
+
+int vtkCloudLayerPass::GetNumberOfSheets() const
+{
+  return int(this->Internal->sheets.size());
+}
+
+std::vector<int> vtkCloudLayerPass::GetSheetClouds(int index) const
+{
+  const Internals& in = *this->Internal;
+  if (index < 0 || std::size_t(index) >= in.sheets.size())
+  {
+    throw cloudlayer::InputError("cloud layer: sheet index " + std::to_string(index) +
+      ": expected one in [0, " + std::to_string(in.sheets.size()) + ")");
+  }
+  std::vector<int> clouds;
+  for (const std::size_t c : in.sheets[std::size_t(index)].clouds)
+  {
+    clouds.push_back(int(c));
+  }
+  return clouds;
+}
+
+int vtkCloudLayerPass::GetSheetFogDraws() const
+{
+  return this->Internal->fogDraws;
+}
+
+cloudlayer::SheetFog vtkCloudLayerPass::GetLastSheetFog() const
+{
+  return this->Internal->lastFog;
+}
+
 void vtkCloudLayerPass::ReleaseGraphicsResources(vtkWindow* w)
 {
   Internals& in = *this->Internal;
   in.drawer.releaseGraphicsResources();
+  in.fogDrawer.releaseGraphicsResources(w);
   if (in.quadVao)
   {
     in.quadVao->ReleaseGraphicsResources();
@@ -475,6 +572,47 @@ bool sphereVisible(const std::array<glm::dvec4, 6>& planes, const glm::dvec3& c,
 }
 } // namespace
 
+namespace
+{
+struct SheetFogChoice
+{
+  cloudlayer::SheetLayerBand band;
+  cloudlayer::SheetFog fog;
+};
+
+// The fog for an eye in a sheet (the first, in AddSheet order, cameraInSheet holds for): its
+// colour from the eye-pass sources of the tile under the eye (the one whose footprint holds it;
+// sheetFogColour), for this eye. None outside every sheet.
+std::optional<SheetFogChoice> sheetFogAt(const std::vector<LayerCloud>& clouds,
+  const std::vector<LayerSheet>& sheets, const glm::dvec3& eye)
+{
+  for (const LayerSheet& sheet : sheets)
+  {
+    if (!cloudlayer::cameraInSheet(eye, sheet.band, sheet.boundsWorld))
+    {
+      continue;
+    }
+    for (std::size_t t = 0; t < sheet.clouds.size(); ++t)
+    {
+      const cloudlayer::OrientedBox& b = sheet.boundsWorld[t];
+      if (!b.contains(glm::dvec3(eye.x, eye.y, b.centre.z)))
+      {
+        continue;
+      }
+      const LayerCloud& c = clouds[sheet.clouds[t]];
+      const std::vector<glm::vec3> sources = cloudlayer::computeEyeScattering(
+        c.particles, c.incident, c.directionToSun, eye - c.originM, c.eye);
+      SheetFogChoice choice;
+      choice.band = sheet.band;
+      choice.fog = cloudlayer::sheetFog(
+        eye.z, sheet.band, cloudlayer::sheetFogColour(c.particles, sources));
+      return choice;
+    }
+  }
+  return std::nullopt;
+}
+} // namespace
+
 void vtkCloudLayerPass::Render(const vtkRenderState* s)
 {
   vtkOpenGLClearErrorMacro();
@@ -488,6 +626,8 @@ void vtkCloudLayerPass::Render(const vtkRenderState* s)
   cloudlayer::CloudPassCounters counters;
   counters.reshades = in.reshades;
   const auto start = Clock::now();
+  in.fogDraws = 0;
+  in.lastFog = cloudlayer::SheetFog{};
   // Textures the pool no longer knows (RemoveAllClouds, a new pool): delete them now.
   {
     std::vector<cloudlayer::ImpostorPool::Handle> stale;
@@ -1181,6 +1321,36 @@ void vtkCloudLayerPass::Render(const vtkRenderState* s)
       }
     }
       flushRun();
+      // The in-cloud fog of the sheet the camera is in, over everything drawn so far.
+      if (set.sheetFog && !in.sheets.empty())
+      {
+        const std::optional<SheetFogChoice> fog = sheetFogAt(in.clouds, in.sheets, eye);
+        if (fog)
+        {
+          cloudlayer::vtk::SheetFogDraw draw;
+          draw.clipToView = glm::mat4(glm::inverse(glm::dmat4(viewToClip)));
+          draw.viewToWorld = glm::transpose(glm::mat3(worldToView));
+          draw.cameraZM = eye.z;
+          draw.baseM = fog->band.baseM;
+          draw.topM = fog->band.topM;
+          draw.extinctionPerM = fog->fog.extinctionPerM;
+          draw.exposedColour = fog->fog.colour * this->Exposure;
+          draw.viewX = viewX;
+          draw.viewY = viewY;
+          draw.viewW = viewW;
+          draw.viewH = viewH;
+          draw.textureUnit = unit;
+          if (in.fogDrawer.draw(win, draw, error))
+          {
+            in.fogDraws = 1;
+            in.lastFog = fog->fog;
+          }
+          else
+          {
+            vtkErrorMacro(<< error);
+          }
+        }
+      }
     }
     catch (const std::exception& e)
     {

@@ -98,3 +98,15 @@ foreach(backend egl osmesa)
   set_tests_properties(gl_cloud_layer_effects_${backend} PROPERTIES LABELS gl
     ENVIRONMENT "CLOUDLAYER_BACKEND=")
 endforeach()
+
+# Sheets in the cloud layer pass (AddSheet): tiles switching tile by tile, the in-cloud fog at
+# the layer's visibility, goldens inside and above a stratus layer.
+add_executable(gl_cloud_sheet_test GLCloudSheetTest.cxx)
+target_link_libraries(gl_cloud_sheet_test PRIVATE cloudlayer::vtk gl_test_images GTest::gtest
+  VTK::FiltersSources VTK::RenderingCore VTK::RenderingOpenGL2 cloudlayer_warnings)
+vtk_module_autoinit(TARGETS gl_cloud_sheet_test MODULES VTK::RenderingOpenGL2)
+foreach(backend egl osmesa)
+  add_test(NAME gl_cloud_sheet_${backend}
+    COMMAND gl_cloud_sheet_test --backend ${backend} --out ${GL_OUT}/cloud_sheet_${backend})
+  set_tests_properties(gl_cloud_sheet_${backend} PROPERTIES LABELS gl ENVIRONMENT "CLOUDLAYER_BACKEND=")
+endforeach()

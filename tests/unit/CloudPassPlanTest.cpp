@@ -287,3 +287,28 @@ TEST(CloudPassPlan, SplitLeftOutMeansNoCloudHoldsTheObject)
   EXPECT_TRUE(planFor(between).on("split_impostors"));
   EXPECT_EQ(holding(between), 0u);
 }
+
+// sheet_fog: a stratus layer 1,200-2,100 m MSL with the track inside it (1,150 m above the
+// 500 m origin: 1,650 m MSL) keeps the sheets' fog (the
+// base setting stays true); the track above it, or a cumulus layer, leaves it out (sheetFog
+// false). A base with the fog off stays off whatever the plan.
+TEST(CloudPassPlan, SheetFogOffSwitchesThePassFogOff)
+{
+  EffectPlanInputs inside = scene(1150.0);
+  inside.layers[0].type = CloudType::Stratus;
+  const EffectPlan kept = planEffects(inside);
+  ASSERT_TRUE(kept.on("sheet_fog")) << kept.at("sheet_fog").reason;
+  EXPECT_TRUE(cloudPassSettingsForPlan(kept, CloudPassSettings{}).sheetFog);
+  EffectPlanInputs above = scene(2500.0);
+  above.layers[0].type = CloudType::Stratus;
+  const EffectPlan out = planEffects(above);
+  ASSERT_FALSE(out.on("sheet_fog")) << out.at("sheet_fog").reason;
+  EXPECT_FALSE(cloudPassSettingsForPlan(out, CloudPassSettings{}).sheetFog);
+  const EffectPlan cumulus = planEffects(scene(1150.0));
+  ASSERT_FALSE(cumulus.on("sheet_fog"));
+  EXPECT_FALSE(cloudPassSettingsForPlan(cumulus, CloudPassSettings{}).sheetFog);
+  CloudPassSettings off;
+  off.sheetFog = false;
+  EXPECT_FALSE(cloudPassSettingsForPlan(kept, off).sheetFog);
+  EXPECT_EQ(effectCounterProof("sheet_fog").how, EffectHonouredBy::PassSettings);
+}

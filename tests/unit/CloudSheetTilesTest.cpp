@@ -281,3 +281,33 @@ TEST(CloudSheetTiles, BadInputThrowsOneClearLine)
   EXPECT_THROW(extinctionForVisibility(100.0, 1.0), InputError);
   EXPECT_THROW(extinctionForVisibility(-1.0), InputError);
 }
+
+// cameraInSheet: inside the band and over a tile's footprint; beside the sheet at the same height,
+// or over it but above the band, not; the band's edges count as inside (cameraInsideLayer).
+TEST(CloudSheetTiles, CameraInSheetNeedsBandAndFootprint)
+{
+  const Particles p = stratus(5, 6000);
+  const std::vector<SheetTile> tiles = tileSheet(p);
+  std::vector<OrientedBox> boxes;
+  for (const SheetTile& t : tiles)
+  {
+    boxes.push_back(t.bounds);
+  }
+  const OrientedBox sheet = fitBounds(p);
+  SheetLayerBand band;
+  band.baseM = sheet.centre.z - sheet.halfExtentsM.z;
+  band.topM = sheet.centre.z + sheet.halfExtentsM.z;
+  band.inCloudVisibilityM = 150.0;
+  const glm::dvec3 mid(sheet.centre.x, sheet.centre.y, 0.5 * (band.baseM + band.topM));
+  EXPECT_TRUE(cameraInSheet(mid, band, boxes));
+  EXPECT_TRUE(cameraInSheet({ mid.x, mid.y, band.baseM }, band, boxes));
+  EXPECT_TRUE(cameraInSheet({ mid.x, mid.y, band.topM }, band, boxes));
+  EXPECT_FALSE(cameraInSheet({ mid.x, mid.y, band.topM + 1.0 }, band, boxes));
+  EXPECT_FALSE(cameraInSheet({ mid.x, mid.y, band.baseM - 1.0 }, band, boxes));
+  // 20 km east of the sheet (about 8 km long): level with the band, beside the sheet.
+  EXPECT_FALSE(cameraInSheet({ mid.x + 20000.0, mid.y, mid.z }, band, boxes));
+  EXPECT_FALSE(cameraInSheet(mid, band, {}));
+  SheetLayerBand bad = band;
+  bad.topM = bad.baseM;
+  EXPECT_THROW(cameraInSheet(mid, bad, boxes), InputError);
+}

@@ -15,6 +15,9 @@
 //                                      base.switchDistanceM): otherwise the plan's "no camera
 //                                      sample within the switch distance" does not cover the
 //                                      pass's larger distance and the mode stays Auto.
+//  - sheet_fog off                  -> sheetFog false: the pass draws no sheet fog (no depth
+//                                      copy, no quad; GetSheetFogDraws() 0; no §7 counter for it,
+//                                      the names are fixed).
 //  - reshading off                  -> ReshadePolicy disabled: shouldReshade is always false, so
 //                                      the caller calls neither pass 1 nor SetCloudIncident and
 //                                      the `reshades` counter does not grow. On: needsReshade
@@ -33,8 +36,8 @@
 //    "off" to mean zero splats (the budget fallback aside).
 //  - split_impostors: not implemented by the pass (split_clouds is always 0; the decisions are
 //    in CloudSplit.h, not yet used by the pass); nothing to switch.
-//  - far_field_impostors, sheet_fog: decisions in FarFieldImpostors.h and CloudSheetTiles.h, not
-//    yet used by the pass (no setting, no counter). inter_cloud_shadows: not implemented.
+//  - far_field_impostors: decisions in FarFieldImpostors.h, not yet used by the pass (no
+//    setting, no counter). inter_cloud_shadows: not implemented.
 //  - multiple_forward_scattering (pass 1), moonlight, sky_ambient, eye_phase_anisotropy,
 //    wind_motion: the caller's work before the pass (computeForwardScattering's incident light,
 //    EyeScatteringSettings' phase, octaves and ambient radiance via SetCloudEyeSettings, the

@@ -64,6 +64,10 @@ struct CloudPassSettings
   /// Frames out of view after which a cloud returns its impostor texture, in [1, 1e6]. Default
   /// 100 (SkyWorks).
   int outOfViewFrames = DEFAULT_OUT_OF_VIEW_FRAMES;
+  /// The in-cloud fog of sheets (vtkCloudLayerPass::AddSheet; CloudSheetTiles.h) while the camera
+  /// is in one: true (default) draws it, false does no fog work at all (the effect plan's
+  /// sheet_fog off, CloudPassPlan.h).
+  bool sheetFog = true;
 
   DrawModeRule drawModeRule() const { return { this->switchDistanceM, this->hysteresisM }; }
 };

@@ -149,4 +149,13 @@ double inCloudVisibilityM(const Particles& particles,
   const OrientedBox& volume,
   double contrastThreshold = MOR_CONTRAST_THRESHOLD);
 
+/// True when the camera is in the sheet: its height in [base, top] (cameraInsideLayer) and its
+/// ground position (x, y) over the footprint of one of `tileBounds` (each box's projection along
+/// its own z axis, which must be the frame's z: the tiles' boxes are axis-aligned), so a camera
+/// level with the band but beside the sheet gets no fog. Band and boxes in one frame (the
+/// camera's). No tiles: false. Throws InputError for a bad band.
+bool cameraInSheet(const glm::dvec3& cameraM,
+  const SheetLayerBand& band,
+  std::span<const OrientedBox> tileBounds);
+
 } // namespace cloudlayer

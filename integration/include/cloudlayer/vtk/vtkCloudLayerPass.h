@@ -32,6 +32,7 @@
 #include <cstddef>
 #include <memory>
 #include <span>
+#include <vector>
 
 #include <glm/vec3.hpp>
 #include <vtkRenderPass.h>
@@ -40,6 +41,7 @@
 #include "cloudlayer/CloudDrawMode.h"
 #include "cloudlayer/CloudPassCounters.h"
 #include "cloudlayer/CloudPassSettings.h"
+#include "cloudlayer/CloudSheetTiles.h"
 #include "cloudlayer/EyeScattering.h"
 #include "cloudlayer/PhaseFunction.h"
 #include "cloudlayer/SplatOrder.h"
@@ -118,6 +120,35 @@ public:
   int GetCloudImpostorResolution(int index) const;
   /// GL textures the pass holds now (impostors, held and free): bounded by the pool's cap.
   std::size_t GetNumberOfTextures() const;
+
+  ///@{
+  /// Sheets (issue #7 item 5; CloudSheetTiles.h): a stratus or overcast layer's particles (its
+  /// own frame, z up, moved by originM like AddCloud's) cut into tiles of `tileSizeM` on a grid
+  /// fixed in that frame (tileSheet), each tile added as a cloud of its own (AddCloud with the
+  /// tile's particles and incident light), so the fly-through switch, the impostor budget, the
+  /// sort and the counters work tile by tile. `band` is the layer's base and top in the same
+  /// frame as the particles (world z = band + originM.z) with its in-cloud visibility. While the
+  /// camera is in the sheet (cameraInSheet: in the band and over a tile) and the setting
+  /// sheetFog is on, the pass draws the in-cloud fog after the clouds: a full-screen quad over
+  /// the opaque scene and the clouds from the scene's depth, transmittance
+  /// fogTransmittance(inLayerPathLengthM, extinctionForVisibility(V)) (the WMO's 5 % contrast
+  /// left at V), colour sheetFogColour of the tile under the camera for the current eye, times
+  /// the exposure. Outside every sheet no fog work at all. Returns the sheet's index; throws
+  /// cloudlayer::InputError for a bad band or tile size, or as AddCloud.
+  int AddSheet(const cloudlayer::Particles& particles, std::span<const glm::vec3> incident,
+    const cloudlayer::PhaseFunction& phase, const glm::dvec3& directionToSun,
+    const cloudlayer::SheetLayerBand& band, const glm::dvec3& originM = glm::dvec3(0.0),
+    double tileSizeM = cloudlayer::DEFAULT_SHEET_TILE_SIZE_M);
+  int GetNumberOfSheets() const;
+  /// The cloud indices of sheet `index`'s tiles (for SetCloudEyeSettings, GetCloudDrawMode).
+  /// Throws cloudlayer::InputError for a bad index.
+  std::vector<int> GetSheetClouds(int index) const;
+  /// Fog quads the last Render drew (0 or 1: the first sheet, in AddSheet order, the camera is
+  /// in). Not a CONTRACTS.md §7 counter (those names are fixed).
+  int GetSheetFogDraws() const;
+  /// The fog of the last Render (active false when none was drawn): extinction and linear colour.
+  cloudlayer::SheetFog GetLastSheetFog() const;
+  ///@}
 
 protected:
   vtkCloudLayerPass();
