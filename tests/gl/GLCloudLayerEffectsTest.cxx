@@ -19,7 +19,9 @@
 //  (g) a plan made with the pass's splat reach (splatReachBeyondBoundsM: the sphere the pass
 //      cannot frame an impostor from reaches past the bounds) as its switch distance: "off"
 //      means zero splats; between 200 m and the reach the plan keeps the fly-through and the
-//      pass does splat.
+//      pass does splat;
+//  (h) sheet_fog: a track in a stratus sheet keeps the sheets' fog (drawn every frame); one
+//      above it leaves it out (sheetFog false, no fog drawn).
 //
 //   gl_cloud_layer_effects_test --backend egl|osmesa
 #include <algorithm>
@@ -38,6 +40,7 @@
 
 #include "cloudlayer/CloudBuilder.h"
 #include "cloudlayer/CloudPassPlan.h"
+#include "cloudlayer/CloudSheetTiles.h"
 #include "cloudlayer/EffectPlan.h"
 #include "cloudlayer/ForwardScattering.h"
 #include "cloudlayer/vtk/RenderContext.h"
@@ -532,6 +535,97 @@ TEST(CloudLayerEffects, PlanMadeWithTheSplatReachMeansZeroSplats)
               << (defaultPlanOn ? "on" : "off") << ", at " << planDistance << " m on; the pass splats on "
               << n << " of " << frames.size() << " frames\n";
   }
+}
+
+// (h) sheet_fog: a stratus sheet (AddSheet, 3,000 particles, base at 1,000 m) and a plan with a
+// stratus layer on the sheet's band. A track inside the band over the sheet: the plan keeps
+// sheet_fog, the pass's sheetFog stays on and every frame draws the fog (GetSheetFogDraws 1; no
+// CONTRACTS.md §7 counter for it, the names are fixed). A track 300 m above the band: the plan
+// leaves it out, sheetFog false, no fog drawn on any frame. The inside track with sheetFog
+// false draws none either: the setting, not only the camera, does the switching.
+TEST(CloudLayerEffects, SheetFogLeftOutDoesNoFogWork)
+{
+  CloudBuildOptions options;
+  options.type = CloudType::Stratus;
+  options.seed = 4;
+  options.particleCount = 3000;
+  const Particles sheet = buildCloud(options);
+  const OrientedBox box = fitBounds(sheet);
+  ForwardScatteringSettings fs;
+  fs.phase = PhaseFunction::cloudDroplets();
+  const std::vector<glm::vec3> incident = computeForwardScattering(sheet, SUN, fs).incident;
+  const glm::dvec3 origin(0.0, 0.0, 1000.0);
+  SheetLayerBand band;
+  band.baseM = box.centre.z - box.halfExtentsM.z;
+  band.topM = box.centre.z + box.halfExtentsM.z;
+  band.inCloudVisibilityM = 300.0;
+  auto track = [&](double z) {
+    std::vector<Frame> frames;
+    for (int i = 0; i < 6; ++i)
+    {
+      const glm::dvec3 eye(box.centre.x - 300.0 + 100.0 * i, box.centre.y, z);
+      frames.push_back({ eye, eye + glm::dvec3(1000.0, 0.0, -50.0) });
+    }
+    return frames;
+  };
+  auto planFor = [&](const std::vector<Frame>& frames) {
+    EffectPlanInputs in = planInputs(frames);
+    in.layers[0].type = CloudType::Stratus;
+    in.layers[0].cover = CloudCover::Overcast;
+    in.layers[0].baseMslM = origin.z + band.baseM;
+    in.layers[0].topMslM = origin.z + band.topM;
+    return planEffects(in);
+  };
+  auto fogDraws = [&](const CloudPassSettings& settings, const std::vector<Frame>& frames) {
+    vtkNew<vtkRenderer> renderer;
+    vtkNew<vtkCloudLayerPass> clouds;
+    gContext->renderWindow()->AddRenderer(renderer);
+    clouds->InstallInto(renderer);
+    clouds->SetSettings(settings);
+    clouds->SetFrameSeconds(1.0 / FPS);
+    clouds->SetExposure(30.0);
+    clouds->AddSheet(sheet, incident, fs.phase, SUN, band, origin);
+    std::vector<int> draws;
+    for (const Frame& f : frames)
+    {
+      vtkCamera* camera = renderer->GetActiveCamera();
+      camera->SetPosition(f.eye.x, f.eye.y, f.eye.z);
+      camera->SetFocalPoint(f.target.x, f.target.y, f.target.z);
+      camera->SetViewUp(0.0, 0.0, 1.0);
+      camera->SetViewAngle(50.0);
+      camera->SetClippingRange(1.0, 20000.0);
+      gContext->renderWindow()->Render();
+      gContext->finish();
+      draws.push_back(clouds->GetSheetFogDraws());
+      EXPECT_GT(clouds->GetCounters().impostors_drawn + clouds->GetCounters().splat_clouds, 0u);
+    }
+    gContext->renderWindow()->RemoveRenderer(renderer);
+    return draws;
+  };
+  const std::vector<Frame> inside = track(origin.z + 0.5 * (band.baseM + band.topM));
+  const EffectPlan kept = planFor(inside);
+  ASSERT_TRUE(kept.on("sheet_fog")) << kept.at("sheet_fog").reason;
+  const CloudPassSettings keptSettings = cloudPassSettingsForPlan(kept, CloudPassSettings{});
+  ASSERT_TRUE(keptSettings.sheetFog);
+  for (const int d : fogDraws(keptSettings, inside))
+  {
+    EXPECT_EQ(d, 1);
+  }
+  const std::vector<Frame> above = track(origin.z + band.topM + 300.0);
+  const EffectPlan left = planFor(above);
+  ASSERT_FALSE(left.on("sheet_fog")) << left.at("sheet_fog").reason;
+  const CloudPassSettings leftSettings = cloudPassSettingsForPlan(left, CloudPassSettings{});
+  ASSERT_FALSE(leftSettings.sheetFog);
+  for (const int d : fogDraws(leftSettings, above))
+  {
+    EXPECT_EQ(d, 0);
+  }
+  for (const int d : fogDraws(leftSettings, inside))
+  {
+    EXPECT_EQ(d, 0);
+  }
+  std::cout << "sheet_fog kept: " << kept.at("sheet_fog").reason << "; left out: "
+            << left.at("sheet_fog").reason << "\n";
 }
 
 int main(int argc, char** argv)
