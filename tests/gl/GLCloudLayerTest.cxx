@@ -1033,6 +1033,77 @@ TEST(CloudLayerPass, InstallIntoChainsVtksTranslucentPassOnce)
   EXPECT_EQ(clouds->GetTranslucentPass(), delegate);
 }
 
+// The sheets' fog (AddSheet; SheetFog.cxx) leaves the GL state as found too: a sheet centred on
+// the camera with the band holding it, so the fog is drawn (depth copy, full-screen quad) on
+// every frame, with the splats direct and through the offscreen target.
+TEST(CloudLayerPass, SheetFogLeavesTheGLStateAsFound)
+{
+  for (const double scale : { 1.0, 0.5 })
+  {
+    SCOPED_TRACE(scale);
+    const TestCloud& c = testCloud();
+    vtkNew<vtkRenderer> renderer;
+    gContext->renderWindow()->AddRenderer(renderer);
+    vtkNew<vtkRenderStepsPass> steps;
+    vtkNew<vtkCloudLayerPass> clouds;
+    cloudlayer::CloudPassSettings settings = pinned(cloudlayer::CloudPassMode::Auto);
+    settings.nearOffscreenScale = scale;
+    clouds->SetSettings(settings);
+    clouds->SetTranslucentPass(steps->GetTranslucentPass());
+    vtkNew<StateProbePass> probe;
+    probe->delegate = clouds.Get();
+    steps->SetTranslucentPass(probe);
+    renderer->SetPass(steps);
+    const double d = cameraDistance(c.camera);
+    renderer->AddActor(
+      plate(c.camera.eye + glm::normalize(c.camera.target - c.camera.eye) * (2.0 * d), d, d));
+    cloudlayer::SheetLayerBand band;
+    band.baseM = c.bounds.centre.z - c.bounds.halfExtentsM.z;
+    band.topM = c.bounds.centre.z + c.bounds.halfExtentsM.z;
+    band.inCloudVisibilityM = d;
+    clouds->AddSheet(c.particles, c.incident, c.phase, c.toSun, band, c.camera.eye - c.bounds.centre);
+    applyCamera(renderer, c.camera, 0.05 * d, 3.0 * d);
+    for (int frame = 0; frame < 3; ++frame)
+    {
+      gContext->renderWindow()->Render();
+      gContext->finish();
+      ASSERT_EQ(probe->renders, frame + 1);
+      EXPECT_EQ(clouds->GetSheetFogDraws(), 1);
+      const GLStateSnapshot& b = probe->before;
+      const GLStateSnapshot& a = probe->after;
+      EXPECT_EQ(a.blend, b.blend);
+      EXPECT_EQ(a.depthTest, b.depthTest);
+      EXPECT_EQ(a.cull, b.cull);
+      EXPECT_EQ(a.scissor, b.scissor);
+      EXPECT_EQ(a.depthMask, b.depthMask);
+      EXPECT_EQ(a.depthFunc, b.depthFunc);
+      EXPECT_EQ(a.srcRgb, b.srcRgb);
+      EXPECT_EQ(a.dstRgb, b.dstRgb);
+      EXPECT_EQ(a.srcAlpha, b.srcAlpha);
+      EXPECT_EQ(a.dstAlpha, b.dstAlpha);
+      EXPECT_EQ(a.eqRgb, b.eqRgb);
+      EXPECT_EQ(a.eqAlpha, b.eqAlpha);
+      EXPECT_EQ(a.program, b.program);
+      EXPECT_EQ(a.vao, b.vao);
+      EXPECT_EQ(a.arrayBuffer, b.arrayBuffer);
+      EXPECT_EQ(a.drawFbo, b.drawFbo);
+      EXPECT_EQ(a.readFbo, b.readFbo);
+      EXPECT_EQ(a.activeTexture, b.activeTexture);
+      for (int i = 0; i < 4; ++i)
+      {
+        EXPECT_EQ(a.viewport[i], b.viewport[i]);
+        EXPECT_EQ(a.clear[i], b.clear[i]);
+      }
+      EXPECT_EQ(a.cacheProgram, b.cacheProgram);
+      EXPECT_EQ(a.cacheBlend, a.blend == GL_TRUE);
+      EXPECT_EQ(a.cacheDepthTest, a.depthTest == GL_TRUE);
+      EXPECT_EQ(a.cacheCull, a.cull == GL_TRUE);
+      EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+    }
+    gContext->renderWindow()->RemoveRenderer(renderer);
+  }
+}
+
 int main(int argc, char** argv)
 {
   testing::InitGoogleTest(&argc, argv);
