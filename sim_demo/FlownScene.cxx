@@ -20,6 +20,7 @@
 
 #include "cloudlayer/AirRefreshRule.h"
 #include "cloudlayer/CloudLight.h"
+#include "cloudlayer/CloudSheetTiles.h"
 #include "cloudlayer/Ephemeris.h"
 #include "cloudlayer/FlightPathFile.h"
 #include "cloudlayer/FrameExposure.h"
@@ -248,15 +249,10 @@ FlownScene::FlownScene(const cloudlayer::Scene& scene,
   setCloudMode(options.cloudMode);
   double farthest = groundHalf;
   const glm::dvec3 eye0 = start.position;
-  for (const ShadedCloud& cloud : shaded)
+  for (std::size_t k = 0; k < shaded.size(); ++k)
   {
-    const int index = mClouds->AddCloud(cloud.particles,
-      cloud.incident,
-      cloud.eye.phase,
-      cloud.light.directionToLight,
-      glm::dvec3(0.0));
-    // Octaves and sky ambient (SceneClouds.h's sceneEyeSettings).
-    mClouds->SetCloudEyeSettings(index, cloud.eye);
+    const ShadedCloud& cloud = shaded[k];
+    addShadedCloud(cloud, k);
     mCloudEyes.push_back(cloud.eye);
     const OrientedBox box = fitBounds(cloud.particles);
     mBounds.push_back(box);
@@ -377,16 +373,20 @@ void FlownScene::hazeClouds(const glm::dvec3& eye)
     return; // no clouds in the pass (setCloudsVisible)
   }
   const double altitude = mScene.origin.heightM + std::max(0.0, eye.z);
-  const bool fresh = mAppliedEyes.size() != mCloudEyes.size(); // clouds (re-)added
+  const bool fresh = mAppliedEyes.size() != mPassClouds.size(); // clouds (re-)added
   if (fresh)
   {
-    mAppliedEyes = mCloudEyes;
+    mAppliedEyes.clear();
+    for (const PassCloud& c : mPassClouds)
+    {
+      mAppliedEyes.push_back(mCloudEyes[c.shaded]);
+    }
   }
-  for (std::size_t k = 0; k < mCloudEyes.size(); ++k)
+  for (std::size_t k = 0; k < mPassClouds.size(); ++k)
   {
-    const glm::dvec3 toCloud = mBounds[k].centre - eye;
+    const glm::dvec3 toCloud = mPassClouds[k].centre - eye;
     const double distance = glm::length(toCloud);
-    cloudlayer::EyeScatteringSettings settings = mCloudEyes[k];
+    cloudlayer::EyeScatteringSettings settings = mCloudEyes[mPassClouds[k].shaded];
     if (distance > 0.0)
     {
       const cloudlayer::AerialPerspective air = cloudlayer::aerialPerspectiveSunAndMoon(distance,
@@ -525,20 +525,48 @@ void FlownScene::addClouds()
 {
   mClouds->RemoveAllClouds();
   mAppliedEyes.clear();
+  mPassClouds.clear();
   if (!mCloudsVisible)
   {
     return;
   }
-  for (const cloudlayer::ShadedCloud& cloud : mShadedClouds)
+  for (std::size_t k = 0; k < mShadedClouds.size(); ++k)
   {
-    const int index = mClouds->AddCloud(cloud.particles,
-      cloud.incident,
-      cloud.eye.phase,
-      cloud.light.directionToLight,
-      glm::dvec3(0.0));
-    mClouds->SetCloudEyeSettings(index, cloud.eye);
+    addShadedCloud(mShadedClouds[k], k);
   }
   hazeClouds(mEye);
+}
+
+// A stratus (CloudBuilder's sheet, 8 x 7 km) goes in as a sheet: 1 km tiles that switch between
+// impostor and splats one by one, with the in-cloud fog while the eye is in it; its band and
+// in-cloud visibility are its particles' (sheetLayerBandOf, in the render frame, z up), so the
+// fog and the splats show the same cloud. Every other cloud is
+// one cloud of the pass.
+void FlownScene::addShadedCloud(const cloudlayer::ShadedCloud& cloud, std::size_t shadedIndex)
+{
+  using namespace cloudlayer;
+  if (cloud.source.cloud.build.type == CloudType::Stratus)
+  {
+    const SheetLayerBand band = sheetLayerBandOf(cloud.particles);
+    const int sheet = mClouds->AddSheet(cloud.particles, cloud.incident, cloud.eye.phase,
+      cloud.light.directionToLight, band, glm::dvec3(0.0));
+    const std::vector<SheetTile> tiles = tileSheet(cloud.particles); // AddSheet's, in its order
+    const std::vector<int> indices = mClouds->GetSheetClouds(sheet);
+    for (std::size_t t = 0; t < indices.size(); ++t)
+    {
+      mClouds->SetCloudEyeSettings(indices[t], cloud.eye);
+      mPassClouds.push_back({ shadedIndex, tiles[t].bounds.centre });
+    }
+    return;
+  }
+  const int index = mClouds->AddCloud(cloud.particles,
+    cloud.incident,
+    cloud.eye.phase,
+    cloud.light.directionToLight,
+    glm::dvec3(0.0));
+  // Octaves and sky ambient (SceneClouds.h's sceneEyeSettings).
+  mClouds->SetCloudEyeSettings(index, cloud.eye);
+  mPassClouds.push_back({ shadedIndex, fitBounds(cloud.particles).centre });
 }
 
 void FlownScene::setCloudsVisible(bool visible)

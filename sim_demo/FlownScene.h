@@ -154,6 +154,7 @@ private:
   using Pose = CameraPose;
   Pose poseAt(double simTimeS) const;
   void addClouds();
+  void addShadedCloud(const cloudlayer::ShadedCloud& cloud, std::size_t shadedIndex);
   void hazeClouds(const glm::dvec3& eye);
   void hazeGround(const glm::dvec3& eye);
 
@@ -173,7 +174,15 @@ private:
   vtkSmartPointer<vtkCloudLayerPass> mClouds;
   std::vector<cloudlayer::OrientedBox> mBounds;
   std::vector<cloudlayer::EyeScatteringSettings> mCloudEyes; // as shaded, before the air
-  // The air each cloud was last given (AirRefreshRule.h); empty: none yet (after AddCloud).
+  // Per cloud of the pass (a sheet's tiles are several): the shaded cloud it came from and the
+  // centre its air is taken to (hazeClouds).
+  struct PassCloud
+  {
+    std::size_t shaded = 0;
+    glm::dvec3 centre{ 0.0 };
+  };
+  std::vector<PassCloud> mPassClouds;
+  // The air each cloud of the pass was last given (AirRefreshRule.h); empty: none yet.
   std::vector<cloudlayer::EyeScatteringSettings> mAppliedEyes;
   cloudlayer::SkyDomeLights mLights;
   cloudlayer::CloudLight mLightAtCamera;

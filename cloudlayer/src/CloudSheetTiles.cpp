@@ -295,4 +295,28 @@ bool cameraInSheet(const glm::dvec3& cameraM,
   return false;
 }
 
+SheetLayerBand sheetLayerBandOf(const Particles& particles, double contrastThreshold)
+{
+  if (particles.empty())
+  {
+    throw InputError("sheet layer band: expected at least one particle");
+  }
+  SheetLayerBand band;
+  band.baseM = std::numeric_limits<double>::infinity();
+  band.topM = -std::numeric_limits<double>::infinity();
+  for (const glm::vec3& c : particles.centre)
+  {
+    band.baseM = std::min(band.baseM, double(c.z));
+    band.topM = std::max(band.topM, double(c.z));
+  }
+  if (!(band.topM > band.baseM))
+  {
+    throw InputError("sheet layer band: expected particle centres at more than one height, found "
+                     "all at " + numberText(band.baseM) + " m");
+  }
+  band.inCloudVisibilityM = inCloudVisibilityM(particles, fitBounds(particles), contrastThreshold);
+  validateSheetLayerBand(band);
+  return band;
+}
+
 } // namespace cloudlayer

@@ -311,3 +311,31 @@ TEST(CloudSheetTiles, CameraInSheetNeedsBandAndFootprint)
   bad.topM = bad.baseM;
   EXPECT_THROW(cameraInSheet(mid, bad, boxes), InputError);
 }
+
+// sheetLayerBandOf: the centres' height range (every centre in it, the extremes on its edges),
+// inside fitBounds' z range (which holds the spheres: wider by at least the smallest radius at
+// each side, here more than 50 m); the visibility inCloudVisibilityM over fitBounds, exactly.
+TEST(CloudSheetTiles, SheetLayerBandOfTheParticles)
+{
+  const Particles p = stratus(6, 4000);
+  const SheetLayerBand band = sheetLayerBandOf(p);
+  double lo = 1e30, hi = -1e30;
+  for (const glm::vec3& c : p.centre)
+  {
+    lo = std::min(lo, double(c.z));
+    hi = std::max(hi, double(c.z));
+  }
+  EXPECT_EQ(band.baseM, lo);
+  EXPECT_EQ(band.topM, hi);
+  const OrientedBox box = fitBounds(p);
+  EXPECT_GT(band.baseM, box.centre.z - box.halfExtentsM.z + 50.0);
+  EXPECT_LT(band.topM, box.centre.z + box.halfExtentsM.z - 50.0);
+  EXPECT_EQ(band.inCloudVisibilityM, inCloudVisibilityM(p, box));
+  std::cout << "stratus band " << band.baseM << " to " << band.topM << " m (bounds "
+            << box.centre.z - box.halfExtentsM.z << " to " << box.centre.z + box.halfExtentsM.z
+            << "), visibility " << band.inCloudVisibilityM << " m\n";
+  EXPECT_THROW(sheetLayerBandOf(Particles{}), InputError);
+  Particles flat;
+  flat.push_back(p[0]);
+  EXPECT_THROW(sheetLayerBandOf(flat), InputError);
+}

@@ -158,4 +158,14 @@ bool cameraInSheet(const glm::dvec3& cameraM,
   const SheetLayerBand& band,
   std::span<const OrientedBox> tileBounds);
 
+/// The band and in-cloud visibility of a sheet's own particles (a CloudBuilder stratus in any
+/// frame with z up): base and top the lowest and highest particle centre (the medium's core: a
+/// particle's Gaussian has fallen to exp(-2) of its peak density at its radius, and the box of
+/// fitBounds, which holds every sphere, would reach a stratus's largest radius, about 190 m,
+/// beyond the sheet on both sides), the visibility inCloudVisibilityM over fitBounds (every
+/// particle's whole mass), so the fog shows the same cloud as the splats. Throws InputError
+/// for fewer than one particle, centres all at one height, or no extinction.
+SheetLayerBand sheetLayerBandOf(const Particles& particles,
+  double contrastThreshold = MOR_CONTRAST_THRESHOLD);
+
 } // namespace cloudlayer
