@@ -537,7 +537,8 @@ void FlownScene::addClouds()
   hazeClouds(mEye);
 }
 
-// A stratus (CloudBuilder's sheet, 8 x 7 km) goes in as a sheet: 1 km tiles that switch between
+// A stratus (CloudBuilder's sheet, 8 x 7 km) goes in as a sheet: tiles (1 km, larger for a sparse
+// sheet: sheetTileSizeM) that switch between
 // impostor and splats one by one, with the in-cloud fog while the eye is in it; its band and
 // in-cloud visibility are its particles' (sheetLayerBandOf, in the render frame, z up), so the
 // fog and the splats show the same cloud. Every other cloud is
@@ -548,9 +549,11 @@ void FlownScene::addShadedCloud(const cloudlayer::ShadedCloud& cloud, std::size_
   if (cloud.source.cloud.build.type == CloudType::Stratus)
   {
     const SheetLayerBand band = sheetLayerBandOf(cloud.particles);
+    const double tileSizeM = sheetTileSizeM(cloud.particles); // fuller tiles for sparse sheets
     const int sheet = mClouds->AddSheet(cloud.particles, cloud.incident, cloud.eye.phase,
-      cloud.light.directionToLight, band, glm::dvec3(0.0));
-    const std::vector<SheetTile> tiles = tileSheet(cloud.particles); // AddSheet's, in its order
+      cloud.light.directionToLight, band, glm::dvec3(0.0), tileSizeM);
+    // AddSheet's tiles, in its order.
+    const std::vector<SheetTile> tiles = tileSheet(cloud.particles, tileSizeM);
     const std::vector<int> indices = mClouds->GetSheetClouds(sheet);
     for (std::size_t t = 0; t < indices.size(); ++t)
     {

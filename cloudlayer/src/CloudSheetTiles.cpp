@@ -319,4 +319,28 @@ SheetLayerBand sheetLayerBandOf(const Particles& particles, double contrastThres
   return band;
 }
 
+double sheetTileSizeM(const Particles& particles, double minParticlesPerTile, double baseTileSizeM)
+{
+  if (!(minParticlesPerTile > 0.0 && std::isfinite(minParticlesPerTile)))
+  {
+    throw InputError("sheet tile size: minParticlesPerTile: expected a finite number > 0, found " +
+                     numberText(minParticlesPerTile));
+  }
+  if (particles.empty())
+  {
+    throw InputError("sheet tile size: expected at least one particle");
+  }
+  double size = baseTileSizeM;
+  for (;;)
+  {
+    const std::size_t tiles = tileSheet(particles, size).size(); // checks the size
+    if (tiles <= 1 || double(particles.size()) / double(tiles) >= minParticlesPerTile ||
+      2.0 * size > 1.0e6)
+    {
+      return size;
+    }
+    size *= 2.0;
+  }
+}
+
 } // namespace cloudlayer

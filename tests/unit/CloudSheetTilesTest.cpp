@@ -339,3 +339,26 @@ TEST(CloudSheetTiles, SheetLayerBandOfTheParticles)
   flat.push_back(p[0]);
   EXPECT_THROW(sheetLayerBandOf(flat), InputError);
 }
+
+// sheetTileSizeM: a dense stratus (20,000 particles, about 300 a 1 km tile) keeps 1 km; a sparse
+// one (600, about 9 a 1 km tile) gets a doubled size at which the tiles hold at least 25 on
+// average, while at half that size they do not; a single particle is one tile at 1 km.
+TEST(CloudSheetTiles, TileSizeGrowsForSparseSheets)
+{
+  EXPECT_EQ(sheetTileSizeM(stratus(3, 20000)), DEFAULT_SHEET_TILE_SIZE_M);
+  const Particles sparse = stratus(3, 600);
+  const double t = sheetTileSizeM(sparse);
+  EXPECT_GE(t, 2.0 * DEFAULT_SHEET_TILE_SIZE_M);
+  const double mean = double(sparse.size()) / double(tileSheet(sparse, t).size());
+  const double meanHalf = double(sparse.size()) / double(tileSheet(sparse, 0.5 * t).size());
+  EXPECT_GE(mean, DEFAULT_MIN_PARTICLES_PER_TILE);
+  EXPECT_LT(meanHalf, DEFAULT_MIN_PARTICLES_PER_TILE);
+  std::cout << "600-particle stratus: tiles of " << t << " m, " << mean << " particles each ("
+            << meanHalf << " at " << 0.5 * t << " m)\n";
+  Particles one;
+  one.push_back(sparse[0]);
+  EXPECT_EQ(sheetTileSizeM(one), DEFAULT_SHEET_TILE_SIZE_M);
+  EXPECT_THROW(sheetTileSizeM(sparse, 0.0), InputError);
+  EXPECT_THROW(sheetTileSizeM(sparse, 25.0, 1.0), InputError);
+  EXPECT_THROW(sheetTileSizeM(Particles{}), InputError);
+}

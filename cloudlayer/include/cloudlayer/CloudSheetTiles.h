@@ -168,4 +168,20 @@ bool cameraInSheet(const glm::dvec3& cameraM,
 SheetLayerBand sheetLayerBandOf(const Particles& particles,
   double contrastThreshold = MOR_CONTRAST_THRESHOLD);
 
+/// Default for sheetTileSizeM: at least 25 particles a tile on average. Measured with the
+/// shipped overcast_climb scene (12 stratus sheets of 600 particles, 320x180, llvmpipe, p50 of 90
+/// frames, two runs each): 1 km tiles (about 9 particles each, about 700 impostor quads a frame)
+/// 1.38 to 1.65 times the frame time of one cloud a sheet, 2 km tiles (about 30 each) 0.81 to
+/// 0.97 times: an impostor of a handful of particles costs more than splatting them.
+inline constexpr double DEFAULT_MIN_PARTICLES_PER_TILE = 25.0;
+
+/// The tile size for a sheet: `baseTileSizeM` (in [10, 1e6]) doubled until the non-empty tiles
+/// of tileSheet hold on average at least `minParticlesPerTile` (> 0) particles, or one tile holds
+/// them all, or the next size would pass 1e6 m. A dense sheet keeps the base size (and with it
+/// the 2 x 2 tiles near the camera of the header); a sparse one gets fewer, fuller tiles. Throws
+/// InputError for a bad size or minimum, or no particles.
+double sheetTileSizeM(const Particles& particles,
+  double minParticlesPerTile = DEFAULT_MIN_PARTICLES_PER_TILE,
+  double baseTileSizeM = DEFAULT_SHEET_TILE_SIZE_M);
+
 } // namespace cloudlayer
