@@ -56,10 +56,10 @@ DepthFormat drawFramebufferDepthFormat()
   }
   else
   {
-    f.internal = isFloat ? GL_DEPTH_COMPONENT32F
-      : depthBits >= 32  ? GL_DEPTH_COMPONENT32
-      : depthBits >= 24  ? GL_DEPTH_COMPONENT24
-                         : GL_DEPTH_COMPONENT16;
+    f.internal = isFloat           ? GL_DEPTH_COMPONENT32F
+                 : depthBits >= 32 ? GL_DEPTH_COMPONENT32
+                 : depthBits >= 24 ? GL_DEPTH_COMPONENT24
+                                   : GL_DEPTH_COMPONENT16;
     f.format = GL_DEPTH_COMPONENT;
     f.type = isFloat ? GL_FLOAT : GL_UNSIGNED_INT;
   }
@@ -96,7 +96,9 @@ void SheetFogDrawer::releaseGraphicsResources(vtkWindow* window)
   releaseTarget();
 }
 
-bool SheetFogDrawer::draw(vtkOpenGLRenderWindow* window, const SheetFogDraw& fog, std::string& error)
+bool SheetFogDrawer::draw(vtkOpenGLRenderWindow* window,
+  const SheetFogDraw& fog,
+  std::string& error)
 {
   vtkOpenGLState* state = window->GetState();
   const DepthFormat format = drawFramebufferDepthFormat();
@@ -115,8 +117,8 @@ bool SheetFogDrawer::draw(vtkOpenGLRenderWindow* window, const SheetFogDraw& fog
     releaseTarget();
     glGenTextures(1, &mDepth);
     glBindTexture(GL_TEXTURE_2D, mDepth);
-    glTexImage2D(GL_TEXTURE_2D, 0, GLint(format.internal), w, h, 0, format.format, format.type,
-      nullptr);
+    glTexImage2D(
+      GL_TEXTURE_2D, 0, GLint(format.internal), w, h, 0, format.format, format.type, nullptr);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
@@ -132,7 +134,10 @@ bool SheetFogDrawer::draw(vtkOpenGLRenderWindow* window, const SheetFogDraw& fog
   state->PushFramebufferBindings();
   state->vtkglBindFramebuffer(GL_FRAMEBUFFER, mFbo);
   glFramebufferTexture2D(GL_FRAMEBUFFER,
-    format.stencil ? GL_DEPTH_STENCIL_ATTACHMENT : GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, mDepth, 0);
+    format.stencil ? GL_DEPTH_STENCIL_ATTACHMENT : GL_DEPTH_ATTACHMENT,
+    GL_TEXTURE_2D,
+    mDepth,
+    0);
   glDrawBuffer(GL_NONE);
   glReadBuffer(GL_NONE);
   if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
@@ -144,8 +149,16 @@ bool SheetFogDrawer::draw(vtkOpenGLRenderWindow* window, const SheetFogDraw& fog
     state->vtkglDisable(GL_SCISSOR_TEST);
     state->vtkglBindFramebuffer(GL_READ_FRAMEBUFFER, GLuint(source));
     state->vtkglBindFramebuffer(GL_DRAW_FRAMEBUFFER, mFbo);
-    glBlitFramebuffer(fog.viewX, fog.viewY, fog.viewX + w, fog.viewY + h, 0, 0, w, h,
-      GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+    glBlitFramebuffer(fog.viewX,
+      fog.viewY,
+      fog.viewX + w,
+      fog.viewY + h,
+      0,
+      0,
+      w,
+      h,
+      GL_DEPTH_BUFFER_BIT,
+      GL_NEAREST);
     ok = true;
   }
   state->PopFramebufferBindings();
@@ -175,8 +188,9 @@ bool SheetFogDrawer::draw(vtkOpenGLRenderWindow* window, const SheetFogDraw& fog
   glBindTexture(GL_TEXTURE_2D, mDepth);
   glm::mat4 clipToView = fog.clipToView;
   glm::mat3 viewToWorld = fog.viewToWorld;
-  const float colour[3] = { float(fog.exposedColour.x), float(fog.exposedColour.y),
-    float(fog.exposedColour.z) };
+  const float colour[3] = {
+    float(fog.exposedColour.x), float(fog.exposedColour.y), float(fog.exposedColour.z)
+  };
   program->SetUniformi("sceneDepth", fog.textureUnit);
   program->SetUniformMatrix4x4("clipToView", glm::value_ptr(clipToView));
   program->SetUniformMatrix3x3("viewToWorld", glm::value_ptr(viewToWorld));

@@ -30,7 +30,7 @@ struct SheetFogDraw
   double baseM = 0.0;
   double topM = 1.0;
   double extinctionPerM = 0.0;
-  glm::dvec3 exposedColour{ 0.0 }; ///< L_fog times the exposure
+  glm::dvec3 exposedColour{ 0.0 };                ///< L_fog times the exposure
   int viewX = 0, viewY = 0, viewW = 1, viewH = 1; ///< the viewport in the draw framebuffer
   int textureUnit = 0; ///< a unit the caller holds (its binding is left changed)
 };

@@ -67,7 +67,7 @@ struct Sheet
   Particles particles;
   std::vector<glm::vec3> incident;
   PhaseFunction phase = PhaseFunction::cloudDroplets();
-  OrientedBox bounds; // own frame
+  OrientedBox bounds;  // own frame
   SheetLayerBand band; // own frame
 };
 
@@ -238,8 +238,9 @@ TEST(CloudSheet, NearTilesSplatsFarTilesImpostors)
     (mode == CloudDrawMode::Splats ? splats : impostors) += 1;
   }
   std::cout << "inside: " << splats << " tiles as splats, " << impostors << " as impostors of "
-            << tiles.size() << "; counters: splat_clouds " << scene.clouds->GetCounters().splat_clouds
-            << ", impostors_drawn " << scene.clouds->GetCounters().impostors_drawn << "\n";
+            << tiles.size() << "; counters: splat_clouds "
+            << scene.clouds->GetCounters().splat_clouds << ", impostors_drawn "
+            << scene.clouds->GetCounters().impostors_drawn << "\n";
   EXPECT_GE(splats, 1);
   EXPECT_LE(splats, 4);
   EXPECT_GT(scene.clouds->GetCounters().impostors_drawn, 0u);
