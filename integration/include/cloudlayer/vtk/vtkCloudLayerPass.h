@@ -23,6 +23,8 @@
 //    nearFadeDistanceM > 0 particles near the camera fade out (NearSplatFade.h).
 //  - Order: impostor quads and splat clouds back to front by the distance of the cloud's centre
 //    from the eye; consecutive splat clouds are merged and their particles sorted together.
+//  - Sheets (AddSheet): a stratus or overcast layer cut into tiles, each a cloud above, plus
+//    the in-cloud fog (SheetFog.cxx) over the whole frame while the camera is in the sheet.
 // Settings: cloudlayer::CloudPassSettings (mode auto | splats | impostors, ...). Counters of the
 // last frame: GetCounters() (CONTRACTS.md §7).
 //
