@@ -275,4 +275,72 @@ double inCloudVisibilityM(const Particles& particles,
   return -std::log(contrastThreshold) / beta;
 }
 
+bool cameraInSheet(const glm::dvec3& cameraM,
+  const SheetLayerBand& band,
+  std::span<const OrientedBox> tileBounds)
+{
+  validateSheetLayerBand(band);
+  if (!cameraInsideLayer(cameraM.z, band))
+  {
+    return false;
+  }
+  for (const OrientedBox& box : tileBounds)
+  {
+    // The camera moved along z to the box's mid-height: inside the box iff over its footprint.
+    if (box.contains(glm::dvec3(cameraM.x, cameraM.y, box.centre.z)))
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
+SheetLayerBand sheetLayerBandOf(const Particles& particles, double contrastThreshold)
+{
+  if (particles.empty())
+  {
+    throw InputError("sheet layer band: expected at least one particle");
+  }
+  SheetLayerBand band;
+  band.baseM = std::numeric_limits<double>::infinity();
+  band.topM = -std::numeric_limits<double>::infinity();
+  for (const glm::vec3& c : particles.centre)
+  {
+    band.baseM = std::min(band.baseM, double(c.z));
+    band.topM = std::max(band.topM, double(c.z));
+  }
+  if (!(band.topM > band.baseM))
+  {
+    throw InputError("sheet layer band: expected particle centres at more than one height, found "
+                     "all at " + numberText(band.baseM) + " m");
+  }
+  band.inCloudVisibilityM = inCloudVisibilityM(particles, fitBounds(particles), contrastThreshold);
+  validateSheetLayerBand(band);
+  return band;
+}
+
+double sheetTileSizeM(const Particles& particles, double minParticlesPerTile, double baseTileSizeM)
+{
+  if (!(minParticlesPerTile > 0.0 && std::isfinite(minParticlesPerTile)))
+  {
+    throw InputError("sheet tile size: minParticlesPerTile: expected a finite number > 0, found " +
+                     numberText(minParticlesPerTile));
+  }
+  if (particles.empty())
+  {
+    throw InputError("sheet tile size: expected at least one particle");
+  }
+  double size = baseTileSizeM;
+  for (;;)
+  {
+    const std::size_t tiles = tileSheet(particles, size).size(); // checks the size
+    if (tiles <= 1 || double(particles.size()) / double(tiles) >= minParticlesPerTile ||
+      2.0 * size > 1.0e6)
+    {
+      return size;
+    }
+    size *= 2.0;
+  }
+}
+
 } // namespace cloudlayer

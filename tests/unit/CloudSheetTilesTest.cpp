@@ -281,3 +281,84 @@ TEST(CloudSheetTiles, BadInputThrowsOneClearLine)
   EXPECT_THROW(extinctionForVisibility(100.0, 1.0), InputError);
   EXPECT_THROW(extinctionForVisibility(-1.0), InputError);
 }
+
+// cameraInSheet: inside the band and over a tile's footprint; beside the sheet at the same height,
+// or over it but above the band, not; the band's edges count as inside (cameraInsideLayer).
+TEST(CloudSheetTiles, CameraInSheetNeedsBandAndFootprint)
+{
+  const Particles p = stratus(5, 6000);
+  const std::vector<SheetTile> tiles = tileSheet(p);
+  std::vector<OrientedBox> boxes;
+  for (const SheetTile& t : tiles)
+  {
+    boxes.push_back(t.bounds);
+  }
+  const OrientedBox sheet = fitBounds(p);
+  SheetLayerBand band;
+  band.baseM = sheet.centre.z - sheet.halfExtentsM.z;
+  band.topM = sheet.centre.z + sheet.halfExtentsM.z;
+  band.inCloudVisibilityM = 150.0;
+  const glm::dvec3 mid(sheet.centre.x, sheet.centre.y, 0.5 * (band.baseM + band.topM));
+  EXPECT_TRUE(cameraInSheet(mid, band, boxes));
+  EXPECT_TRUE(cameraInSheet({ mid.x, mid.y, band.baseM }, band, boxes));
+  EXPECT_TRUE(cameraInSheet({ mid.x, mid.y, band.topM }, band, boxes));
+  EXPECT_FALSE(cameraInSheet({ mid.x, mid.y, band.topM + 1.0 }, band, boxes));
+  EXPECT_FALSE(cameraInSheet({ mid.x, mid.y, band.baseM - 1.0 }, band, boxes));
+  // 20 km east of the sheet (about 8 km long): level with the band, beside the sheet.
+  EXPECT_FALSE(cameraInSheet({ mid.x + 20000.0, mid.y, mid.z }, band, boxes));
+  EXPECT_FALSE(cameraInSheet(mid, band, {}));
+  SheetLayerBand bad = band;
+  bad.topM = bad.baseM;
+  EXPECT_THROW(cameraInSheet(mid, bad, boxes), InputError);
+}
+
+// sheetLayerBandOf: the centres' height range (every centre in it, the extremes on its edges),
+// inside fitBounds' z range (which holds the spheres: wider by at least the smallest radius at
+// each side, here more than 50 m); the visibility inCloudVisibilityM over fitBounds, exactly.
+TEST(CloudSheetTiles, SheetLayerBandOfTheParticles)
+{
+  const Particles p = stratus(6, 4000);
+  const SheetLayerBand band = sheetLayerBandOf(p);
+  double lo = 1e30, hi = -1e30;
+  for (const glm::vec3& c : p.centre)
+  {
+    lo = std::min(lo, double(c.z));
+    hi = std::max(hi, double(c.z));
+  }
+  EXPECT_EQ(band.baseM, lo);
+  EXPECT_EQ(band.topM, hi);
+  const OrientedBox box = fitBounds(p);
+  EXPECT_GT(band.baseM, box.centre.z - box.halfExtentsM.z + 50.0);
+  EXPECT_LT(band.topM, box.centre.z + box.halfExtentsM.z - 50.0);
+  EXPECT_EQ(band.inCloudVisibilityM, inCloudVisibilityM(p, box));
+  std::cout << "stratus band " << band.baseM << " to " << band.topM << " m (bounds "
+            << box.centre.z - box.halfExtentsM.z << " to " << box.centre.z + box.halfExtentsM.z
+            << "), visibility " << band.inCloudVisibilityM << " m\n";
+  EXPECT_THROW(sheetLayerBandOf(Particles{}), InputError);
+  Particles flat;
+  flat.push_back(p[0]);
+  EXPECT_THROW(sheetLayerBandOf(flat), InputError);
+}
+
+// sheetTileSizeM: a dense stratus (20,000 particles, about 300 a 1 km tile) keeps 1 km; a sparse
+// one (600, about 9 a 1 km tile) gets a doubled size at which the tiles hold at least 25 on
+// average, while at half that size they do not; a single particle is one tile at 1 km.
+TEST(CloudSheetTiles, TileSizeGrowsForSparseSheets)
+{
+  EXPECT_EQ(sheetTileSizeM(stratus(3, 20000)), DEFAULT_SHEET_TILE_SIZE_M);
+  const Particles sparse = stratus(3, 600);
+  const double t = sheetTileSizeM(sparse);
+  EXPECT_GE(t, 2.0 * DEFAULT_SHEET_TILE_SIZE_M);
+  const double mean = double(sparse.size()) / double(tileSheet(sparse, t).size());
+  const double meanHalf = double(sparse.size()) / double(tileSheet(sparse, 0.5 * t).size());
+  EXPECT_GE(mean, DEFAULT_MIN_PARTICLES_PER_TILE);
+  EXPECT_LT(meanHalf, DEFAULT_MIN_PARTICLES_PER_TILE);
+  std::cout << "600-particle stratus: tiles of " << t << " m, " << mean << " particles each ("
+            << meanHalf << " at " << 0.5 * t << " m)\n";
+  Particles one;
+  one.push_back(sparse[0]);
+  EXPECT_EQ(sheetTileSizeM(one), DEFAULT_SHEET_TILE_SIZE_M);
+  EXPECT_THROW(sheetTileSizeM(sparse, 0.0), InputError);
+  EXPECT_THROW(sheetTileSizeM(sparse, 25.0, 1.0), InputError);
+  EXPECT_THROW(sheetTileSizeM(Particles{}), InputError);
+}

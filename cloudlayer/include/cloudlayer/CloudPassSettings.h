@@ -85,6 +85,10 @@ struct CloudPassSettings
   /// move off a split cloud's captured split plane before its two parts are captured again.
   /// Default 5 m (DEFAULT_SPLIT_TOLERANCE_M).
   double splitToleranceM = DEFAULT_SPLIT_TOLERANCE_M;
+  /// The in-cloud fog of sheets (vtkCloudLayerPass::AddSheet; CloudSheetTiles.h) while the camera
+  /// is in one: true (default) draws it, false does no fog work at all (the effect plan's
+  /// sheet_fog off, CloudPassPlan.h).
+  bool sheetFog = true;
 
   DrawModeRule drawModeRule() const { return { this->switchDistanceM, this->hysteresisM }; }
 };

@@ -149,4 +149,39 @@ double inCloudVisibilityM(const Particles& particles,
   const OrientedBox& volume,
   double contrastThreshold = MOR_CONTRAST_THRESHOLD);
 
+/// True when the camera is in the sheet: its height in [base, top] (cameraInsideLayer) and its
+/// ground position (x, y) over the footprint of one of `tileBounds` (each box's projection along
+/// its own z axis, which must be the frame's z: the tiles' boxes are axis-aligned), so a camera
+/// level with the band but beside the sheet gets no fog. Band and boxes in one frame (the
+/// camera's). No tiles: false. Throws InputError for a bad band.
+bool cameraInSheet(const glm::dvec3& cameraM,
+  const SheetLayerBand& band,
+  std::span<const OrientedBox> tileBounds);
+
+/// The band and in-cloud visibility of a sheet's own particles (a CloudBuilder stratus in any
+/// frame with z up): base and top the lowest and highest particle centre (the medium's core: a
+/// particle's Gaussian has fallen to exp(-2) of its peak density at its radius, and the box of
+/// fitBounds, which holds every sphere, would reach a stratus's largest radius, about 190 m,
+/// beyond the sheet on both sides), the visibility inCloudVisibilityM over fitBounds (every
+/// particle's whole mass), so the fog shows the same cloud as the splats. Throws InputError
+/// for fewer than one particle, centres all at one height, or no extinction.
+SheetLayerBand sheetLayerBandOf(const Particles& particles,
+  double contrastThreshold = MOR_CONTRAST_THRESHOLD);
+
+/// Default for sheetTileSizeM: at least 25 particles a tile on average. Measured with the
+/// shipped overcast_climb scene (12 stratus sheets of 600 particles, 320x180, llvmpipe, p50 of 90
+/// frames, two runs each): 1 km tiles (about 9 particles each, about 700 impostor quads a frame)
+/// 1.38 to 1.65 times the frame time of one cloud a sheet, 2 km tiles (about 30 each) 0.81 to
+/// 0.97 times: an impostor of a handful of particles costs more than splatting them.
+inline constexpr double DEFAULT_MIN_PARTICLES_PER_TILE = 25.0;
+
+/// The tile size for a sheet: `baseTileSizeM` (in [10, 1e6]) doubled until the non-empty tiles
+/// of tileSheet hold on average at least `minParticlesPerTile` (> 0) particles, or one tile holds
+/// them all, or the next size would pass 1e6 m. A dense sheet keeps the base size (and with it
+/// the 2 x 2 tiles near the camera of the header); a sparse one gets fewer, fuller tiles. Throws
+/// InputError for a bad size or minimum, or no particles.
+double sheetTileSizeM(const Particles& particles,
+  double minParticlesPerTile = DEFAULT_MIN_PARTICLES_PER_TILE,
+  double baseTileSizeM = DEFAULT_SHEET_TILE_SIZE_M);
+
 } // namespace cloudlayer
