@@ -11,6 +11,7 @@ add_library(cloudlayer_vtk STATIC
   src/vtkCloudLayerPass.cxx
   src/SplatDrawer.cxx
   src/PassState.cxx
+  src/FarFieldDrawer.cxx
 )
 add_library(cloudlayer::vtk ALIAS cloudlayer_vtk)
 

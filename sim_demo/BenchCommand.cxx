@@ -28,6 +28,7 @@ int benchCommand(const Args& args)
       { "--first-frame", "N", "partial run for timing: start at frame N of each case's flight" },
       { "--save-frames", "", "also write every compared frame to DIR/frames/CASE_INDEX.png" },
       { "--near-offscreen-scale", "S", "partial run: the cloud pass's near offscreen scale (1, 0.5, 0.25)" },
+      { "--far-field-distance", "M", "partial run: the cloud pass's far-field distance in metres (0 = off)" },
       backendOption() },
     0, "" };
   const ParsedArgs parsed = parseCommandLine(spec, args);
@@ -61,6 +62,10 @@ int benchCommand(const Args& args)
   if (parsed.has("--near-offscreen-scale"))
   {
     setNearOffscreenScale(*suite, *parsed.numberValue("--near-offscreen-scale", 0.0, 1.0, true));
+  }
+  if (parsed.has("--far-field-distance"))
+  {
+    setFarFieldDistance(*suite, *parsed.numberValue("--far-field-distance", 0.0, 1.0e6, true));
   }
   const fs::path out = parsed.value("--out").value_or("out/bench-" + suiteName);
   const cloudlayer::BackendChoice backend = chooseBackend(parsed, false);

@@ -381,6 +381,18 @@ void setNearOffscreenScale(BenchSuite& suite, double scale)
   suite.partial = true;
 }
 
+void setFarFieldDistance(BenchSuite& suite, double metres)
+{
+  for (BenchCase& c : suite.cases)
+  {
+    cloudlayer::CloudPassSettings settings = c.passSettings;
+    settings.farFieldDistanceM = metres;
+    cloudlayer::validateCloudPassSettings(settings);
+    c.passSettings = settings;
+  }
+  suite.partial = true;
+}
+
 ordered_json runSuite(const BenchSuite& suite, const cloudlayer::BackendChoice& backend,
   const std::function<void(const std::string&)>& progress)
 {
@@ -440,6 +452,7 @@ ordered_json runSuite(const BenchSuite& suite, const cloudlayer::BackendChoice& 
     }
 
     std::vector<double> measuredMs;
+    std::vector<double> warmupMs;
     std::vector<double> psnrs;
     std::map<cloudlayer::FlightSegment, SegmentData> segments;
     CounterSums counterSums;
@@ -471,6 +484,7 @@ ordered_json runSuite(const BenchSuite& suite, const cloudlayer::BackendChoice& 
       const double ms = renderTimedMs(*context);
       if (measuredIndex < 0)
       {
+        warmupMs.push_back(ms); // reported apart: the first frames' captures (not counted)
         continue;
       }
       const cloudlayer::FlightSegment segment = scene->segmentAt(simTime);
@@ -534,6 +548,7 @@ ordered_json runSuite(const BenchSuite& suite, const cloudlayer::BackendChoice& 
     c["warmup_frames"] = benchCase.warmupFrames;
     c["multisamples"] = benchCase.multiSamples;
     c["frame_ms_series"] = measuredMs;
+    c["warmup_frame_ms_series"] = warmupMs;
     c["case_seconds"] = caseSeconds;
     c["scene"] = scene->describe();
     out["cases"].push_back(c);

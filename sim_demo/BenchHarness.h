@@ -109,6 +109,10 @@ BenchSuite selectCases(const BenchSuite& suite, const std::vector<std::string>& 
 /// (validated: InputError).
 void setNearOffscreenScale(BenchSuite& suite, double scale);
 
+/// A partial run whose cloud-pass cases use `metres` as CloudPassSettings::farFieldDistanceM
+/// (0: off; validated: InputError).
+void setFarFieldDistance(BenchSuite& suite, double metres);
+
 /// Runs every case of `suite` and returns bench.json's content. `progress` gets one line per case.
 nlohmann::ordered_json runSuite(const BenchSuite& suite, const cloudlayer::BackendChoice& backend,
   const std::function<void(const std::string&)>& progress);

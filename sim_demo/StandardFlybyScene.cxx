@@ -285,7 +285,8 @@ nlohmann::ordered_json StandardFlybyScene::describe() const
   {
     const cloudlayer::CloudPassSettings s = mLayer->GetSettings();
     settings = nlohmann::ordered_json{ { "mode", std::string(cloudlayer::cloudPassModeName(s.mode)) },
-      { "near_offscreen_scale", s.nearOffscreenScale }, { "switch_distance_m", s.switchDistanceM } };
+      { "near_offscreen_scale", s.nearOffscreenScale }, { "switch_distance_m", s.switchDistanceM },
+      { "far_field_distance_m", s.farFieldDistanceM } };
   }
   return nlohmann::ordered_json{ { "field", mField->name },
     { "renderer", mRendererKind == FlybyRenderer::Splats ? "vtkCloudSplatPass" : "vtkCloudLayerPass" },

@@ -102,6 +102,32 @@ void validateCloudPassSettings(const CloudPassSettings& s)
   {
     bad("outOfViewFrames", "an integer in [1, 1000000]", std::to_string(s.outOfViewFrames));
   }
+  if (!(s.farFieldDistanceM == 0.0 ||
+        (std::isfinite(s.farFieldDistanceM) && s.farFieldDistanceM >= 100.0 &&
+          s.farFieldDistanceM <= 1.0e6)))
+  {
+    bad("farFieldDistanceM", "0 (off) or a finite number >= 100 and <= 1e+06",
+      formatNumber(s.farFieldDistanceM));
+  }
+  if (s.farFieldAzimuthSectors < 1 || s.farFieldAzimuthSectors > 360)
+  {
+    bad("farFieldAzimuthSectors", "an integer in [1, 360]", std::to_string(s.farFieldAzimuthSectors));
+  }
+  checkRange("farFieldRingRatio", s.farFieldRingRatio, 1.05, 100.0, false);
+}
+
+std::optional<FarFieldSettings> CloudPassSettings::farFieldSettings() const
+{
+  if (this->farFieldDistanceM == 0.0)
+  {
+    return std::nullopt;
+  }
+  FarFieldSettings f;
+  f.farFieldDistanceM = this->farFieldDistanceM;
+  f.azimuthSectors = this->farFieldAzimuthSectors;
+  f.ringRatio = this->farFieldRingRatio;
+  f.toleranceDeg = this->impostorToleranceDeg;
+  return f;
 }
 
 } // namespace cloudlayer

@@ -33,6 +33,7 @@
 #include <vtk_glew.h>
 
 #include "cloudlayer/Errors.h"
+#include "cloudlayer/FarFieldCaptures.h"
 #include "cloudlayer/FrameExposure.h"
 #include "cloudlayer/ImpostorBudget.h"
 #include "cloudlayer/ImpostorExposure.h"
@@ -43,6 +44,7 @@
 
 #include "CloudImpostorFS.h" // generated from integration/glsl/
 #include "CloudImpostorVS.h"
+#include "FarFieldDrawer.h"
 #include "PassState.h"
 #include "SplatDrawer.h"
 
@@ -139,6 +141,32 @@ struct vtkCloudLayerPass::Internals
   int nearW = 0;
   int nearH = 0;
   GLenum nearDepthFormat = GL_NONE;
+  // The far field (FarFieldDrawer.h): sector impostors for the clouds beyond farFieldDistanceM.
+  cloudlayer::vtk::FarFieldDrawer farField;
+  std::vector<cloudlayer::vtk::FarFieldCloudView> farViews;
+
+  // A pool key lost its texture: a cloud's impostor or a far-field sector's.
+  void dropPoolKey(std::size_t key)
+  {
+    if (cloudlayer::vtk::FarFieldDrawer::isSectorKey(key))
+    {
+      this->farField.dropKey(key);
+    }
+    else if (key < this->clouds.size())
+    {
+      this->dropTexture(this->clouds[key]);
+    }
+  }
+
+  // The far field goes (off, new settings): its textures return to the pool.
+  void resetFarField()
+  {
+    for (const std::size_t key : this->farField.poolKeys())
+    {
+      this->pool.release(key);
+    }
+    this->farField.reset();
+  }
 
   void releaseNear()
   {
@@ -339,6 +367,7 @@ void vtkCloudLayerPass::RemoveAllClouds()
   in.clouds.clear();
   in.particleCount = 0;
   in.runOrders.clear();
+  in.farField.reset();
   this->Modified();
 }
 
@@ -358,6 +387,10 @@ void vtkCloudLayerPass::SetSettings(const cloudlayer::CloudPassSettings& setting
   Internals& in = *this->Internal;
   const bool poolChanged = settings.textureMemoryCapBytes != in.settings.textureMemoryCapBytes ||
     settings.outOfViewFrames != in.settings.outOfViewFrames;
+  if (!settings.farFieldSettings())
+  {
+    in.resetFarField(); // off: every cloud drawn alone, as without a far field
+  }
   in.settings = settings;
   if (poolChanged)
   {
@@ -368,6 +401,7 @@ void vtkCloudLayerPass::SetSettings(const cloudlayer::CloudPassSettings& setting
     {
       in.dropTexture(c);
     }
+    in.farField.reset();
   }
   this->Modified();
 }
@@ -443,6 +477,8 @@ void vtkCloudLayerPass::ReleaseGraphicsResources(vtkWindow* w)
     in.fbo = 0;
   }
   in.releaseNear();
+  in.farField.releaseGraphicsResources();
+  in.farField.reset();
   if (this->TranslucentPass)
   {
     this->TranslucentPass->ReleaseGraphicsResources(w);
@@ -552,12 +588,44 @@ void vtkCloudLayerPass::Render(const vtkRenderState* s)
 
   std::vector<DrawItem> items;
   std::vector<cloudlayer::ImpostorRequest> requests;
+  // The far field (off: farFieldDistanceM 0, nothing here runs and the pass is as without it).
+  const std::optional<cloudlayer::FarFieldSettings> farSettings = set.farFieldSettings();
+  const std::vector<char>* farMask = nullptr;
+  std::vector<cloudlayer::SectorRequest> sectorRequests;
   try
   {
+    if (farSettings)
+    {
+      in.farViews.clear();
+      in.farViews.reserve(in.clouds.size());
+      for (const LayerCloud& c : in.clouds)
+      {
+        in.farViews.push_back({ &c.particles, &c.incident, &c.eye, &c.centresWorld,
+          c.directionToSun, c.originM, c.centreWorld, c.radiusM, c.shadingVersion });
+      }
+      farMask = &in.farField.update(in.farViews, *farSettings, eye);
+      counters.far_field_clouds = in.farField.farClouds();
+      sectorRequests = in.farField.requests(
+        in.farViews, eye, upHint,
+        [&](const glm::dvec3& centre, double radius) { return sphereVisible(planes, centre, radius); },
+        viewH, fovy, set.minImpostorResolution, set.maxImpostorResolution,
+        [&](double captureExposure) {
+          return cloudlayer::impostorExposureScale(captureExposure, this->Exposure).has_value();
+        });
+      // Sectors in view keep their textures (no eviction by this frame's captures).
+      for (const cloudlayer::vtk::SectorDraw& d : in.farField.drawnBackToFront())
+      {
+        in.pool.markUsed(d.poolKey, in.frame);
+      }
+    }
     // 1. Per cloud: the mode (fly-through), visibility, the impostor's state.
     for (std::size_t i = 0; i < in.clouds.size(); ++i)
     {
       LayerCloud& c = in.clouds[i];
+      if (farMask && (*farMask)[i])
+      {
+        continue; // in a far-field sector this frame
+      }
       const double d = glm::length(c.centreWorld - eye);
       cloudlayer::CloudDrawMode mode = cloudlayer::CloudDrawMode::Impostor;
       if (set.mode == cloudlayer::CloudPassMode::Splats)
@@ -627,7 +695,7 @@ void vtkCloudLayerPass::Render(const vtkRenderState* s)
     // 2. Out-of-view clouds return their textures; the budget picks the captures.
     for (const std::size_t i : in.pool.releaseOutOfView(in.frame))
     {
-      in.dropTexture(in.clouds[i]);
+      in.dropPoolKey(i);
     }
   }
   catch (const std::exception& e)
@@ -637,6 +705,23 @@ void vtkCloudLayerPass::Render(const vtkRenderState* s)
   }
   const std::vector<std::size_t> served =
     cloudlayer::chooseImpostorRegenerations(requests, set.regenerationPixelBudget);
+  // Far-field sectors: the mandatory captures (none, membership changed) whatever the budget,
+  // the stale ones within what the near clouds left of it (FarFieldCaptures.h).
+  cloudlayer::SectorCaptureChoice sectorChoice;
+  try
+  {
+    std::uint64_t nearPixels = 0;
+    for (const std::size_t r : served)
+    {
+      nearPixels += cloudlayer::impostorPixelCost(requests[r].resolution);
+    }
+    sectorChoice = cloudlayer::chooseSectorCaptures(sectorRequests,
+      set.regenerationPixelBudget > nearPixels ? set.regenerationPixelBudget - nearPixels : 0);
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro(<< e.what());
+  }
 
   vtkOpenGLState* state = win->GetState();
   GLint savedEquationRgb = GL_FUNC_ADD;
@@ -668,6 +753,54 @@ void vtkCloudLayerPass::Render(const vtkRenderState* s)
     state->vtkglDisable(GL_CULL_FACE);
     std::string error;
 
+    // 3a. Far-field sector captures: each served sector's members into one texture.
+    if (!sectorChoice.served.empty())
+    {
+      try
+      {
+        const auto acquire = [&](std::size_t key, int resolution) -> GLuint {
+          const auto grant = in.pool.acquire(key, resolution, in.frame);
+          if (!grant)
+          {
+            return 0;
+          }
+          in.deleteGlTextures(grant->destroyed);
+          for (const std::size_t evicted : grant->evicted)
+          {
+            in.dropPoolKey(evicted);
+          }
+          if (grant->created || !in.glTextures.count(grant->handle))
+          {
+            GLuint texture = 0;
+            glGenTextures(1, &texture);
+            glBindTexture(GL_TEXTURE_2D, texture);
+            glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, resolution, resolution, 0, GL_RGBA,
+              GL_UNSIGNED_BYTE, nullptr);
+            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+            in.glTextures[grant->handle] = texture;
+          }
+          return in.glTextures[grant->handle];
+        };
+        const int captured = in.farField.capture(win, in.drawer, in.farViews, sectorRequests,
+          sectorChoice.served, eye, this->Exposure, acquire, shadingMs, error);
+        counters.impostors_regenerated += std::uint64_t(captured);
+        counters.far_field_captures += std::uint64_t(captured);
+        counters.sorts += std::uint64_t(captured);
+        if (!error.empty())
+        {
+          vtkErrorMacro(<< error);
+          error.clear();
+        }
+      }
+      catch (const std::exception& e)
+      {
+        vtkErrorMacro(<< e.what());
+      }
+    }
+
     // 3. Captures, most urgent first: the cloud's particles into its texture, from this eye.
     try
     {
@@ -683,7 +816,7 @@ void vtkCloudLayerPass::Render(const vtkRenderState* s)
       in.deleteGlTextures(grant->destroyed);
       for (const std::size_t evicted : grant->evicted)
       {
-        in.dropTexture(in.clouds[evicted]);
+        in.dropPoolKey(evicted);
       }
       GLuint texture = 0;
       if (grant->created || !in.glTextures.count(grant->handle))
@@ -1136,6 +1269,33 @@ void vtkCloudLayerPass::Render(const vtkRenderState* s)
       run.clear();
       fadeCloud.reset();
     };
+
+    // 4a. The far-field sectors, farthest first, behind the near clouds.
+    if (farSettings)
+    {
+      try
+      {
+        for (const cloudlayer::vtk::SectorDraw& d : in.farField.drawnBackToFront())
+        {
+          const std::optional<double> scale =
+            cloudlayer::impostorExposureScale(d.captureExposure, this->Exposure);
+          if (!scale)
+          {
+            continue;
+          }
+          if (drawQuad(d.quad.corners, d.texture, 1.0f, worldToView, viewToClip, float(*scale)))
+          {
+            in.pool.markUsed(d.poolKey, in.frame);
+            ++counters.impostors_drawn;
+            ++counters.far_field_sectors_drawn;
+          }
+        }
+      }
+      catch (const std::exception& e)
+      {
+        vtkErrorMacro(<< e.what());
+      }
+    }
 
     try
     {

@@ -95,3 +95,45 @@ TEST(CloudPassCounters, FieldsCarryTheContractNamesInOrder)
   EXPECT_EQ(f[0].second, 3.0);
   EXPECT_EQ(f[9].second, 1.5);
 }
+
+TEST(CloudPassSettings, FarFieldSettingsAreValidatedAndZeroTurnsItOff)
+{
+  struct Case
+  {
+    void (*change)(CloudPassSettings&);
+    const char* key;
+  };
+  const Case cases[] = {
+    { [](CloudPassSettings& s) { s.farFieldDistanceM = 50.0; }, "farFieldDistanceM" },
+    { [](CloudPassSettings& s) { s.farFieldDistanceM = -1.0; }, "farFieldDistanceM" },
+    { [](CloudPassSettings& s) { s.farFieldDistanceM = std::nan(""); }, "farFieldDistanceM" },
+    { [](CloudPassSettings& s) { s.farFieldDistanceM = 2.0e6; }, "farFieldDistanceM" },
+    { [](CloudPassSettings& s) { s.farFieldAzimuthSectors = 0; }, "farFieldAzimuthSectors" },
+    { [](CloudPassSettings& s) { s.farFieldAzimuthSectors = 361; }, "farFieldAzimuthSectors" },
+    { [](CloudPassSettings& s) { s.farFieldRingRatio = 1.0; }, "farFieldRingRatio" },
+  };
+  for (const Case& c : cases)
+  {
+    CloudPassSettings s;
+    c.change(s);
+    const std::string m = messageOf(s);
+    EXPECT_EQ(m.rfind("error: cloud pass: " + std::string(c.key) + ": expected", 0), 0u) << m;
+  }
+  CloudPassSettings s;
+  EXPECT_EQ(s.farFieldDistanceM, DEFAULT_PASS_FAR_FIELD_DISTANCE_M);
+  ASSERT_TRUE(s.farFieldSettings());
+  s.farFieldDistanceM = 8000.0;
+  s.farFieldAzimuthSectors = 24;
+  s.farFieldRingRatio = 2.0;
+  s.impostorToleranceDeg = 0.25;
+  const auto f = s.farFieldSettings();
+  ASSERT_TRUE(f);
+  EXPECT_EQ(f->farFieldDistanceM, 8000.0);
+  EXPECT_EQ(f->azimuthSectors, 24);
+  EXPECT_EQ(f->ringRatio, 2.0);
+  EXPECT_EQ(f->toleranceDeg, 0.25);
+  EXPECT_NO_THROW(validateFarFieldSettings(*f));
+  s.farFieldDistanceM = 0.0;
+  EXPECT_NO_THROW(validateCloudPassSettings(s));
+  EXPECT_FALSE(s.farFieldSettings());
+}

@@ -24,6 +24,11 @@ struct CloudPassCounters
   std::uint64_t reshades = 0;              ///< shading changes registered since construction
   double cloud_pass_ms = 0.0;              ///< wall time of the pass's cloud work this frame
   double shading_ms = 0.0;                 ///< of which eye-pass colours (splats and captures)
+  // Far field (FarFieldImpostors.h); not CONTRACTS.md §7 counters (not in fields()): the
+  // shares of the counters above that the far field's sector impostors take.
+  std::uint64_t far_field_sectors_drawn = 0; ///< of impostors_drawn: sector impostors drawn
+  std::uint64_t far_field_captures = 0;      ///< of impostors_regenerated: sector captures
+  std::uint64_t far_field_clouds = 0;        ///< clouds merged into sectors this frame
 
   /// The counters as (CONTRACTS.md §7 name, value), in the contract's order.
   std::array<std::pair<std::string_view, double>, 10> fields() const;

@@ -8,6 +8,7 @@
 #include <string_view>
 
 #include "cloudlayer/CloudDrawMode.h"
+#include "cloudlayer/FarFieldImpostors.h"
 #include "cloudlayer/ImpostorPool.h"
 #include "cloudlayer/ImpostorRule.h"
 
@@ -25,6 +26,11 @@ enum class CloudPassMode
 std::string_view cloudPassModeName(CloudPassMode mode);
 /// The mode named `name`, empty for an unknown name.
 std::optional<CloudPassMode> parseCloudPassMode(std::string_view name);
+
+/// Default far-field distance of the cloud pass (metres). Measured on the far-field bench
+/// (farfield_impostors: 2,539 cumulus to 50 km, 1280x720, llvmpipe): see CloudPassSettings.cpp's
+/// note and the helper report; 0 turns the far field off.
+inline constexpr double DEFAULT_PASS_FAR_FIELD_DISTANCE_M = 10000.0;
 
 struct CloudPassSettings
 {
@@ -64,8 +70,23 @@ struct CloudPassSettings
   /// Frames out of view after which a cloud returns its impostor texture, in [1, 1e6]. Default
   /// 100 (SkyWorks).
   int outOfViewFrames = DEFAULT_OUT_OF_VIEW_FRAMES;
+  /// Far field (FarFieldImpostors.h, issue #7 item 5): clouds horizontally farther than this
+  /// (metres) from the ring's anchor (near the eye) are merged into shared sector impostors, one
+  /// texture per sector of a ring around the eye; 0 = off (every cloud drawn alone, exactly as
+  /// without a far field). 0 or in [100, 1e6]. Default DEFAULT_PASS_FAR_FIELD_DISTANCE_M (see
+  /// there for the measurement).
+  double farFieldDistanceM = DEFAULT_PASS_FAR_FIELD_DISTANCE_M;
+  /// Sectors per ring, in [1, 360] (FarFieldSettings::azimuthSectors). Default 16 (22.5 degrees).
+  int farFieldAzimuthSectors = DEFAULT_FAR_FIELD_AZIMUTH_SECTORS;
+  /// Ratio of a ring's outer to inner distance, in [1.05, 100] (FarFieldSettings::ringRatio).
+  /// Default 1.5.
+  double farFieldRingRatio = DEFAULT_FAR_FIELD_RING_RATIO;
 
   DrawModeRule drawModeRule() const { return { this->switchDistanceM, this->hysteresisM }; }
+  /// The far field's settings (farFieldDistanceM, sectors, ring ratio; its tolerance the
+  /// impostors' impostorToleranceDeg, re-anchoring and hysteresis FarFieldImpostors.h's
+  /// defaults); std::nullopt when the far field is off (farFieldDistanceM 0).
+  std::optional<FarFieldSettings> farFieldSettings() const;
 };
 
 /// Throws InputError naming the first setting out of its range.
