@@ -28,6 +28,10 @@ CloudPassSettings cloudPassSettingsForPlan(
   {
     base.mode = CloudPassMode::Impostors;
   }
+  if (!plan.on("far_field_impostors"))
+  {
+    base.farFieldDistanceM = 0.0; // every cloud drawn alone (always exact: the far field only saves work)
+  }
   return base;
 }
 
@@ -109,7 +113,7 @@ const std::vector<EffectCounterProof>& effectCounterProofs()
     { "fly_through_splats", H::PassSettings, "splat_clouds, particles_splatted" },
     { "split_impostors", H::NotImplemented, "split_clouds" },
     { "sheet_fog", H::NotImplemented, "" },
-    { "far_field_impostors", H::NotImplemented, "" },
+    { "far_field_impostors", H::PassSettings, "impostors_drawn, impostors_regenerated" },
     { "inter_cloud_shadows", H::NotImplemented, "" },
     { "moonlight", H::Caller, "" },
     { "sky_ambient", H::Caller, "" },

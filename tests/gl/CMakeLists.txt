@@ -98,3 +98,15 @@ foreach(backend egl osmesa)
   set_tests_properties(gl_cloud_layer_effects_${backend} PROPERTIES LABELS gl
     ENVIRONMENT "CLOUDLAYER_BACKEND=")
 endforeach()
+
+# The cloud pass's far field (issue #7 item 5): golden, agreement with per-cloud impostors and
+# splats, sector captures on the first frame and none for a static eye.
+add_executable(gl_far_field_test GLFarFieldTest.cxx)
+target_link_libraries(gl_far_field_test PRIVATE cloudlayer::vtk gl_test_images GTest::gtest
+  VTK::RenderingCore VTK::RenderingOpenGL2 cloudlayer_warnings)
+vtk_module_autoinit(TARGETS gl_far_field_test MODULES VTK::RenderingOpenGL2)
+foreach(backend egl osmesa)
+  add_test(NAME gl_far_field_${backend}
+    COMMAND gl_far_field_test --backend ${backend} --out ${GL_OUT}/far_field_${backend})
+  set_tests_properties(gl_far_field_${backend} PROPERTIES LABELS gl ENVIRONMENT "CLOUDLAYER_BACKEND=")
+endforeach()

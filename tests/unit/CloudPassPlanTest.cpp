@@ -287,3 +287,24 @@ TEST(CloudPassPlan, SplitLeftOutMeansNoCloudHoldsTheObject)
   EXPECT_TRUE(planFor(between).on("split_impostors"));
   EXPECT_EQ(holding(between), 0u);
 }
+
+TEST(CloudPassPlan, FarFieldOffTurnsTheSectorsOff)
+{
+  // A constructed plan: every effect on but the far field.
+  EffectPlan plan;
+  for (const std::string& name : effectNames())
+  {
+    plan.effects.push_back({ name, name != "far_field_impostors", "" });
+  }
+  CloudPassSettings base;
+  base.farFieldDistanceM = 8000.0;
+  EXPECT_EQ(cloudPassSettingsForPlan(plan, base).farFieldDistanceM, 0.0);
+  EXPECT_FALSE(cloudPassSettingsForPlan(plan, base).farFieldSettings());
+  // On: the base's distance stays (the plan only switches off).
+  for (EffectDecision& d : plan.effects)
+  {
+    d.on = true;
+  }
+  EXPECT_EQ(cloudPassSettingsForPlan(plan, base).farFieldDistanceM, 8000.0);
+  EXPECT_EQ(effectCounterProof("far_field_impostors").how, EffectHonouredBy::PassSettings);
+}

@@ -15,6 +15,14 @@
 //                                      base.switchDistanceM): otherwise the plan's "no camera
 //                                      sample within the switch distance" does not cover the
 //                                      pass's larger distance and the mode stays Auto.
+//  - far_field_impostors off        -> farFieldDistanceM 0 (no sector impostors: every cloud is
+//                                      drawn alone; CloudPassCounters' far_field_captures and
+//                                      far_field_sectors_drawn 0, the shares of
+//                                      impostors_regenerated and impostors_drawn). Always safe:
+//                                      the far field only saves work. The plan's threshold
+//                                      (EffectThresholds::farFieldDistanceM, 20 km) is not the
+//                                      pass's distance (CloudPassSettings, 10 km): make the plan
+//                                      with the pass's distance for "on" to mean the pass merges.
 //  - reshading off                  -> ReshadePolicy disabled: shouldReshade is always false, so
 //                                      the caller calls neither pass 1 nor SetCloudIncident and
 //                                      the `reshades` counter does not grow. On: needsReshade
@@ -33,8 +41,8 @@
 //    "off" to mean zero splats (the budget fallback aside).
 //  - split_impostors: not implemented by the pass (split_clouds is always 0; the decisions are
 //    in CloudSplit.h, not yet used by the pass); nothing to switch.
-//  - far_field_impostors, sheet_fog: decisions in FarFieldImpostors.h and CloudSheetTiles.h, not
-//    yet used by the pass (no setting, no counter). inter_cloud_shadows: not implemented.
+//  - sheet_fog: decisions in CloudSheetTiles.h, not yet used by the pass (no setting, no
+//    counter). inter_cloud_shadows: not implemented.
 //  - multiple_forward_scattering (pass 1), moonlight, sky_ambient, eye_phase_anisotropy,
 //    wind_motion: the caller's work before the pass (computeForwardScattering's incident light,
 //    EyeScatteringSettings' phase, octaves and ambient radiance via SetCloudEyeSettings, the
