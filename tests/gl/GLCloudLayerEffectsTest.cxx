@@ -534,6 +534,49 @@ TEST(CloudLayerEffects, PlanMadeWithTheSplatReachMeansZeroSplats)
   }
 }
 
+// (h) far_field_impostors: the high track's clouds lie 3 to 4.2 km away. A plan made with a
+// 2 km far-field distance and 50 km visibility keeps the effect -> the pass (at 2 km) merges
+// them into sector impostors: far_field_captures > 0 on the first frame. A plan at 5 km
+// visibility, within the default 20 km, leaves it out -> farFieldDistanceM 0 -> no sector
+// captured or drawn, ever.
+TEST(CloudLayerEffects, FarFieldOffByPlanCapturesNoSector)
+{
+  const std::vector<Frame> frames = highTrack(10);
+  for (const bool wanted : { true, false })
+  {
+    EffectPlanInputs in = planInputs(frames);
+    in.visibilityM = wanted ? 50000.0 : 5000.0;
+    in.thresholds.farFieldDistanceM = wanted ? 2000.0 : 20000.0;
+    const EffectPlan plan = planEffects(in);
+    ASSERT_EQ(plan.on("far_field_impostors"), wanted) << plan.at("far_field_impostors").reason;
+    CloudPassSettings base;
+    base.farFieldDistanceM = 2000.0;
+    const CloudPassSettings settings = cloudPassSettingsForPlan(plan, base, in.thresholds);
+    ASSERT_EQ(settings.farFieldDistanceM, wanted ? 2000.0 : 0.0);
+    PassScene scene(settings);
+    std::uint64_t sectorCaptures = 0, sectorsDrawn = 0;
+    for (std::size_t i = 0; i < frames.size(); ++i)
+    {
+      const CloudPassCounters k = scene.render(frames[i]);
+      if (i == 0)
+      {
+        print(wanted ? "far field on" : "far field off", int(i), k);
+        EXPECT_EQ(k.far_field_captures > 0, wanted);
+      }
+      if (!wanted)
+      {
+        EXPECT_EQ(k.far_field_captures, 0u) << "frame " << i;
+        EXPECT_EQ(k.far_field_sectors_drawn, 0u) << "frame " << i;
+        EXPECT_EQ(k.far_field_clouds, 0u) << "frame " << i;
+      }
+      sectorCaptures += k.far_field_captures;
+      sectorsDrawn += k.far_field_sectors_drawn;
+    }
+    EXPECT_EQ(sectorCaptures > 0, wanted);
+    EXPECT_EQ(sectorsDrawn > 0, wanted);
+  }
+}
+
 int main(int argc, char** argv)
 {
   testing::InitGoogleTest(&argc, argv);
