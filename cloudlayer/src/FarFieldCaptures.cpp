@@ -73,8 +73,8 @@ SectorFraming frameSector(const FarFieldSector& sector, std::span<const FarField
   return f;
 }
 
-int sectorResolution(const SectorFraming& framing, int viewportHeightPx, double fovyDeg,
-  int minResolution, int maxResolution)
+SectorCaptureSize sectorCaptureSize(const SectorFraming& framing, int viewportHeightPx,
+  double fovyDeg, int minResolution, int maxResolution)
 {
   if (viewportHeightPx < 1 || !(fovyDeg > 0.0 && fovyDeg < 180.0) || minResolution < 1 ||
     maxResolution < minResolution)
@@ -83,13 +83,23 @@ int sectorResolution(const SectorFraming& framing, int viewportHeightPx, double 
       "(0, 180) degrees and 1 <= min <= max resolution");
   }
   const double pxPerTan = viewportHeightPx / (2.0 * std::tan(0.5 * fovyDeg * M_PI / 180.0));
-  const double extent = std::max(framing.maxTanX - framing.minTanX, framing.maxTanY - framing.minTanY);
-  const double px = std::max(1.0, extent * pxPerTan);
-  if (px >= double(maxResolution))
-  {
-    return maxResolution;
-  }
-  return std::clamp(nextPowerOfTwo(px), minResolution, maxResolution);
+  const auto side = [&](double extent) {
+    const double px = std::max(1.0, extent * pxPerTan);
+    if (!(px < double(maxResolution)))
+    {
+      return maxResolution;
+    }
+    return std::clamp(nextPowerOfTwo(px), minResolution, maxResolution);
+  };
+  return { side(framing.maxTanX - framing.minTanX), side(framing.maxTanY - framing.minTanY) };
+}
+
+int sectorResolution(const SectorFraming& framing, int viewportHeightPx, double fovyDeg,
+  int minResolution, int maxResolution)
+{
+  const SectorCaptureSize size =
+    sectorCaptureSize(framing, viewportHeightPx, fovyDeg, minResolution, maxResolution);
+  return std::max(size.width, size.height);
 }
 
 std::optional<SectorRequest> makeSectorRequest(std::size_t sector, const SectorDecision& decision,

@@ -122,6 +122,8 @@ std::vector<SectorRequest> FarFieldDrawer::requests(std::span<const FarFieldClou
 {
   std::vector<SectorRequest> out;
   this->inView.clear();
+  this->lastViewportHeightPx = std::max(1, viewportHeightPx);
+  this->lastFovyDeg = fovyDeg;
   if (!this->layout)
   {
     return out;
@@ -201,7 +203,11 @@ int FarFieldDrawer::capture(vtkOpenGLRenderWindow* window, SplatDrawer& drawer,
     // The view from the eye framing the members (FarFieldCaptures.h's frameSector): an
     // asymmetric frustum over their tangent bounds, and the quad of the same rectangle.
     const SectorFraming& fr = view.framing;
+    const SectorCaptureSize size =
+      sectorCaptureSize(fr, this->lastViewportHeightPx, this->lastFovyDeg, 1, request.resolution);
     SectorQuad quad;
+    quad.texU = float(size.width) / float(request.resolution);
+    quad.texV = float(size.height) / float(request.resolution);
     const double tx[2] = { fr.minTanX, fr.maxTanX };
     const double ty[2] = { fr.minTanY, fr.maxTanY };
     for (int corner = 0; corner < 4; ++corner)
@@ -255,7 +261,7 @@ int FarFieldDrawer::capture(vtkOpenGLRenderWindow* window, SplatDrawer& drawer,
       vtkOpenGLState::ScopedglColorMask colorMaskSaver(state);
       vtkOpenGLState::ScopedglEnableDisable depthSaver(state, GL_DEPTH_TEST);
       vtkOpenGLState::ScopedglEnableDisable scissorSaver(state, GL_SCISSOR_TEST);
-      state->vtkglViewport(0, 0, request.resolution, request.resolution);
+      state->vtkglViewport(0, 0, size.width, size.height);
       state->vtkglDisable(GL_SCISSOR_TEST);
       state->vtkglDisable(GL_DEPTH_TEST);
       state->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);

@@ -62,6 +62,8 @@ struct FarFieldCloudView
 struct SectorQuad
 {
   glm::dvec3 corners[4]{};
+  float texU = 1.0f; ///< the texture coordinates the capture covers: [0, texU] x [0, texV]
+  float texV = 1.0f;
 };
 
 /// A sector to draw: its texture, quad, the exposure it was captured at and its pool key.
@@ -154,6 +156,8 @@ private:
   std::size_t farCount = 0;
   std::vector<InView> inView;
   GLuint fbo = 0;
+  int lastViewportHeightPx = 1; // of the last requests()
+  double lastFovyDeg = 30.0;
 };
 
 } // namespace cloudlayer::vtk

@@ -950,11 +950,15 @@ void vtkCloudLayerPass::Render(const vtkRenderState* s)
     state->vtkglDepthFunc(GL_LEQUAL);
     state->vtkglDepthMask(GL_FALSE);
     vtkOpenGLShaderCache* cache = win->GetShaderCache();
-    // A textured quad (premultiplied RGBA times weight) with the given matrices.
+    // A textured quad (premultiplied RGBA times weight) with the given matrices. Its texture
+    // coordinates span [0, quadTexU] x [0, quadTexV] (1 x 1 but for far-field sectors).
+    float quadTexU = 1.0f;
+    float quadTexV = 1.0f;
     auto drawQuad = [&](const glm::dvec3 (&corners)[4], GLuint texture, float weight,
                       const glm::mat4& quadWcvc, const glm::mat4& quadVcdc, float colourScale) {
       bool drawn = false;
-      const float tex[4][2] = { { 0, 0 }, { 1, 0 }, { 0, 1 }, { 1, 1 } };
+      const float tex[4][2] = { { 0, 0 }, { quadTexU, 0 }, { 0, quadTexV },
+        { quadTexU, quadTexV } };
       in.quadVertices.clear();
       for (int k = 0; k < 4; ++k)
       {
@@ -1283,7 +1287,12 @@ void vtkCloudLayerPass::Render(const vtkRenderState* s)
           {
             continue;
           }
-          if (drawQuad(d.quad.corners, d.texture, 1.0f, worldToView, viewToClip, float(*scale)))
+          quadTexU = d.quad.texU;
+          quadTexV = d.quad.texV;
+          const bool drawn =
+            drawQuad(d.quad.corners, d.texture, 1.0f, worldToView, viewToClip, float(*scale));
+          quadTexU = quadTexV = 1.0f;
+          if (drawn)
           {
             in.pool.markUsed(d.poolKey, in.frame);
             ++counters.impostors_drawn;

@@ -195,6 +195,13 @@ TEST(FarFieldCaptures, FramingHoldsEveryMemberAndFitsAThinBand)
   const int res = sectorResolution(f, 720, 60.0, 16, 4096);
   EXPECT_GE(res, px);
   EXPECT_LT(res, 2.0 * px);
+  // Per side: the short side of the band needs far fewer texels.
+  const SectorCaptureSize size = sectorCaptureSize(f, 720, 60.0, 16, 4096);
+  EXPECT_EQ(size.width, res);
+  EXPECT_LE(size.height * 4, size.width);
+  const double pxHigh = height * 720.0 / (2.0 * std::tan(30.0 * M_PI / 180.0));
+  EXPECT_GE(size.height, pxHigh);
+  EXPECT_LT(size.height, 2.0 * std::max(16.0, pxHigh));
   EXPECT_EQ(sectorResolution(f, 720, 60.0, 16, 64), 64);
   EXPECT_EQ(sectorResolution(f, 720, 60.0, 2048, 4096), 2048);
   // An eye inside the sector's sphere cannot frame it.

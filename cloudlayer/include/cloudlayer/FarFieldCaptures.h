@@ -63,6 +63,23 @@ SectorFraming frameSector(const FarFieldSector& sector, std::span<const FarField
 int sectorResolution(const SectorFraming& framing, int viewportHeightPx, double fovyDeg,
   int minResolution, int maxResolution);
 
+/// The capture's rendered size (texels): each side the framing's extent on screen along it,
+/// rounded up to a power of two and clamped to [minResolution, maxResolution]. The capture
+/// renders into the lower-left width x height corner of a square texture of side
+/// max(width, height) (sectorResolution): a band of clouds 25 x 3 degrees needs a short, wide
+/// rectangle, and rendering it stretched over the whole square would multiply every
+/// particle's fill by the aspect ratio (measured: frame-1 captures 4x as slow as the same
+/// clouds' own impostors before this).
+struct SectorCaptureSize
+{
+  int width = 1;
+  int height = 1;
+};
+
+/// As sectorResolution, per side. Throws as sectorResolution.
+SectorCaptureSize sectorCaptureSize(const SectorFraming& framing, int viewportHeightPx,
+  double fovyDeg, int minResolution, int maxResolution);
+
 struct SectorRequest
 {
   std::size_t sector = 0; ///< the caller's sector index
