@@ -28,8 +28,18 @@ std::string_view cloudPassModeName(CloudPassMode mode);
 std::optional<CloudPassMode> parseCloudPassMode(std::string_view name);
 
 /// Default far-field distance of the cloud pass (metres). Measured on the far-field bench
-/// (farfield_impostors: 2,539 cumulus to 50 km, 1280x720, llvmpipe): see CloudPassSettings.cpp's
-/// note and the helper report; 0 turns the far field off.
+/// (`sim_demo bench --cases farfield_impostors --far-field-distance M`: 2,539 cumulus
+/// mediocris to 50 km, 300 frames, 1280x720, llvmpipe on the shared 2-core machine at load 11;
+/// one run each, back to back, same binary; each run's own splat reference):
+///   off (0):  mean 464 ms (8.0x faster than splats), p50 314, p99 5,805, PSNR 39.9 dB; the first
+///             20 frames (10 warm-up + 10 measured) 105.6 s, 4.6-6.1 s each while 500-odd clouds
+///             wait for their first captures as splats;
+///   5 km:     mean 287 ms (10.3x), p50 287, p99 452, PSNR 39.6 dB; first 20 frames 7.4 s;
+///   10 km:    mean 299 ms (12.0x), p50 268, p99 512, PSNR 40.0 dB; first 20 frames 12.7 s;
+///   20 km (60 frames, before sectors were captured per side): first 16 frames 1.4-1.8 s each
+///             (the 400-odd near clouds' first captures wait for the budget), p99 1,708.
+/// 10 km: the best ratio to splats and PSNR of those measured; 5 km's first frames are faster
+/// (fewer near clouds) but its nearest ring goes stale every 55 m of travel.
 inline constexpr double DEFAULT_PASS_FAR_FIELD_DISTANCE_M = 10000.0;
 
 struct CloudPassSettings

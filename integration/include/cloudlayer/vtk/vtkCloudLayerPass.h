@@ -23,6 +23,14 @@
 //    nearFadeDistanceM > 0 particles near the camera fade out (NearSplatFade.h).
 //  - Order: impostor quads and splat clouds back to front by the distance of the cloud's centre
 //    from the eye; consecutive splat clouds are merged and their particles sorted together.
+//  - Far field (farFieldDistanceM > 0; 0 = off, exactly the pass without it): clouds beyond the
+//    distance (horizontally from an anchor near the eye) are merged into shared sector
+//    impostors, one per sector of a ring around the eye (FarFieldImpostors.h), each captured
+//    with its members' particles sorted together into one texture and drawn farthest first,
+//    behind the near clouds. A sector with no capture (or whose members changed) is captured
+//    that frame whatever the budget; a stale one within what the near clouds left of it
+//    (FarFieldCaptures.h). impostors_drawn and impostors_regenerated count sectors too;
+//    far_field_* counters give their shares.
 // Settings: cloudlayer::CloudPassSettings (mode auto | splats | impostors, ...). Counters of the
 // last frame: GetCounters() (CONTRACTS.md §7).
 //
