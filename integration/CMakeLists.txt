@@ -15,6 +15,7 @@ add_library(cloudlayer_vtk STATIC
   src/SoftDepthTexture.cxx
   src/SplitImpostors.cxx
   src/SheetFog.cxx
+  src/FarFieldDrawer.cxx
 )
 add_library(cloudlayer::vtk ALIAS cloudlayer_vtk)
 

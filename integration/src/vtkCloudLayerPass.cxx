@@ -36,6 +36,7 @@
 #include "cloudlayer/CloudSplit.h"
 #include "cloudlayer/CloudSheetTiles.h"
 #include "cloudlayer/Errors.h"
+#include "cloudlayer/FarFieldCaptures.h"
 #include "cloudlayer/FrameExposure.h"
 #include "cloudlayer/ImpostorBudget.h"
 #include "cloudlayer/ImpostorExposure.h"
@@ -47,6 +48,7 @@
 
 #include "CloudImpostorFS.h" // generated from integration/glsl/
 #include "CloudImpostorVS.h"
+#include "FarFieldDrawer.h"
 #include "PassState.h"
 #include "SoftDepthTexture.h"
 #include "SheetFog.h"
@@ -179,6 +181,32 @@ struct vtkCloudLayerPass::Internals
   std::vector<cloudlayer::OrientedBox> objectBoxes;
   std::vector<vtkSmartPointer<vtkProp3D>> objectProps;
   cloudlayer::vtk::SplitImpostors split;
+  // The far field (FarFieldDrawer.h): sector impostors for the clouds beyond farFieldDistanceM.
+  cloudlayer::vtk::FarFieldDrawer farField;
+  std::vector<cloudlayer::vtk::FarFieldCloudView> farViews;
+
+  // A pool key lost its texture: a cloud's impostor or a far-field sector's.
+  void dropPoolKey(std::size_t key)
+  {
+    if (cloudlayer::vtk::FarFieldDrawer::isSectorKey(key))
+    {
+      this->farField.dropKey(key);
+    }
+    else if (key < this->clouds.size())
+    {
+      this->dropTexture(this->clouds[key]);
+    }
+  }
+
+  // The far field goes (off, new settings): its textures return to the pool.
+  void resetFarField()
+  {
+    for (const std::size_t key : this->farField.poolKeys())
+    {
+      this->pool.release(key);
+    }
+    this->farField.reset();
+  }
 
   void releaseNear()
   {
@@ -381,6 +409,7 @@ void vtkCloudLayerPass::RemoveAllClouds()
   in.particleCount = 0;
   in.runOrders.clear();
   in.split.forget();
+  in.farField.reset();
   this->Modified();
 }
 
@@ -400,6 +429,10 @@ void vtkCloudLayerPass::SetSettings(const cloudlayer::CloudPassSettings& setting
   Internals& in = *this->Internal;
   const bool poolChanged = settings.textureMemoryCapBytes != in.settings.textureMemoryCapBytes ||
     settings.outOfViewFrames != in.settings.outOfViewFrames;
+  if (!settings.farFieldSettings())
+  {
+    in.resetFarField(); // off: every cloud drawn alone, as without a far field
+  }
   in.settings = settings;
   if (poolChanged)
   {
@@ -410,6 +443,7 @@ void vtkCloudLayerPass::SetSettings(const cloudlayer::CloudPassSettings& setting
     {
       in.dropTexture(c);
     }
+    in.farField.reset();
   }
   this->Modified();
 }
@@ -631,6 +665,8 @@ void vtkCloudLayerPass::ReleaseGraphicsResources(vtkWindow* w)
   in.releaseNear();
   in.softDepthTexture.release();
   in.split.releaseGraphicsResources();
+  in.farField.releaseGraphicsResources();
+  in.farField.reset();
   if (this->TranslucentPass)
   {
     this->TranslucentPass->ReleaseGraphicsResources(w);
@@ -810,12 +846,48 @@ void vtkCloudLayerPass::Render(const vtkRenderState* s)
 
   std::vector<DrawItem> items;
   std::vector<cloudlayer::ImpostorRequest> requests;
+  // The far field (off: farFieldDistanceM 0, nothing here runs and the pass is as without it).
+  const std::optional<cloudlayer::FarFieldSettings> farSettings = set.farFieldSettings();
+  const std::vector<char>* farMask = nullptr;
+  std::vector<cloudlayer::SectorRequest> sectorRequests;
   try
   {
+    if (farSettings && continuesFrame)
+    {
+      farMask = &in.farField.mask(); // laid out by this frame's first (farthest) Render
+    }
+    else if (farSettings)
+    {
+      in.farViews.clear();
+      in.farViews.reserve(in.clouds.size());
+      for (const LayerCloud& c : in.clouds)
+      {
+        in.farViews.push_back({ &c.particles, &c.incident, &c.eye, &c.centresWorld,
+          c.directionToSun, c.originM, c.centreWorld, c.radiusM, c.shadingVersion });
+      }
+      farMask = &in.farField.update(in.farViews, *farSettings, eye);
+      counters.far_field_clouds = in.farField.farClouds();
+      sectorRequests = in.farField.requests(
+        in.farViews, eye, upHint,
+        [&](const glm::dvec3& centre, double radius) { return sphereVisible(planes, centre, radius); },
+        viewH, fovy, set.minImpostorResolution, set.maxImpostorResolution,
+        [&](double captureExposure) {
+          return cloudlayer::impostorExposureScale(captureExposure, this->Exposure).has_value();
+        });
+      // Sectors in view keep their textures (no eviction by this frame's captures).
+      for (const cloudlayer::vtk::SectorDraw& d : in.farField.drawnBackToFront())
+      {
+        in.pool.markUsed(d.poolKey, in.frame);
+      }
+    }
     // 1. Per cloud: the mode (fly-through), visibility, the impostor's state.
     for (std::size_t i = 0; i < in.clouds.size(); ++i)
     {
       LayerCloud& c = in.clouds[i];
+      if (farMask && (*farMask)[i])
+      {
+        continue; // in a far-field sector this frame
+      }
       const double d = glm::length(c.centreWorld - eye);
       cloudlayer::CloudDrawMode mode = cloudlayer::CloudDrawMode::Impostor;
       if (set.mode == cloudlayer::CloudPassMode::Splats)
@@ -914,7 +986,7 @@ void vtkCloudLayerPass::Render(const vtkRenderState* s)
     {
       for (const std::size_t i : in.pool.releaseOutOfView(in.frame))
       {
-        in.dropTexture(in.clouds[i]);
+        in.dropPoolKey(i);
       }
     }
   }
@@ -928,13 +1000,23 @@ void vtkCloudLayerPass::Render(const vtkRenderState* s)
   const std::vector<std::size_t> served = (continuesFrame && budget == 0)
     ? std::vector<std::size_t>{}
     : cloudlayer::chooseImpostorRegenerations(requests, budget);
+  // Far-field sectors: the mandatory captures (none, membership changed) whatever the budget,
+  // the stale ones within what the near clouds left of it (FarFieldCaptures.h).
+  cloudlayer::SectorCaptureChoice sectorChoice;
+  try
   {
-    std::uint64_t spent = 0;
+    std::uint64_t nearPixels = 0;
     for (const std::size_t r : served)
     {
-      spent += cloudlayer::impostorPixelCost(requests[r].resolution);
+      nearPixels += cloudlayer::impostorPixelCost(requests[r].resolution);
     }
-    in.budgetLeft = budget > spent ? budget - spent : 0;
+    const std::uint64_t left = budget > nearPixels ? budget - nearPixels : 0;
+    sectorChoice = cloudlayer::chooseSectorCaptures(sectorRequests, left);
+    in.budgetLeft = left > sectorChoice.pixels ? left - sectorChoice.pixels : 0;
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro(<< e.what());
   }
 
   vtkOpenGLState* state = win->GetState();
@@ -967,6 +1049,54 @@ void vtkCloudLayerPass::Render(const vtkRenderState* s)
     state->vtkglDisable(GL_CULL_FACE);
     std::string error;
 
+    // 3a. Far-field sector captures: each served sector's members into one texture.
+    if (!sectorChoice.served.empty())
+    {
+      try
+      {
+        const auto acquire = [&](std::size_t key, int resolution) -> GLuint {
+          const auto grant = in.pool.acquire(key, resolution, in.frame);
+          if (!grant)
+          {
+            return 0;
+          }
+          in.deleteGlTextures(grant->destroyed);
+          for (const std::size_t evicted : grant->evicted)
+          {
+            in.dropPoolKey(evicted);
+          }
+          if (grant->created || !in.glTextures.count(grant->handle))
+          {
+            GLuint texture = 0;
+            glGenTextures(1, &texture);
+            glBindTexture(GL_TEXTURE_2D, texture);
+            glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, resolution, resolution, 0, GL_RGBA,
+              GL_UNSIGNED_BYTE, nullptr);
+            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+            in.glTextures[grant->handle] = texture;
+          }
+          return in.glTextures[grant->handle];
+        };
+        const int captured = in.farField.capture(win, in.drawer, in.farViews, sectorRequests,
+          sectorChoice.served, eye, this->Exposure, acquire, shadingMs, error);
+        counters.impostors_regenerated += std::uint64_t(captured);
+        counters.far_field_captures += std::uint64_t(captured);
+        counters.sorts += std::uint64_t(captured);
+        if (!error.empty())
+        {
+          vtkErrorMacro(<< error);
+          error.clear();
+        }
+      }
+      catch (const std::exception& e)
+      {
+        vtkErrorMacro(<< e.what());
+      }
+    }
+
     // 3. Captures, most urgent first: the cloud's particles into its texture, from this eye.
     try
     {
@@ -982,7 +1112,7 @@ void vtkCloudLayerPass::Render(const vtkRenderState* s)
       in.deleteGlTextures(grant->destroyed);
       for (const std::size_t evicted : grant->evicted)
       {
-        in.dropTexture(in.clouds[evicted]);
+        in.dropPoolKey(evicted);
       }
       GLuint texture = 0;
       if (grant->created || !in.glTextures.count(grant->handle))
@@ -1185,11 +1315,15 @@ void vtkCloudLayerPass::Render(const vtkRenderState* s)
       }
     }
     in.drawer.setSoftDepth(soft);
-    // A textured quad (premultiplied RGBA times weight) with the given matrices.
+    // A textured quad (premultiplied RGBA times weight) with the given matrices. Its texture
+    // coordinates span [0, quadTexU] x [0, quadTexV] (1 x 1 but for far-field sectors).
+    float quadTexU = 1.0f;
+    float quadTexV = 1.0f;
     auto drawQuad = [&](const glm::dvec3 (&corners)[4], GLuint texture, float weight,
                       const glm::mat4& quadWcvc, const glm::mat4& quadVcdc, float colourScale) {
       bool drawn = false;
-      const float tex[4][2] = { { 0, 0 }, { 1, 0 }, { 0, 1 }, { 1, 1 } };
+      const float tex[4][2] = { { 0, 0 }, { quadTexU, 0 }, { 0, quadTexV },
+        { quadTexU, quadTexV } };
       in.quadVertices.clear();
       for (int k = 0; k < 4; ++k)
       {
@@ -1515,6 +1649,39 @@ void vtkCloudLayerPass::Render(const vtkRenderState* s)
       run.clear();
       fadeCloud.reset();
     };
+
+    // 4a. The far-field sectors, farthest first, behind the near clouds (in a frame's first,
+    // farthest, Render only: the sectors lie beyond the far-field distance).
+    if (farSettings && !continuesFrame)
+    {
+      try
+      {
+        for (const cloudlayer::vtk::SectorDraw& d : in.farField.drawnBackToFront())
+        {
+          const std::optional<double> scale =
+            cloudlayer::impostorExposureScale(d.captureExposure, this->Exposure);
+          if (!scale)
+          {
+            continue;
+          }
+          quadTexU = d.quad.texU;
+          quadTexV = d.quad.texV;
+          const bool drawn =
+            drawQuad(d.quad.corners, d.texture, 1.0f, worldToView, viewToClip, float(*scale));
+          quadTexU = quadTexV = 1.0f;
+          if (drawn)
+          {
+            in.pool.markUsed(d.poolKey, in.frame);
+            ++counters.impostors_drawn;
+            ++counters.far_field_sectors_drawn;
+          }
+        }
+      }
+      catch (const std::exception& e)
+      {
+        vtkErrorMacro(<< e.what());
+      }
+    }
 
     try
     {

@@ -18,6 +18,14 @@
 //  - sheet_fog off                  -> sheetFog false: the pass draws no sheet fog (no depth
 //                                      copy, no quad; GetSheetFogDraws() 0; no §7 counter for it,
 //                                      the names are fixed).
+//  - far_field_impostors off        -> farFieldDistanceM 0 (no sector impostors: every cloud is
+//                                      drawn alone; CloudPassCounters' far_field_captures and
+//                                      far_field_sectors_drawn 0, the shares of
+//                                      impostors_regenerated and impostors_drawn). Always safe:
+//                                      the far field only saves work. The plan's threshold
+//                                      (EffectThresholds::farFieldDistanceM, 20 km) is not the
+//                                      pass's distance (CloudPassSettings, 10 km): make the plan
+//                                      with the pass's distance for "on" to mean the pass merges.
 //  - reshading off                  -> ReshadePolicy disabled: shouldReshade is always false, so
 //                                      the caller calls neither pass 1 nor SetCloudIncident and
 //                                      the `reshades` counter does not grow. On: needsReshade
@@ -38,8 +46,7 @@
 //    bounds meet an object it was given (vtkCloudLayerPass::SetObjects / AddObject;
 //    SplitImpostor.h), so with no object in a cloud split_clouds is 0 and no extra capture is
 //    made. Give the pass the plan's objects (in the render frame) for "on" to split.
-//  - far_field_impostors: decisions in FarFieldImpostors.h, not yet used by the pass (no
-//    setting, no counter). inter_cloud_shadows: not implemented.
+//  - inter_cloud_shadows: not implemented.
 //  - multiple_forward_scattering (pass 1), moonlight, sky_ambient, eye_phase_anisotropy,
 //    wind_motion: the caller's work before the pass (computeForwardScattering's incident light,
 //    EyeScatteringSettings' phase, octaves and ambient radiance via SetCloudEyeSettings, the

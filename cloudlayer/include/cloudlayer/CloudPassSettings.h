@@ -8,6 +8,7 @@
 #include <string_view>
 
 #include "cloudlayer/CloudDrawMode.h"
+#include "cloudlayer/FarFieldImpostors.h"
 #include "cloudlayer/ImpostorPool.h"
 #include "cloudlayer/ImpostorRule.h"
 #include "cloudlayer/SplitImpostor.h"
@@ -26,6 +27,21 @@ enum class CloudPassMode
 std::string_view cloudPassModeName(CloudPassMode mode);
 /// The mode named `name`, empty for an unknown name.
 std::optional<CloudPassMode> parseCloudPassMode(std::string_view name);
+
+/// Default far-field distance of the cloud pass (metres). Measured on the far-field bench
+/// (`sim_demo bench --cases farfield_impostors --far-field-distance M`: 2,539 cumulus
+/// mediocris to 50 km, 300 frames, 1280x720, llvmpipe on the shared 2-core machine at load 11;
+/// one run each, back to back, same binary; each run's own splat reference):
+///   off (0):  mean 464 ms (8.0x faster than splats), p50 314, p99 5,805, PSNR 39.9 dB; the first
+///             20 frames (10 warm-up + 10 measured) 105.6 s, 4.6-6.1 s each while 500-odd clouds
+///             wait for their first captures as splats;
+///   5 km:     mean 287 ms (10.3x), p50 287, p99 452, PSNR 39.6 dB; first 20 frames 7.4 s;
+///   10 km:    mean 299 ms (12.0x), p50 268, p99 512, PSNR 40.0 dB; first 20 frames 12.7 s;
+///   20 km (60 frames, before sectors were captured per side): first 16 frames 1.4-1.8 s each
+///             (the 400-odd near clouds' first captures wait for the budget), p99 1,708.
+/// 10 km: the best ratio to splats and PSNR of those measured; 5 km's first frames are faster
+/// (fewer near clouds) but its nearest ring goes stale every 55 m of travel.
+inline constexpr double DEFAULT_PASS_FAR_FIELD_DISTANCE_M = 10000.0;
 
 /// The pass's impostor tolerance (degrees): twice SkyWorks' 0.125 (ImpostorRule.h's
 /// DEFAULT_IMPOSTOR_TOLERANCE_DEG), chosen from `sim_demo accuracy`'s front (16 humilis, 480x270,
@@ -89,8 +105,23 @@ struct CloudPassSettings
   /// is in one: true (default) draws it, false does no fog work at all (the effect plan's
   /// sheet_fog off, CloudPassPlan.h).
   bool sheetFog = true;
+  /// Far field (FarFieldImpostors.h, issue #7 item 5): clouds horizontally farther than this
+  /// (metres) from the ring's anchor (near the eye) are merged into shared sector impostors, one
+  /// texture per sector of a ring around the eye; 0 = off (every cloud drawn alone, exactly as
+  /// without a far field). 0 or in [100, 1e6]. Default DEFAULT_PASS_FAR_FIELD_DISTANCE_M (see
+  /// there for the measurement).
+  double farFieldDistanceM = DEFAULT_PASS_FAR_FIELD_DISTANCE_M;
+  /// Sectors per ring, in [1, 360] (FarFieldSettings::azimuthSectors). Default 16 (22.5 degrees).
+  int farFieldAzimuthSectors = DEFAULT_FAR_FIELD_AZIMUTH_SECTORS;
+  /// Ratio of a ring's outer to inner distance, in [1.05, 100] (FarFieldSettings::ringRatio).
+  /// Default 1.5.
+  double farFieldRingRatio = DEFAULT_FAR_FIELD_RING_RATIO;
 
   DrawModeRule drawModeRule() const { return { this->switchDistanceM, this->hysteresisM }; }
+  /// The far field's settings (farFieldDistanceM, sectors, ring ratio; its tolerance the
+  /// impostors' impostorToleranceDeg, re-anchoring and hysteresis FarFieldImpostors.h's
+  /// defaults); std::nullopt when the far field is off (farFieldDistanceM 0).
+  std::optional<FarFieldSettings> farFieldSettings() const;
 };
 
 /// Throws InputError naming the first setting out of its range.
