@@ -9,6 +9,8 @@
 #include <vtkCamera.h>
 #include <vtkCubeSource.h>
 #include <vtkLight.h>
+#include <vtkMatrix4x4.h>
+#include <vtkPoints.h>
 #include <vtkNew.h>
 #include <vtkPlaneSource.h>
 #include <vtkPointData.h>
@@ -20,6 +22,8 @@
 
 #include "cloudlayer/AirRefreshRule.h"
 #include "cloudlayer/CloudLight.h"
+#include "cloudlayer/CloudRebase.h"
+#include "cloudlayer/Errors.h"
 #include "cloudlayer/Ephemeris.h"
 #include "cloudlayer/FlightPathFile.h"
 #include "cloudlayer/FrameExposure.h"
@@ -38,13 +42,11 @@ namespace
 // Ground stand-in: a grassy albedo (about 0.1-0.2 for grass and fields).
 const glm::dvec3 GROUND_ALBEDO{ 0.10, 0.14, 0.07 };
 const glm::dvec3 OBJECT_ALBEDO{ 0.45, 0.45, 0.45 };
-// Path scenes: where the camera track is sampled for the cloud query (seconds apart).
-constexpr double TRACK_SAMPLE_S = 5.0;
 // The ground grid (vertices a side) that carries the haze, and how far the eye moves before the
 // ground is hazed again (a path flies about 100 m/s).
 constexpr int GROUND_GRID = 96;
 constexpr double GROUND_REHAZE_M = 500.0;
-constexpr double GROUND_MAX_HALF_M = 200000.0;
+constexpr double GROUND_MAX_HALF_M = 500000.0;
 
 glm::dvec3 clamp01(const glm::dvec3& c)
 {
@@ -97,63 +99,53 @@ FlownScene::FlownScene(const cloudlayer::Scene& scene,
   const double elevation = scene.origin.heightM;
   const GeoFrame sceneFrame(scene.origin);
 
-  // The render frame: the scene's origin, or for a path the start of the path at ground level.
+  // The render frame: the scene's origin, or for a path the start of the path at ground level,
+  // its height pinned there (z = 0 is the ground near the camera after every re-centre).
   GeodeticPosition renderOrigin = scene.origin;
-  std::vector<GeodeticPosition> track;
+  GeodeticPosition startPosition;
   if (scene.pathFile)
   {
     mPath = std::make_unique<FlightPath>(loadFlightPathFile(*scene.pathFile).waypoints);
     const FlightPose start = mPath->sample(mPath->startTimeS());
     renderOrigin =
       GeodeticPosition{ start.position.latitudeDeg, start.position.longitudeDeg, elevation };
-    const double span = std::min({ options.flownSpanS.value_or(scene.durationS), scene.durationS,
-      mPath->endTimeS() - mPath->startTimeS() });
-    for (double t = 0.0;; t += TRACK_SAMPLE_S)
-    {
-      track.push_back(mPath->sample(mPath->startTimeS() + std::min(t, span)).position);
-      if (t >= span)
-      {
-        break;
-      }
-    }
+    startPosition = start.position;
   }
   else
   {
     const SceneCamera camera = scene.camera.value_or(SceneCamera{});
-    track.push_back(sceneFrame.enuToGeodetic(
-      { camera.positionEnuM[0], camera.positionEnuM[1], camera.positionEnuM[2] }));
+    startPosition = sceneFrame.enuToGeodetic(
+      { camera.positionEnuM[0], camera.positionEnuM[1], camera.positionEnuM[2] });
   }
-  mOrigin = std::make_unique<FloatingOrigin>(renderOrigin, MAX_RECENTRE_DISTANCE_M);
+  if (!(options.streamStepM > 0.0 && std::isfinite(options.streamStepM)))
+  {
+    throw InputError("scene: cloud streaming step: expected metres > 0, found " +
+      std::to_string(options.streamStepM));
+  }
+  mStreamStepM = options.streamStepM;
+  mOrigin = std::make_unique<FloatingOrigin>(
+    FloatingOrigin::pinnedHeight(renderOrigin, options.recentreDistanceM));
 
   // Sun and moon at the scene's start, at the origin.
   const UtcTime utc = options.utc.value_or(scene.utcStart);
   const SunMoonPosition sky = sunAndMoonPosition(utc,
     GeodeticObserver{
       scene.origin.latitudeDeg, normalizeLongitudeDeg(scene.origin.longitudeDeg), elevation });
-  const SceneSun sun{ sky.sun.enu, sky.moon.enu, sky.moonIlluminatedFraction };
+  mSceneSun = SceneSun{ sky.sun.enu, sky.moon.enu, sky.moonIlluminatedFraction };
+  const SceneSun sun = sunInRenderFrame();
   mSunElevationDeg = sky.sun.elevationDeg;
   mUtc = utc;
   mLitSunDir = sky.sun.enu;
 
-  // The clouds.
-  const auto shadingStart = std::chrono::steady_clock::now();
-  std::vector<CloudField> fields;
+  // The clouds' fields (the clouds themselves are streamed around the camera: streamClouds).
   for (const CloudFieldLayer& layer : cloudFieldLayers(scene.weather, elevation, scene.origin))
   {
-    fields.emplace_back(layer);
+    mFields.emplace_back(layer);
   }
-  mChosen = selectSceneClouds(fields, track, 0.0, options.budget);
   mBudget = options.budget;
-  // Clouds are shaded in the render frame as it is now (a path may re-centre mOrigin later).
-  mShadeOrigin = std::make_unique<FloatingOrigin>(*mOrigin);
-  mShadedClouds = shadeSceneClouds(mChosen, *mShadeOrigin, sun, options.budget);
-  const std::vector<ShadedCloud>& shaded = mShadedClouds;
-  mShaded = shaded.size();
-  mShadingMs = std::chrono::duration<double, std::milli>(
-    std::chrono::steady_clock::now() - shadingStart).count();
 
   // Exposure from the light at the camera's altitude.
-  const double cameraAltitude = track.front().heightM;
+  const double cameraAltitude = startPosition.heightM;
   mCameraAltitude = cameraAltitude;
   const CloudLight atCamera =
     lightForCloud(sun.sunDir, sun.moonDir, sun.moonIlluminatedFraction, cameraAltitude);
@@ -184,14 +176,18 @@ FlownScene::FlownScene(const cloudlayer::Scene& scene,
   const Pose start = poseAt(0.0);
   mSky = std::make_unique<cloudlayer::vtk::SkyBackground>(mRenderer);
 
-  // Ground: flat at the scene's elevation (z = 0 of the render frame), out past the draw radius.
-  // It reaches the eye's geometric horizon, sqrt(2 R h) (107 km from 900 m), so that it meets the
-  // sky near the horizon (a flat plane cannot follow the curvature: its edge sits 0.5 degrees
-  // higher than the true horizon from 900 m), up to GROUND_MAX_HALF_M (the far plane, and with it
-  // the depth buffer's precision, follows the ground).
+  // Ground: on the ellipsoid at the scene's elevation (placeGround), out past the draw radius.
+  // It reaches past the eye's geometric horizon, sqrt(2 R h) (107 km from 900 m, 374 km from
+  // 11 km), by the re-centre distance for a path (the camera is that far from the grid's centre
+  // before it is placed again), so that its edge stays hidden behind the curvature and the ground
+  // meets the sky at the true horizon; up to GROUND_MAX_HALF_M (the far plane, and with it the
+  // depth buffer's precision, follows the ground).
+  const double horizonM = std::sqrt(2.0 * EARTH_MEAN_RADIUS_M * std::max(0.0, start.position.z));
   const double groundHalf = std::max(options.budget.drawRadiusM + 10000.0,
-    std::min(GROUND_MAX_HALF_M, std::sqrt(2.0 * EARTH_MEAN_RADIUS_M * std::max(0.0, start.position.z))));
-  // A grid whose vertices carry the lit, hazed ground colour (no VTK lighting: it is flat).
+    std::min(GROUND_MAX_HALF_M, horizonM + (mPath ? options.recentreDistanceM : 0.0)));
+  // A grid whose vertices carry the lit, hazed ground colour (no VTK lighting), its vertices on
+  // the ellipsoid at the scene's elevation (placeGround: the same surface in every render frame).
+  mGroundHalfM = groundHalf;
   vtkNew<vtkPlaneSource> plane;
   plane->SetOrigin(-groundHalf, -groundHalf, 0.0);
   plane->SetPoint1(groundHalf, -groundHalf, 0.0);
@@ -213,6 +209,7 @@ FlownScene::FlownScene(const cloudlayer::Scene& scene,
   ground->SetMapper(planeMapper);
   ground->GetProperty()->LightingOff();
   mRenderer->AddActor(ground);
+  placeGround();
 
   // Objects, placed from the scene's ENU frame into the render frame.
   for (const SceneObject& object : scene.objects)
@@ -240,40 +237,29 @@ FlownScene::FlownScene(const cloudlayer::Scene& scene,
     actor->SetMapper(mapper);
     actor->SetPosition(centre.x, centre.y, centre.z);
     mRenderer->AddActor(actor);
-    mObjects.push_back({ actor->GetProperty(), OBJECT_ALBEDO, centre, AerialPerspective{} });
+    mObjects.push_back({ actor->GetProperty(), OBJECT_ALBEDO, centre, AerialPerspective{},
+      vtkSmartPointer<vtkActor>(actor.GetPointer()), glm::dmat3(1.0) });
   }
 
   // Clouds, in the render frame.
   mClouds = vtkSmartPointer<vtkCloudLayerPass>::New();
   setCloudMode(options.cloudMode);
-  double farthest = groundHalf;
   const glm::dvec3 eye0 = start.position;
-  for (const ShadedCloud& cloud : shaded)
-  {
-    const int index = mClouds->AddCloud(cloud.particles,
-      cloud.incident,
-      cloud.eye.phase,
-      cloud.light.directionToLight,
-      glm::dvec3(0.0));
-    // Octaves and sky ambient (SceneClouds.h's sceneEyeSettings).
-    mClouds->SetCloudEyeSettings(index, cloud.eye);
-    mCloudEyes.push_back(cloud.eye);
-    const OrientedBox box = fitBounds(cloud.particles);
-    mBounds.push_back(box);
-    farthest = std::max(farthest,
-      glm::length(box.centre - eye0) + box.boundingRadiusM() +
-        (mPath ? mPath->totalLengthM() : 0.0));
-  }
   mClouds->InstallInto(mRenderer);
   mMeterExposure = options.meterExposure;
-  // The far plane: past the farthest cloud and the ground's corner.
-  mFarM = std::max(farthest, std::sqrt(2.0) * groundHalf + std::abs(eye0.z)) * 1.05;
+  // The far plane: past the farthest cloud held (the keep radius, plus a cloud's size) and the
+  // ground's edge (its corners further out lie below the horizon, hidden by the ground nearer).
+  mFarM = std::max(options.budget.drawRadiusM * DEFAULT_KEEP_RADIUS_FACTOR + 10000.0,
+            groundHalf + std::abs(eye0.z)) *
+    1.05;
   mEye = start.position;
   setSkyLights(SkyDomeLights{ sun.sunDir, sun.moonDir, sun.moonIlluminatedFraction,
                  elevation + std::max(0.0, start.position.z) },
     atCamera);
   applyExposure(mExposure);
-  update(0.0);
+  mShadingMs = 0.0;
+  update(0.0); // streams the first clouds
+  mShadingMs = mStreamMs;
   if (options.meterExposure)
   {
     meterExposure(window);
@@ -294,11 +280,11 @@ FlownScene::Pose FlownScene::poseAt(double simTimeS) const
 {
   if (mPath)
   {
+    // The pose in the render frame as it is: only update() re-centres it.
     const double t = std::min(mPath->startTimeS() + simTimeS, mPath->endTimeS());
-    const cloudlayer::FlownCamera flown = cloudlayer::flyCamera(*mPath, *mOrigin, t);
-    return { glm::dvec3(flown.render.positionM),
-      glm::dvec3(flown.render.forward),
-      glm::dvec3(flown.render.up) };
+    const cloudlayer::RenderCameraPose render =
+      cloudlayer::renderCameraPose(mPath->sample(t), *mOrigin);
+    return { glm::dvec3(render.positionM), glm::dvec3(render.forward), glm::dvec3(render.up) };
   }
   const cloudlayer::SceneCamera camera = mScene.camera.value_or(cloudlayer::SceneCamera{});
   const cloudlayer::GeoFrame sceneFrame(mScene.origin);
@@ -377,16 +363,12 @@ void FlownScene::hazeClouds(const glm::dvec3& eye)
     return; // no clouds in the pass (setCloudsVisible)
   }
   const double altitude = mScene.origin.heightM + std::max(0.0, eye.z);
-  const bool fresh = mAppliedEyes.size() != mCloudEyes.size(); // clouds (re-)added
-  if (fresh)
+  for (std::size_t k = 0; k < mHeld.size(); ++k)
   {
-    mAppliedEyes = mCloudEyes;
-  }
-  for (std::size_t k = 0; k < mCloudEyes.size(); ++k)
-  {
-    const glm::dvec3 toCloud = mBounds[k].centre - eye;
+    HeldCloud& held = mHeld[k];
+    const glm::dvec3 toCloud = held.bounds.centre - eye;
     const double distance = glm::length(toCloud);
-    cloudlayer::EyeScatteringSettings settings = mCloudEyes[k];
+    cloudlayer::EyeScatteringSettings settings = held.shaded.eye;
     if (distance > 0.0)
     {
       const cloudlayer::AerialPerspective air = cloudlayer::aerialPerspectiveSunAndMoon(distance,
@@ -397,12 +379,13 @@ void FlownScene::hazeClouds(const glm::dvec3& eye)
     }
     // Setting the eye settings recaptures the cloud's impostor: only when the air changed by
     // more than half a code of the frame (AirRefreshRule.h) since it was last given.
-    if (fresh ||
-      cloudlayer::needsAirRefresh(mAppliedEyes[k].airTransmittance, mAppliedEyes[k].airLight,
+    if (!held.airApplied ||
+      cloudlayer::needsAirRefresh(held.applied.airTransmittance, held.applied.airLight,
         settings.airTransmittance, settings.airLight, mClouds->GetExposure()))
     {
       mClouds->SetCloudEyeSettings(int(k), settings);
-      mAppliedEyes[k] = settings;
+      held.applied = settings;
+      held.airApplied = true;
     }
   }
 }
@@ -456,12 +439,22 @@ void FlownScene::hazeGround(const glm::dvec3& eye)
 
 void FlownScene::update(double simTimeS)
 {
+  if (mPath)
+  {
+    const double t = std::min(mPath->startTimeS() + simTimeS, mPath->endTimeS());
+    const cloudlayer::FlightPose pose = mPath->sample(t);
+    if (const auto r = mOrigin->update(pose.positionEcefM))
+    {
+      rebase(*r);
+    }
+  }
   placeCamera(poseAt(simTimeS));
 }
 
 void FlownScene::placeCamera(const CameraPose& pose)
 {
   mEye = pose.position;
+  streamClouds(pose.position);
   hazeClouds(pose.position);
   hazeGround(pose.position);
   vtkCamera* camera = mRenderer->GetActiveCamera();
@@ -473,6 +466,155 @@ void FlownScene::placeCamera(const CameraPose& pose)
   camera->SetClippingRange(1.0, mFarM);
 }
 
+cloudlayer::SceneSun FlownScene::sunInRenderFrame() const
+{
+  const cloudlayer::GeoFrame sceneFrame(mScene.origin);
+  const cloudlayer::GeoFrame& render = mOrigin->frame();
+  cloudlayer::SceneSun out = mSceneSun;
+  out.sunDir = glm::normalize(cloudlayer::transportDirection(sceneFrame, render, mSceneSun.sunDir));
+  out.moonDir =
+    glm::normalize(cloudlayer::transportDirection(sceneFrame, render, mSceneSun.moonDir));
+  return out;
+}
+
+std::vector<cloudlayer::CloudKey> FlownScene::heldCloudKeys() const
+{
+  std::vector<cloudlayer::CloudKey> keys;
+  keys.reserve(mHeld.size());
+  for (const HeldCloud& h : mHeld)
+  {
+    keys.push_back(h.key);
+  }
+  return keys;
+}
+
+// Clouds around the camera (CloudStreaming.h): every mStreamStepM of travel, the leaving ones
+// are removed from the pass, the entering ones built, lit (their I_0 past every held cloud
+// upstream, CloudShadowMap) and added.
+void FlownScene::streamClouds(const glm::dvec3& eye)
+{
+  using namespace cloudlayer;
+  const glm::dvec3 eyeEcef = mOrigin->fromRender(glm::vec3(eye));
+  if (std::isfinite(mStreamedFrom.x) && glm::length(eyeEcef - mStreamedFrom) < mStreamStepM)
+  {
+    return;
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  mStreamedFrom = eyeEcef;
+  const CloudStreamUpdate change =
+    streamSceneClouds(mFields, ecefToGeodetic(eyeEcef), 0.0, mBudget, heldCloudKeys());
+  for (const CloudKey& key : change.drop)
+  {
+    const auto it = std::find_if(
+      mHeld.begin(), mHeld.end(), [&](const HeldCloud& h) { return h.key == key; });
+    if (mCloudsVisible)
+    {
+      mClouds->RemoveCloud(int(it - mHeld.begin()));
+    }
+    mHeld.erase(it);
+  }
+  mCloudsDropped += change.drop.size();
+  if (!change.add.empty())
+  {
+    // Shaded with the held clouds (their shadows on the new ones), in the current frame.
+    std::vector<SceneCloud> all;
+    for (const HeldCloud& h : mHeld)
+    {
+      all.push_back(h.shaded.source);
+    }
+    all.insert(all.end(), change.add.begin(), change.add.end());
+    const std::vector<ShadedCloud> shaded =
+      shadeSceneClouds(all, *mOrigin, sunInRenderFrame(), mBudget);
+    for (std::size_t i = mHeld.size(); i < shaded.size(); ++i)
+    {
+      HeldCloud h;
+      h.key = cloudKey(shaded[i].source);
+      h.shaded = shaded[i];
+      h.originM = glm::dvec3(0.0);
+      h.bounds = fitBounds(h.shaded.particles);
+      if (mCloudsVisible)
+      {
+        mClouds->AddCloud(h.shaded.particles, h.shaded.incident, h.shaded.eye.phase,
+          h.shaded.light.directionToLight, h.originM);
+      }
+      mHeld.push_back(std::move(h));
+    }
+    mCloudsAdded += change.add.size();
+  }
+  mPeakClouds = std::max(mPeakClouds, mHeld.size());
+  mStreamMs =
+    std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// The render frame re-centred: everything kept in render coordinates is carried into the new
+// frame, so that nothing moves in the world.
+void FlownScene::rebase(const cloudlayer::RenderRebase& r)
+{
+  using namespace cloudlayer;
+  const auto t0 = std::chrono::steady_clock::now();
+  mClouds->RebaseClouds(r);
+  for (HeldCloud& h : mHeld)
+  {
+    h.shaded.particles = rebaseParticles(h.shaded.particles, r);
+    h.originM = r.applyToPoint(h.originM);
+    h.shaded.light.directionToLight = r.applyToDirection(h.shaded.light.directionToLight);
+    h.bounds = rebaseBox(h.bounds, r);
+  }
+  for (HazedObject& object : mObjects)
+  {
+    object.centre = r.applyToPoint(object.centre);
+    object.rotation = r.rotation * object.rotation;
+    vtkNew<vtkMatrix4x4> m;
+    for (int i = 0; i < 3; ++i)
+    {
+      for (int j = 0; j < 3; ++j)
+      {
+        m->SetElement(i, j, object.rotation[j][i]); // glm is column-major
+      }
+    }
+    object.actor->SetPosition(0.0, 0.0, 0.0);
+    m->SetElement(0, 3, object.centre.x);
+    m->SetElement(1, 3, object.centre.y);
+    m->SetElement(2, 3, object.centre.z);
+    object.actor->SetUserMatrix(m);
+  }
+  mEye = r.applyToPoint(mEye);
+  mLightAtCamera.directionToLight = r.applyToDirection(mLightAtCamera.directionToLight);
+  const glm::dvec3 toLight = mLightAtCamera.directionToLight;
+  mLight->SetPosition(toLight.x, toLight.y, toLight.z);
+  placeGround();
+  const SceneSun sun = sunInRenderFrame();
+  setSkyLights(SkyDomeLights{ sun.sunDir, sun.moonDir, sun.moonIlluminatedFraction,
+                 mLights.observerAltitudeM },
+    mLightAtCamera);
+  applyExposure(mExposure);
+  mRebaseMs =
+    std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// The ground grid's vertices on the ellipsoid at the scene's elevation, around the render
+// origin: a flat plane would tilt by the frames' angle (0.18 degrees per 20 km) at a re-centre.
+void FlownScene::placeGround()
+{
+  const cloudlayer::GeoFrame& frame = mOrigin->frame();
+  vtkPoints* points = mGround->GetPoints();
+  const double step = 2.0 * mGroundHalfM / double(GROUND_GRID - 1);
+  for (int j = 0; j < GROUND_GRID; ++j)
+  {
+    for (int i = 0; i < GROUND_GRID; ++i)
+    {
+      const glm::dvec3 flat{ -mGroundHalfM + i * step, -mGroundHalfM + j * step, 0.0 };
+      cloudlayer::GeodeticPosition g = frame.enuToGeodetic(flat);
+      g.heightM = mScene.origin.heightM;
+      const glm::dvec3 p = frame.geodeticToEnu(g);
+      points->SetPoint(vtkIdType(j) * GROUND_GRID + i, p.x, p.y, p.z);
+    }
+  }
+  points->Modified();
+  mGround->Modified();
+  mHazedFrom = glm::dvec3(std::nan(""), 0.0, 0.0);
+}
+
 void FlownScene::relight(const cloudlayer::UtcTime& utc)
 {
   using namespace cloudlayer;
@@ -481,16 +623,24 @@ void FlownScene::relight(const cloudlayer::UtcTime& utc)
   const SunMoonPosition sky = sunAndMoonPosition(utc,
     GeodeticObserver{
       mScene.origin.latitudeDeg, normalizeLongitudeDeg(mScene.origin.longitudeDeg), elevation });
-  const SceneSun sun{ sky.sun.enu, sky.moon.enu, sky.moonIlluminatedFraction };
+  mSceneSun = SceneSun{ sky.sun.enu, sky.moon.enu, sky.moonIlluminatedFraction };
+  const SceneSun sun = sunInRenderFrame();
   mSunElevationDeg = sky.sun.elevationDeg;
   mUtc = utc;
   mLitSunDir = sky.sun.enu;
 
-  mShadedClouds = shadeSceneClouds(mChosen, *mShadeOrigin, sun, mBudget);
-  mCloudEyes.clear();
-  for (const ShadedCloud& cloud : mShadedClouds)
+  // Every held cloud again, in the current render frame.
+  std::vector<SceneCloud> sources;
+  for (const HeldCloud& h : mHeld)
   {
-    mCloudEyes.push_back(cloud.eye);
+    sources.push_back(h.shaded.source);
+  }
+  const std::vector<ShadedCloud> shaded = shadeSceneClouds(sources, *mOrigin, sun, mBudget);
+  for (std::size_t k = 0; k < mHeld.size(); ++k)
+  {
+    mHeld[k].shaded = shaded[k];
+    mHeld[k].originM = glm::dvec3(0.0);
+    mHeld[k].bounds = fitBounds(shaded[k].particles);
   }
 
   const CloudLight atCamera =
@@ -524,19 +674,19 @@ void FlownScene::relight(const cloudlayer::UtcTime& utc)
 void FlownScene::addClouds()
 {
   mClouds->RemoveAllClouds();
-  mAppliedEyes.clear();
+  for (HeldCloud& h : mHeld)
+  {
+    h.airApplied = false;
+  }
   if (!mCloudsVisible)
   {
     return;
   }
-  for (const cloudlayer::ShadedCloud& cloud : mShadedClouds)
+  for (HeldCloud& h : mHeld)
   {
-    const int index = mClouds->AddCloud(cloud.particles,
-      cloud.incident,
-      cloud.eye.phase,
-      cloud.light.directionToLight,
-      glm::dvec3(0.0));
-    mClouds->SetCloudEyeSettings(index, cloud.eye);
+    const int index = mClouds->AddCloud(h.shaded.particles, h.shaded.incident,
+      h.shaded.eye.phase, h.shaded.light.directionToLight, h.originM);
+    mClouds->SetCloudEyeSettings(index, h.shaded.eye);
   }
   hazeClouds(mEye);
 }
@@ -566,7 +716,13 @@ double FlownScene::pathDurationS() const
 
 cloudlayer::FlightSegment FlownScene::segmentAt(double simTimeS) const
 {
-  return cloudlayer::flightSegmentAt(mBounds, cameraPosition(simTimeS));
+  std::vector<cloudlayer::OrientedBox> bounds;
+  bounds.reserve(mHeld.size());
+  for (const HeldCloud& h : mHeld)
+  {
+    bounds.push_back(h.bounds);
+  }
+  return cloudlayer::flightSegmentAt(bounds, cameraPosition(simTimeS));
 }
 
 std::size_t FlownScene::particleCount() const

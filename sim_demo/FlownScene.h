@@ -10,6 +10,14 @@
 // rendered frame (FrameMetering.h), starting from ToneMapping.h's autoExposure for the light at
 // the camera.
 //
+// Clouds are streamed around the camera (CloudStreaming.h): each DEFAULT_STREAM_STEP_M of travel
+// the cells entering the draw radius are built and shaded, those leaving the keep radius are
+// dropped. A flown path re-centres the render frame (FloatingOrigin.h, pinned at the ground's
+// height so that z stays the height above the ground) every recentreDistanceM; every actor is
+// carried into the new frame (clouds by vtkCloudLayerPass::RebaseClouds, keeping their
+// impostors; the objects; the ground, which lies on the ellipsoid so that it is the same surface
+// in every frame; the sun and moon of the sky), so the picture does not jump.
+//
 // Lighting is computed at the scene's UTC start (the sun moves 0.25 degrees a minute of
 // simulated time; the default runs fly 10 s), or again for another time by relight() (`sim_demo
 // view`'s time-of-day keys); the clouds are placed at the field's time 0 (they do not drift).
@@ -33,6 +41,7 @@
 #include "cloudlayer/AerialPerspective.h"
 #include "cloudlayer/Cloud.h"
 #include "cloudlayer/CloudLight.h"
+#include "cloudlayer/CloudStreaming.h"
 #include "cloudlayer/FlightPath.h"
 #include "cloudlayer/FlightSegments.h"
 #include "cloudlayer/FloatingOrigin.h"
@@ -59,8 +68,8 @@ struct FlownSceneOptions
   /// scattering orders and the sky's ambient are drawn by the eye pass (sceneEyeSettings), so no
   /// by-eye gain is needed.
   double cloudGain = 1.0;
-  /// Seconds of the scene that are flown (a run of fewer frames than the scene's duration): the
-  /// clouds are chosen along that part of the path only. Unset: the scene's duration.
+  /// Seconds of the scene that are flown (a run of fewer frames than the scene's duration).
+  /// Kept for callers; the clouds are streamed around the camera (CloudStreaming.h) instead.
   std::optional<double> flownSpanS;
   /// Meter the exposure from rendered frames (FrameMetering.h; two renders at construction).
   /// Off: autoExposure alone (the light at the camera), as before the sky work.
@@ -69,6 +78,11 @@ struct FlownSceneOptions
   /// pass's defaults): auto (impostors, splats near and in clouds), splats (every cloud as
   /// splats, the reference) or impostors.
   cloudlayer::CloudPassMode cloudMode = cloudlayer::CloudPassMode::Auto;
+  /// Distance (metres) from the render origin beyond which a flown path re-centres it
+  /// (FloatingOrigin.h; in (0, MAX_RECENTRE_DISTANCE_M]): float spacing at 20 km is 2 mm.
+  double recentreDistanceM = 20000.0;
+  /// Travel (metres) between two streaming updates of the clouds (> 0).
+  double streamStepM = cloudlayer::DEFAULT_STREAM_STEP_M;
 };
 
 /// The frame is linear (exposure x radiance, clamped, as vtkCloudLayerPass composites it); the
@@ -138,7 +152,18 @@ public:
 
   vtkCloudLayerPass* clouds() const { return mClouds; }
   vtkRenderer* renderer() const { return mRenderer; }
-  std::size_t cloudCount() const { return mShaded; }
+  std::size_t cloudCount() const { return mHeld.size(); }
+  /// How often the render frame re-centred, and the clouds streamed so far.
+  std::uint64_t rebaseCount() const { return mOrigin->rebaseCount(); }
+  std::size_t cloudsAdded() const { return mCloudsAdded; }
+  std::size_t cloudsDropped() const { return mCloudsDropped; }
+  /// The most clouds held at once so far.
+  std::size_t peakCloudCount() const { return mPeakClouds; }
+  /// Wall time (ms) of the last streaming update that built clouds, and of the last re-centre.
+  double lastStreamMs() const { return mStreamMs; }
+  double lastRebaseMs() const { return mRebaseMs; }
+  /// The held clouds' keys (CloudStreaming.h), in the pass's order.
+  std::vector<cloudlayer::CloudKey> heldCloudKeys() const;
   std::size_t particleCount() const;
   double exposure() const { return mExposure; }
   /// autoExposure for the light at the camera (times exposureScale): the metering's start.
@@ -156,6 +181,11 @@ private:
   void addClouds();
   void hazeClouds(const glm::dvec3& eye);
   void hazeGround(const glm::dvec3& eye);
+  void streamClouds(const glm::dvec3& eye);
+  void rebase(const cloudlayer::RenderRebase& rebase);
+  void placeGround();
+  /// The scene's sun and moon (its origin's ENU) carried into the current render frame.
+  cloudlayer::SceneSun sunInRenderFrame() const;
 
   struct HazedObject
   {
@@ -163,6 +193,19 @@ private:
     glm::dvec3 albedo;
     glm::dvec3 centre;
     cloudlayer::AerialPerspective air;
+    vtkSmartPointer<vtkActor> actor;
+    glm::dmat3 rotation{ 1.0 }; // object axes in the render frame
+  };
+
+  // A cloud the scene holds (the pass's cloud of the same index while clouds are visible).
+  struct HeldCloud
+  {
+    cloudlayer::CloudKey key;
+    cloudlayer::ShadedCloud shaded; // particles in its own frame, at originM
+    glm::dvec3 originM{ 0.0 };      // render frame
+    cloudlayer::OrientedBox bounds; // render frame
+    cloudlayer::EyeScatteringSettings applied; // the air it was last given
+    bool airApplied = false;
   };
 
   cloudlayer::Scene mScene;
@@ -171,10 +214,17 @@ private:
   vtkWeakPointer<vtkRenderWindow> mWindow;
   vtkSmartPointer<vtkRenderer> mRenderer;
   vtkSmartPointer<vtkCloudLayerPass> mClouds;
-  std::vector<cloudlayer::OrientedBox> mBounds;
-  std::vector<cloudlayer::EyeScatteringSettings> mCloudEyes; // as shaded, before the air
-  // The air each cloud was last given (AirRefreshRule.h); empty: none yet (after AddCloud).
-  std::vector<cloudlayer::EyeScatteringSettings> mAppliedEyes;
+  std::vector<HeldCloud> mHeld;
+  std::vector<cloudlayer::CloudField> mFields;
+  glm::dvec3 mStreamedFrom{ std::nan(""), 0.0, 0.0 }; // ECEF of the last streaming update
+  double mStreamStepM = cloudlayer::DEFAULT_STREAM_STEP_M;
+  std::size_t mCloudsAdded = 0;
+  std::size_t mCloudsDropped = 0;
+  std::size_t mPeakClouds = 0;
+  double mStreamMs = 0.0;
+  double mRebaseMs = 0.0;
+  double mGroundHalfM = 0.0;
+  cloudlayer::SceneSun mSceneSun; // the scene origin's ENU
   cloudlayer::SkyDomeLights mLights;
   cloudlayer::CloudLight mLightAtCamera;
   std::unique_ptr<cloudlayer::SkyDome> mDome;
@@ -190,16 +240,11 @@ private:
   double mLightExposure = 1.0;
   double mSkyTableMs = 0.0;
   double mSkyFacesMs = 0.0;
-  std::size_t mShaded = 0;
   double mExposure = 1.0;
   double mSunElevationDeg = 0.0;
   double mFarM = 30000.0;
   std::string mLightSource;
-  // Lighting inputs kept for relight().
-  std::vector<cloudlayer::SceneCloud> mChosen;
-  std::vector<cloudlayer::ShadedCloud> mShadedClouds;
   cloudlayer::SceneCloudBudget mBudget;
-  std::unique_ptr<cloudlayer::FloatingOrigin> mShadeOrigin;
   vtkSmartPointer<vtkLight> mLight;
   cloudlayer::UtcTime mUtc;
   glm::dvec3 mLitSunDir{ 0.0, 0.0, 1.0 };

@@ -58,7 +58,9 @@ CommandSpec runSpec()
       { "--max-clouds", "N", "clouds drawn, nearest the camera first, 1..10000 (default 24)" },
       { "--particles", "N", "particles per cloud, 1..100000 (default 600)" },
       { "--clouds", "MODE", "how vtkCloudLayerPass draws the clouds: auto (default: impostors, splats "
-        "in and near clouds), splats (the reference) or impostors" } },
+        "in and near clouds), splats (the reference) or impostors" },
+      { "--start-s", "S", "start the flight S seconds into the scene, 0..1e6 (default 0)" },
+      { "--recentre-m", "M", "floating-origin re-centre distance, 1..100000 metres (default 20000)" } },
     1, "SCENE" };
 }
 
@@ -156,6 +158,10 @@ int runCommand(const Args& args)
     sceneOptions.cloudMode = *parsedMode;
   }
 
+  const double startS = parsed.numberValue("--start-s", 0.0, 1.0e6, false).value_or(0.0);
+  sceneOptions.recentreDistanceM =
+    parsed.numberValue("--recentre-m", 1.0, cloudlayer::MAX_RECENTRE_DISTANCE_M, false).value_or(20000.0);
+
   cloudlayer::vtk::RenderContextOptions options;
   options.width = width;
   options.height = height;
@@ -180,7 +186,7 @@ int runCommand(const Args& args)
             << " ms faces\n";
   std::ostringstream csv;
   // The cloud pass's counters of each frame (CONTRACTS.md §7), as columns after the frame's.
-  csv << "frame,sim_time_s,frame_ms,segment,camera_x_m,camera_y_m,camera_z_m,png";
+  csv << "frame,sim_time_s,frame_ms,segment,camera_x_m,camera_y_m,camera_z_m,png,rebases,clouds_held";
   for (const auto& [name, value] : cloudlayer::CloudPassCounters{}.fields())
   {
     csv << ',' << name;
@@ -216,7 +222,7 @@ int runCommand(const Args& args)
   }
   for (int i = 0; i < frames; ++i)
   {
-    const double t = i * stepS;
+    const double t = startS + i * stepS;
     scene.update(t);
     const double ms = renderTimedMs(*context);
     const std::string segment(cloudlayer::flightSegmentName(scene.segmentAt(t)));
@@ -254,7 +260,7 @@ int runCommand(const Args& args)
     segmentMs[segment].push_back(ms);
     const auto eye = scene.cameraPosition(t);
     csv << i << ',' << t << ',' << ms << ',' << segment << ',' << eye.x << ',' << eye.y << ','
-        << eye.z << ',' << png;
+        << eye.z << ',' << png << ',' << scene.rebaseCount() << ',' << scene.cloudCount();
     lastCounters = scene.clouds()->GetCounters();
     for (const auto& [name, value] : lastCounters.fields())
     {
@@ -301,6 +307,10 @@ int runCommand(const Args& args)
   json["frames"] = frames;
   json["sim_step_s"] = stepS;
   json["clouds"] = scene.cloudCount();
+  json["clouds_peak"] = scene.peakCloudCount();
+  json["clouds_added"] = scene.cloudsAdded();
+  json["clouds_dropped"] = scene.cloudsDropped();
+  json["rebases"] = scene.rebaseCount();
   json["particles"] = scene.particleCount();
   json["sun_elevation_deg"] = scene.sunElevationDeg();
   json["exposure"] = scene.exposure();

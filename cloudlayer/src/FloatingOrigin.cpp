@@ -38,6 +38,33 @@ RecentreDecision decide(const GeoFrame& frame, const glm::dvec3& cameraEcefM, do
   }
   return { false, frame.origin() };
 }
+
+void checkPinnedHeight(double heightM)
+{
+  if (!(heightM >= GEODETIC_MIN_HEIGHT_M && heightM <= GEODETIC_MAX_HEIGHT_M))
+  {
+    char buffer[160];
+    std::snprintf(buffer,
+      sizeof buffer,
+      "floating origin: pinned height: expected metres in [%g, %g], found %g",
+      GEODETIC_MIN_HEIGHT_M,
+      GEODETIC_MAX_HEIGHT_M,
+      heightM);
+    throw InputError(buffer);
+  }
+}
+
+RecentreDecision decidePinned(
+  const GeoFrame& frame, const glm::dvec3& cameraEcefM, double distanceM, double heightM)
+{
+  GeodeticPosition below = ecefToGeodetic(cameraEcefM);
+  below.heightM = heightM;
+  if (glm::distance(geodeticToEcef(below), frame.originEcefM()) > distanceM)
+  {
+    return { true, below };
+  }
+  return { false, frame.origin() };
+}
 } // namespace
 
 RecentreDecision decideRecentre(const GeodeticPosition& origin,
@@ -46,6 +73,16 @@ RecentreDecision decideRecentre(const GeodeticPosition& origin,
 {
   checkRecentreDistance(recentreDistanceM);
   return decide(GeoFrame(origin), cameraEcefM, recentreDistanceM);
+}
+
+RecentreDecision decideRecentreAtHeight(const GeodeticPosition& origin,
+  const glm::dvec3& cameraEcefM,
+  double recentreDistanceM,
+  double pinnedHeightM)
+{
+  checkRecentreDistance(recentreDistanceM);
+  checkPinnedHeight(pinnedHeightM);
+  return decidePinned(GeoFrame(origin), cameraEcefM, recentreDistanceM, pinnedHeightM);
 }
 
 glm::dvec3 RenderRebase::applyToPoint(const glm::dvec3& oldRenderM) const
@@ -65,9 +102,20 @@ FloatingOrigin::FloatingOrigin(const GeodeticPosition& origin, double recentreDi
   checkRecentreDistance(recentreDistanceM);
 }
 
+FloatingOrigin FloatingOrigin::pinnedHeight(
+  const GeodeticPosition& origin, double recentreDistanceM)
+{
+  checkPinnedHeight(origin.heightM);
+  FloatingOrigin out(origin, recentreDistanceM);
+  out.mPinnedHeightM = origin.heightM;
+  return out;
+}
+
 std::optional<RenderRebase> FloatingOrigin::update(const glm::dvec3& cameraEcefM)
 {
-  const RecentreDecision decision = decide(mFrame, cameraEcefM, mRecentreDistanceM);
+  const RecentreDecision decision = mPinnedHeightM
+    ? decidePinned(mFrame, cameraEcefM, mRecentreDistanceM, *mPinnedHeightM)
+    : decide(mFrame, cameraEcefM, mRecentreDistanceM);
   if (!decision.recentre)
   {
     return std::nullopt;

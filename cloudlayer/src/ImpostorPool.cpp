@@ -201,6 +201,18 @@ void ImpostorPool::release(std::size_t cloud)
   }
 }
 
+void ImpostorPool::removeCloud(std::size_t cloud)
+{
+  this->release(cloud);
+  for (Texture& t : this->textures)
+  {
+    if (t.owner && *t.owner > cloud)
+    {
+      t.owner = *t.owner - 1;
+    }
+  }
+}
+
 std::vector<ImpostorPool::Handle> ImpostorPool::clear()
 {
   std::vector<Handle> all;

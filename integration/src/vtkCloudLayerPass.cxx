@@ -38,6 +38,7 @@
 #include "cloudlayer/ImpostorExposure.h"
 #include "cloudlayer/ImpostorPool.h"
 #include "cloudlayer/ImpostorRule.h"
+#include "cloudlayer/CloudRebase.h"
 #include "cloudlayer/NearSplatFade.h"
 #include "cloudlayer/SplatInstances.h"
 
@@ -1207,4 +1208,49 @@ void vtkCloudLayerPass::Render(const vtkRenderState* s)
   counters.cloud_pass_ms = msSince(start);
   in.counters = counters;
   vtkOpenGLCheckErrorMacro("failed after Render");
+}
+
+void vtkCloudLayerPass::RebaseClouds(const cloudlayer::RenderRebase& rebase)
+{
+  Internals& in = *this->Internal;
+  for (LayerCloud& c : in.clouds)
+  {
+    c.particles = cloudlayer::rebaseParticles(c.particles, rebase);
+    c.originM = rebase.applyToPoint(c.originM);
+    c.directionToSun = rebase.applyToDirection(c.directionToSun);
+    c.boundsWorld = cloudlayer::rebaseBox(c.boundsWorld, rebase);
+    c.centreWorld = rebase.applyToPoint(c.centreWorld);
+    for (std::size_t k = 0; k < c.particles.size(); ++k)
+    {
+      c.centresWorld[k] =
+        cloudlayer::makeSplatInstance(c.particles, k, glm::vec3(0.0f), c.originM).centre;
+    }
+    if (c.capture)
+    {
+      c.capture = cloudlayer::rebaseCapture(*c.capture, rebase);
+    }
+    c.quad.centre = rebase.applyToPoint(c.quad.centre);
+    c.quad.right = rebase.applyToDirection(c.quad.right);
+    c.quad.up = rebase.applyToDirection(c.quad.up);
+  }
+  // The kept orders stay right: the same particles, seen from the same (carried) viewpoint.
+  for (auto& [run, kept] : in.runOrders)
+  {
+    (void)run;
+    kept.viewpoint.eye = rebase.applyToPoint(kept.viewpoint.eye);
+    kept.viewpoint.viewDirection = rebase.applyToDirection(kept.viewpoint.viewDirection);
+  }
+  this->Modified();
+}
+
+void vtkCloudLayerPass::RemoveCloud(int index)
+{
+  Internals& in = *this->Internal;
+  in.checkIndex(index);
+  // Its GL texture stays with its handle on the pool's free list.
+  in.pool.removeCloud(std::size_t(index));
+  in.particleCount -= in.clouds[std::size_t(index)].particles.size();
+  in.clouds.erase(in.clouds.begin() + index);
+  in.runOrders.clear();
+  this->Modified();
 }

@@ -223,3 +223,23 @@ cli_test(shade_bad_phase unit 2 shade --type stratus --phase hg:2)
 include(${CMAKE_CURRENT_LIST_DIR}/weather.cmake)
 include(${CMAKE_CURRENT_LIST_DIR}/explain.cmake)
 include(${CMAKE_CURRENT_LIST_DIR}/scenes.cmake)
+
+# Floating origin: flights across a re-centre (at a short re-centre distance, so that a few
+# frames cross one) give consecutive frames that differ no more than ordinary motion does
+# (check_frame_continuity.py states the thresholds): over the pole above cirrus, and among
+# trade cumulus across the antimeridian (clouds near the camera, impostors kept).
+foreach(flight "polar_flight;60;79.8" "antimeridian_flight;20;30")
+  list(GET flight 0 scene)
+  list(GET flight 1 recentre)
+  list(GET flight 2 start)
+  add_test(NAME cli_recentre_${scene}
+    COMMAND $<TARGET_FILE:sim_demo> run ${scene} --start-s ${start} --recentre-m ${recentre}
+      --frames 12 --frame-every 1 --size 320x180 --no-video --out ${CLI_OUT}/recentre_${scene})
+  set_tests_properties(cli_recentre_${scene} PROPERTIES LABELS gl
+    FIXTURES_SETUP recentre_${scene} TIMEOUT 120)
+  add_test(NAME cli_recentre_${scene}_continuity
+    COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_LIST_DIR}/check_frame_continuity.py
+      ${CLI_OUT}/recentre_${scene})
+  set_tests_properties(cli_recentre_${scene}_continuity PROPERTIES LABELS gl
+    FIXTURES_REQUIRED recentre_${scene} TIMEOUT 120)
+endforeach()

@@ -278,3 +278,71 @@ TEST(FloatingOrigin, BadInputThrows)
       "(0, 100000], found -5");
   }
 }
+
+// A pinned origin height (FlownScene: z = 0 is the ground): the origin moves under the camera
+// and keeps its height; the distance compared is the one at that height, so a camera 11 km up
+// does not re-centre at once (the unpinned rule would, 11 km > 2 km), and after a re-centre the
+// camera sits straight above the origin (x = y = 0 to rounding, z = its height above it).
+TEST(FloatingOrigin, PinnedHeightKeepsTheOriginOnItsSurface)
+{
+  const GeodeticPosition ground{ 88.0, -30.0, 0.0 };
+  FloatingOrigin origin = FloatingOrigin::pinnedHeight(ground, 20000.0);
+  ASSERT_TRUE(origin.pinnedHeightM().has_value());
+  const GeoFrame frame(ground);
+  EXPECT_FALSE(origin.update(frame.enuToEcef({ 0.0, 0.0, 11000.0 })).has_value());
+  EXPECT_FALSE(origin.update(frame.enuToEcef({ 0.0, 19990.0, 11000.0 })).has_value());
+  const glm::dvec3 camera = frame.enuToEcef({ 0.0, 20050.0, 11000.0 });
+  const auto rebase = origin.update(camera);
+  ASSERT_TRUE(rebase.has_value());
+  EXPECT_DOUBLE_EQ(origin.frame().origin().heightM, 0.0);
+  const glm::vec3 c = origin.toRender(camera);
+  EXPECT_NEAR(c.x, 0.0, 1e-3);
+  EXPECT_NEAR(c.y, 0.0, 1e-3);
+  // Height above the new origin: the camera's ellipsoidal height (11 km, less the curvature
+  // drop of 20 km, 31 m, on the old frame's up).
+  EXPECT_NEAR(c.z, cloudlayer::ecefToGeodetic(camera).heightM, 1e-3);
+  EXPECT_FALSE(origin.update(camera).has_value()); // no second re-centre
+  // The same decision as a pure function.
+  const RecentreDecision d =
+    cloudlayer::decideRecentreAtHeight(ground, camera, 20000.0, ground.heightM);
+  EXPECT_TRUE(d.recentre);
+  EXPECT_DOUBLE_EQ(d.newOrigin.heightM, 0.0);
+  EXPECT_THROW(cloudlayer::decideRecentreAtHeight(ground, camera, 20000.0, NAN_D),
+    cloudlayer::InputError);
+  EXPECT_THROW(FloatingOrigin::pinnedHeight({ 0.0, 0.0, 2.0e6 }, 1000.0), cloudlayer::InputError);
+}
+
+// 500 km over the north pole at 11 km, pinned at sea level, re-centring every 20 km
+// (FlownScene's default), 25 m a frame: the camera's render position stays within 20 km
+// horizontally plus its height, so points within 1 km of it round-trip through float within
+// 2^-24 * 32 km * sqrt(3) = 3.3 mm (sub-centimetre); measured below.
+TEST(FloatingOrigin, PinnedFiveHundredKilometrePolarFlightKeepsSubCentimetrePrecision)
+{
+  const GeodeticPosition start{ 88.0, -30.0, 11000.0 };
+  FloatingOrigin origin =
+    FloatingOrigin::pinnedHeight({ start.latitudeDeg, start.longitudeDeg, 0.0 }, 20000.0);
+  const GeographicLib::Geodesic& g = GeographicLib::Geodesic::WGS84();
+  double worstError = 0.0;
+  double worstCamera = 0.0;
+  for (int i = 0; i * 25.0 <= 500000.0; ++i)
+  {
+    GeodeticPosition at = start;
+    g.Direct(start.latitudeDeg, start.longitudeDeg, 0.0, i * 25.0, at.latitudeDeg, at.longitudeDeg);
+    const glm::dvec3 camera = geodeticToEcef(at);
+    origin.update(camera);
+    worstCamera = std::max(worstCamera, double(glm::length(origin.toRender(camera))));
+    if (i % 50 == 0)
+    {
+      const GeoFrame local(at);
+      for (const glm::dvec3& offset : NEAR_OFFSETS_M)
+      {
+        worstError = std::max(worstError, renderErrorM(origin, local.enuToEcef(offset)));
+      }
+    }
+  }
+  EXPECT_LT(worstCamera, std::hypot(20025.0, 11100.0));
+  EXPECT_LT(worstError, 0.0033);
+  EXPECT_EQ(origin.rebaseCount(), 24u); // 500 km / 20 km, less the start
+  std::printf("pinned polar 500 km: camera <= %.0f m from the origin, near error <= %.2f mm\n",
+    worstCamera, worstError * 1000.0);
+}

@@ -96,3 +96,32 @@ TEST(ImpostorPool, OutOfViewCloudsReturnTheirTextures)
   EXPECT_THROW(ImpostorPool(100, 0), InputError);
   EXPECT_THROW(pool.acquire(0, 0, 1), InputError);
 }
+
+// removeCloud: the removed cloud's texture goes to the free list, the clouds after it keep
+// their textures under an index one lower, those before it are untouched.
+TEST(ImpostorPool, RemoveCloudFreesItsTextureAndRenumbersTheRest)
+{
+  ImpostorPool pool(impostorTextureBytes(64) * 8);
+  std::uint64_t frame = 1;
+  std::vector<ImpostorPool::Handle> handles;
+  for (std::size_t c = 0; c < 4; ++c)
+  {
+    const auto g = pool.acquire(c, 64, frame);
+    ASSERT_TRUE(g.has_value());
+    handles.push_back(g->handle);
+  }
+  pool.removeCloud(1);
+  EXPECT_EQ(pool.textureCount(), 4u);
+  EXPECT_EQ(pool.freeCount(), 1u);
+  EXPECT_EQ(pool.textureOf(0), handles[0]);
+  EXPECT_EQ(pool.textureOf(1), handles[2]);
+  EXPECT_EQ(pool.textureOf(2), handles[3]);
+  EXPECT_FALSE(pool.textureOf(3).has_value());
+  // The freed texture serves the next request of its size.
+  const auto g = pool.acquire(7, 64, ++frame);
+  ASSERT_TRUE(g.has_value());
+  EXPECT_EQ(g->handle, handles[1]);
+  EXPECT_FALSE(g->created);
+  pool.removeCloud(42); // a cloud holding nothing: no change
+  EXPECT_EQ(pool.freeCount(), 0u);
+}

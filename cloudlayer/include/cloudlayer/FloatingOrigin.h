@@ -10,6 +10,11 @@
 // |c| * 2^-24: with the default 2 km, content within 1 km of the camera has |c| < 3 km and an
 // error under 0.12 mm per axis; 500 km from a fixed origin the error reaches 15.6 mm per axis.
 //
+// With a pinned origin height (a scene whose z = 0 is its ground) the origin moves to the
+// camera's latitude and longitude at that height instead, and the distance compared is the one
+// from the origin to that point under (or over) the camera: re-centring never repeats at once
+// either, and z stays the height above the pinned surface near the camera.
+//
 // Rebasing moves nothing: world positions are ECEF in double and never change; only their
 // float render coordinates do. RenderRebase carries old render coordinates into the new frame
 // for whatever a caller keeps in render coordinates (a camera, a cached transform).
@@ -47,6 +52,15 @@ RecentreDecision decideRecentre(const GeodeticPosition& origin,
   const glm::dvec3& cameraEcefM,
   double recentreDistanceM = DEFAULT_RECENTRE_DISTANCE_M);
 
+/// decideRecentre for an origin pinned at `pinnedHeightM` (metres, in the geodetic height
+/// range): the camera's point at that height (its latitude and longitude) is compared with the
+/// origin, and becomes the new origin when further than `recentreDistanceM`. Throws as
+/// decideRecentre, and InputError for a pinned height out of range.
+RecentreDecision decideRecentreAtHeight(const GeodeticPosition& origin,
+  const glm::dvec3& cameraEcefM,
+  double recentreDistanceM,
+  double pinnedHeightM);
+
 /// Carries render coordinates of the old frame into the new one: new = rotation * old +
 /// translationM (double; metres).
 struct RenderRebase
@@ -66,6 +80,11 @@ public:
   /// (0, MAX_RECENTRE_DISTANCE_M]). Throws InputError when either is out of range.
   explicit FloatingOrigin(const GeodeticPosition& origin,
     double recentreDistanceM = DEFAULT_RECENTRE_DISTANCE_M);
+  /// The same with the origin's height pinned at `origin.heightM` (decideRecentreAtHeight).
+  static FloatingOrigin pinnedHeight(const GeodeticPosition& origin, double recentreDistanceM);
+
+  /// The height every re-centre keeps, when pinned.
+  const std::optional<double>& pinnedHeightM() const { return mPinnedHeightM; }
 
   /// The current render frame (its ENU frame).
   const GeoFrame& frame() const { return mFrame; }
@@ -93,6 +112,7 @@ private:
   GeoFrame mFrame;
   double mRecentreDistanceM = DEFAULT_RECENTRE_DISTANCE_M;
   std::uint64_t mRebaseCount = 0;
+  std::optional<double> mPinnedHeightM;
 };
 
 } // namespace cloudlayer

@@ -60,6 +60,9 @@ public:
   std::vector<std::size_t> releaseOutOfView(std::uint64_t frame);
   /// `cloud` gives its texture back to the free list (no effect if it holds none).
   void release(std::size_t cloud);
+  /// `cloud` leaves the scene: its texture returns to the free list and every cloud after it
+  /// is renumbered one lower (as when erasing it from a vector of clouds).
+  void removeCloud(std::size_t cloud);
   /// Forget everything; returns every handle (to delete).
   std::vector<Handle> clear();
 

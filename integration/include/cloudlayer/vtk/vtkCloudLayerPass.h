@@ -41,6 +41,7 @@
 #include "cloudlayer/CloudPassCounters.h"
 #include "cloudlayer/CloudPassSettings.h"
 #include "cloudlayer/EyeScattering.h"
+#include "cloudlayer/FloatingOrigin.h"
 #include "cloudlayer/PhaseFunction.h"
 #include "cloudlayer/SplatOrder.h"
 
@@ -108,6 +109,15 @@ public:
   vtkSetClampMacro(FrameSeconds, double, 0.0, 10.0);
   vtkGetMacro(FrameSeconds, double);
   ///@}
+
+  /// The floating origin re-centred (FloatingOrigin.h): carries every cloud into the new render
+  /// frame (its particles turned about its origin, the origin, sun direction and bounds moved;
+  /// CloudRebase.h). Impostors stay valid (their capture records and quads are carried too:
+  /// nothing moved in the world), and so are the kept particle orders.
+  void RebaseClouds(const cloudlayer::RenderRebase& rebase);
+  /// Removes cloud `index` (its impostor texture goes back to the pool); the clouds after it
+  /// move down one index. Throws cloudlayer::InputError for a bad index.
+  void RemoveCloud(int index);
 
   /// What the last Render did (CONTRACTS.md §7).
   cloudlayer::CloudPassCounters GetCounters() const;
