@@ -23,6 +23,7 @@
 #include <unistd.h>
 
 #include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
 
 #include <vtkActor.h>
@@ -1031,6 +1032,61 @@ TEST(CloudLayerPass, InstallIntoChainsVtksTranslucentPassOnce)
   clouds->InstallInto(renderer);
   EXPECT_EQ(steps->GetTranslucentPass(), clouds.Get());
   EXPECT_EQ(clouds->GetTranslucentPass(), delegate);
+}
+
+// (g) A floating-origin re-centre (RebaseClouds with the camera carried the same way: nothing
+// moved in the world) keeps both clouds' impostors (0 captured again) and the picture: measured
+// on llvmpipe (EGL and OSMesa), mean 0.0002 levels, max 1 (the quads rasterise from other float
+// coordinates). The bounds are the suggested golden thresholds (max 24, mean 0.5 levels). RemoveCloud then drops
+// the first cloud; the second keeps its texture under its new index (0 captured again).
+TEST(CloudLayerPass, RebaseKeepsTheImpostorsAndThePictureRemoveCloudKeepsTheOthers)
+{
+  const TestCloud& c = testCloud();
+  const double d = cameraDistance(c.camera);
+  Scene scene(cloudlayer::CloudPassMode::Impostors);
+  scene.clouds->SetExposure(EXPOSURE);
+  const glm::dvec3 offset = glm::normalize(glm::cross(c.camera.target - c.camera.eye, c.camera.up)) *
+    (0.6 * c.bounds.boundingRadiusM());
+  scene.clouds->AddCloud(c.particles, c.incident, c.phase, c.toSun, -offset);
+  scene.clouds->AddCloud(c.particles, c.incident, c.phase, c.toSun, offset);
+  applyCamera(scene.renderer, c.camera, 0.05 * d, 3.0 * d);
+  scene.render();
+  ASSERT_EQ(scene.clouds->GetCounters().impostors_regenerated, 2u);
+  const gltest::Image before = scene.render();
+  ASSERT_EQ(scene.clouds->GetCounters().impostors_regenerated, 0u);
+
+  // A rebase larger than FlownScene's (20 km, 0.18 degrees): 2 degrees about a tilted axis and
+  // 40 km.
+  cloudlayer::RenderRebase r;
+  r.rotation = glm::dmat3(glm::rotate(glm::dmat4(1.0), glm::radians(2.0), glm::normalize(glm::dvec3(0.3, 1.0, 0.2))));
+  r.translationM = { -40000.0, 5000.0, 300.0 };
+  scene.clouds->RebaseClouds(r);
+  cloudlayer::PinholeCamera moved = c.camera;
+  moved.eye = r.applyToPoint(c.camera.eye);
+  moved.target = r.applyToPoint(c.camera.target);
+  moved.up = r.applyToDirection(c.camera.up);
+  applyCamera(scene.renderer, moved, 0.05 * d, 3.0 * d);
+  const gltest::Image after = scene.render();
+  const auto k = scene.clouds->GetCounters();
+  EXPECT_EQ(k.impostors_regenerated, 0u);
+  EXPECT_EQ(k.impostors_drawn, 2u);
+  EXPECT_EQ(k.splat_clouds, 0u);
+  const auto diff = cloudlayer::compareImages(after.view(), before.view(), 0);
+  std::cout << "rebase: mean " << diff.meanAbs << ", max " << diff.maxAbs << " levels\n";
+  EXPECT_LE(diff.maxAbs, 24.0);
+  EXPECT_LE(diff.meanAbs, 0.5);
+  save(before, "cloud_layer_rebase_before.png");
+  save(after, "cloud_layer_rebase_after.png");
+
+  const std::size_t textures = scene.clouds->GetNumberOfTextures();
+  scene.clouds->RemoveCloud(0);
+  EXPECT_EQ(scene.clouds->GetNumberOfClouds(), 1);
+  EXPECT_EQ(scene.clouds->GetNumberOfParticles(), c.particles.size());
+  scene.render();
+  EXPECT_EQ(scene.clouds->GetCounters().impostors_regenerated, 0u);
+  EXPECT_EQ(scene.clouds->GetCounters().impostors_drawn, 1u);
+  EXPECT_EQ(scene.clouds->GetNumberOfTextures(), textures); // the freed one stays pooled
+  EXPECT_THROW(scene.clouds->RemoveCloud(1), cloudlayer::InputError);
 }
 
 int main(int argc, char** argv)
