@@ -455,6 +455,7 @@ void FlownScene::placeCamera(const CameraPose& pose)
 {
   mEye = pose.position;
   streamClouds(pose.position);
+  fadeClouds();
   hazeClouds(pose.position);
   hazeGround(pose.position);
   vtkCamera* camera = mRenderer->GetActiveCamera();
@@ -464,6 +465,33 @@ void FlownScene::placeCamera(const CameraPose& pose)
   camera->SetViewUp(pose.up.x, pose.up.y, pose.up.z);
   camera->SetViewAngle(mPath ? 60.0 : mScene.camera.value_or(cloudlayer::SceneCamera{}).fovDeg);
   camera->SetClippingRange(1.0, mFarM);
+}
+
+// One frame of the streamed clouds' fades (nextStreamFade); leaving clouds faded out are removed.
+void FlownScene::fadeClouds()
+{
+  for (std::size_t k = mHeld.size(); k-- > 0;)
+  {
+    HeldCloud& h = mHeld[k];
+    const double fade = cloudlayer::nextStreamFade(h.fade, h.leaving);
+    if (fade == h.fade)
+    {
+      continue;
+    }
+    h.fade = fade;
+    if (h.leaving && fade == 0.0)
+    {
+      if (mCloudsVisible)
+      {
+        mClouds->RemoveCloud(int(k));
+      }
+      mHeld.erase(mHeld.begin() + std::ptrdiff_t(k));
+    }
+    else if (mCloudsVisible)
+    {
+      mClouds->SetCloudFade(int(k), fade);
+    }
+  }
 }
 
 cloudlayer::SceneSun FlownScene::sunInRenderFrame() const
@@ -483,7 +511,10 @@ std::vector<cloudlayer::CloudKey> FlownScene::heldCloudKeys() const
   keys.reserve(mHeld.size());
   for (const HeldCloud& h : mHeld)
   {
-    keys.push_back(h.key);
+    if (!h.leaving)
+    {
+      keys.push_back(h.key);
+    }
   }
   return keys;
 }
@@ -503,18 +534,31 @@ void FlownScene::streamClouds(const glm::dvec3& eye)
   mStreamedFrom = eyeEcef;
   const CloudStreamUpdate change =
     streamSceneClouds(mFields, ecefToGeodetic(eyeEcef), 0.0, mBudget, heldCloudKeys());
+  // The first clouds are there from the first frame; later ones fade in.
+  const double entering = mStreamUpdates == 0 ? 1.0 : 0.0;
   for (const CloudKey& key : change.drop)
   {
-    const auto it = std::find_if(
-      mHeld.begin(), mHeld.end(), [&](const HeldCloud& h) { return h.key == key; });
-    if (mCloudsVisible)
-    {
-      mClouds->RemoveCloud(int(it - mHeld.begin()));
-    }
-    mHeld.erase(it);
+    const auto it = std::find_if(mHeld.begin(), mHeld.end(),
+      [&](const HeldCloud& h) { return h.key == key && !h.leaving; });
+    it->leaving = true; // removed once faded out (fadeClouds)
   }
   mCloudsDropped += change.drop.size();
-  if (!change.add.empty())
+  std::vector<SceneCloud> fresh;
+  for (const SceneCloud& c : change.add)
+  {
+    // A cloud still fading out comes back as it is.
+    const auto it = std::find_if(mHeld.begin(), mHeld.end(),
+      [&](const HeldCloud& h) { return h.key == cloudKey(c) && h.leaving; });
+    if (it != mHeld.end())
+    {
+      it->leaving = false;
+    }
+    else
+    {
+      fresh.push_back(c);
+    }
+  }
+  if (!fresh.empty())
   {
     // Shaded with the held clouds (their shadows on the new ones), in the current frame.
     std::vector<SceneCloud> all;
@@ -522,28 +566,35 @@ void FlownScene::streamClouds(const glm::dvec3& eye)
     {
       all.push_back(h.shaded.source);
     }
-    all.insert(all.end(), change.add.begin(), change.add.end());
-    const std::vector<ShadedCloud> shaded =
-      shadeSceneClouds(all, *mOrigin, sunInRenderFrame(), mBudget);
-    for (std::size_t i = mHeld.size(); i < shaded.size(); ++i)
+    const std::size_t first = all.size();
+    all.insert(all.end(), fresh.begin(), fresh.end());
+    const std::vector<ShadedCloud> shaded = shadeSceneClouds(
+      all, *mOrigin, sunInRenderFrame(), mBudget, PhaseFunction::cloudDroplets(), first);
+    for (std::size_t i = 0; i < shaded.size(); ++i)
     {
       HeldCloud h;
       h.key = cloudKey(shaded[i].source);
       h.shaded = shaded[i];
       h.originM = glm::dvec3(0.0);
       h.bounds = fitBounds(h.shaded.particles);
+      h.fade = entering;
       if (mCloudsVisible)
       {
-        mClouds->AddCloud(h.shaded.particles, h.shaded.incident, h.shaded.eye.phase,
-          h.shaded.light.directionToLight, h.originM);
+        const int index = mClouds->AddCloud(h.shaded.particles, h.shaded.incident,
+          h.shaded.eye.phase, h.shaded.light.directionToLight, h.originM);
+        mClouds->SetCloudFade(index, h.fade);
       }
       mHeld.push_back(std::move(h));
     }
-    mCloudsAdded += change.add.size();
   }
+  mCloudsAdded += change.add.size();
   mPeakClouds = std::max(mPeakClouds, mHeld.size());
   mStreamMs =
     std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  if (mStreamUpdates++ > 0)
+  {
+    mMaxStreamMs = std::max(mMaxStreamMs, mStreamMs);
+  }
 }
 
 // The render frame re-centred: everything kept in render coordinates is carried into the new
@@ -687,6 +738,7 @@ void FlownScene::addClouds()
     const int index = mClouds->AddCloud(h.shaded.particles, h.shaded.incident,
       h.shaded.eye.phase, h.shaded.light.directionToLight, h.originM);
     mClouds->SetCloudEyeSettings(index, h.shaded.eye);
+    mClouds->SetCloudFade(index, h.fade);
   }
   hazeClouds(mEye);
 }

@@ -152,6 +152,7 @@ public:
 
   vtkCloudLayerPass* clouds() const { return mClouds; }
   vtkRenderer* renderer() const { return mRenderer; }
+  /// Clouds in the pass (held, and leaving ones still fading out).
   std::size_t cloudCount() const { return mHeld.size(); }
   /// How often the render frame re-centred, and the clouds streamed so far.
   std::uint64_t rebaseCount() const { return mOrigin->rebaseCount(); }
@@ -161,8 +162,10 @@ public:
   std::size_t peakCloudCount() const { return mPeakClouds; }
   /// Wall time (ms) of the last streaming update that built clouds, and of the last re-centre.
   double lastStreamMs() const { return mStreamMs; }
+  /// The slowest streaming update after the first (the first is part of the construction).
+  double maxStreamMs() const { return mMaxStreamMs; }
   double lastRebaseMs() const { return mRebaseMs; }
-  /// The held clouds' keys (CloudStreaming.h), in the pass's order.
+  /// The held clouds' keys (CloudStreaming.h), in the pass's order, without the ones fading out.
   std::vector<cloudlayer::CloudKey> heldCloudKeys() const;
   std::size_t particleCount() const;
   double exposure() const { return mExposure; }
@@ -182,6 +185,7 @@ private:
   void hazeClouds(const glm::dvec3& eye);
   void hazeGround(const glm::dvec3& eye);
   void streamClouds(const glm::dvec3& eye);
+  void fadeClouds();
   void rebase(const cloudlayer::RenderRebase& rebase);
   void placeGround();
   /// The scene's sun and moon (its origin's ENU) carried into the current render frame.
@@ -206,6 +210,8 @@ private:
     cloudlayer::OrientedBox bounds; // render frame
     cloudlayer::EyeScatteringSettings applied; // the air it was last given
     bool airApplied = false;
+    double fade = 1.0;    // nextStreamFade: entering clouds fade in, leaving ones out
+    bool leaving = false; // dropped by the streaming; removed when faded out
   };
 
   cloudlayer::Scene mScene;
@@ -222,6 +228,8 @@ private:
   std::size_t mCloudsDropped = 0;
   std::size_t mPeakClouds = 0;
   double mStreamMs = 0.0;
+  double mMaxStreamMs = 0.0;
+  int mStreamUpdates = 0;
   double mRebaseMs = 0.0;
   double mGroundHalfM = 0.0;
   cloudlayer::SceneSun mSceneSun; // the scene origin's ENU

@@ -311,6 +311,8 @@ int runCommand(const Args& args)
   json["clouds_added"] = scene.cloudsAdded();
   json["clouds_dropped"] = scene.cloudsDropped();
   json["rebases"] = scene.rebaseCount();
+  json["cloud_stream_ms_max"] = scene.maxStreamMs();
+  json["rebase_ms_last"] = scene.lastRebaseMs();
   json["particles"] = scene.particleCount();
   json["sun_elevation_deg"] = scene.sunElevationDeg();
   json["exposure"] = scene.exposure();

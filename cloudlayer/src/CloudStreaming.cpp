@@ -10,6 +10,25 @@
 namespace cloudlayer
 {
 
+double nextStreamFade(double fade, bool leaving, int fadeFrames)
+{
+  if (fadeFrames < 1)
+  {
+    throw InputError("cloud streaming: fade frames: expected at least 1, found " +
+      std::to_string(fadeFrames));
+  }
+  if (!(fade >= 0.0 && fade <= 1.0))
+  {
+    throw InputError(
+      "cloud streaming: fade: expected a value in [0, 1], found " + std::to_string(fade));
+  }
+  const double step = 1.0 / double(fadeFrames);
+  const double next = leaving ? fade - step : fade + step;
+  // Snapped at the ends so that fadeFrames steps reach them despite the rounding of the sum.
+  constexpr double SNAP = 1e-9;
+  return next >= 1.0 - SNAP ? 1.0 : next <= SNAP ? 0.0 : next;
+}
+
 CloudKey cloudKey(const SceneCloud& cloud)
 {
   return CloudKey{ cloud.layer, cloud.cloud.cellId };

@@ -208,9 +208,15 @@ std::vector<ShadedCloud> shadeSceneClouds(const std::vector<SceneCloud>& clouds,
   const FloatingOrigin& origin,
   const SceneSun& sun,
   const SceneCloudBudget& budget,
-  const PhaseFunction& phase)
+  const PhaseFunction& phase,
+  std::size_t shadeFrom)
 {
   validateSceneCloudBudget(budget);
+  if (shadeFrom > clouds.size())
+  {
+    throw InputError("scene clouds: shade from cloud " + std::to_string(shadeFrom) +
+      ": expected at most " + std::to_string(clouds.size()));
+  }
   std::vector<CloudInstance> instances;
   instances.reserve(clouds.size());
   for (const SceneCloud& c : clouds)
@@ -218,8 +224,8 @@ std::vector<ShadedCloud> shadeSceneClouds(const std::vector<SceneCloud>& clouds,
     instances.push_back(makeCloudInstance(c.cloud, origin, budget.particlesPerCloud));
   }
   std::vector<ShadedCloud> out;
-  out.reserve(clouds.size());
-  if (clouds.empty())
+  out.reserve(clouds.size() - shadeFrom);
+  if (clouds.size() == shadeFrom)
   {
     return out;
   }
@@ -228,7 +234,7 @@ std::vector<ShadedCloud> shadeSceneClouds(const std::vector<SceneCloud>& clouds,
   const CloudLight reference = lightForCloud(
     sun.sunDir, sun.moonDir, sun.moonIlluminatedFraction, clouds.front().cloud.position.heightM);
   const CloudShadowMap shadows(instances, reference.directionToLight);
-  for (std::size_t i = 0; i < clouds.size(); ++i)
+  for (std::size_t i = shadeFrom; i < clouds.size(); ++i)
   {
     ShadedCloud shaded;
     shaded.source = clouds[i];

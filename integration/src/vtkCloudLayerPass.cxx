@@ -86,6 +86,7 @@ struct LayerCloud
   cloudlayer::CloudDrawMode mode = cloudlayer::CloudDrawMode::Impostor;
   bool modeKnown = false;
   double switchTime = -1.0e9; // pass clock (s) of the last switch
+  float fade = 1.0f;          // SetCloudFade: both forms' weights scaled by it
 };
 
 // A splat run's kept order (clouds drawn as splats next to each other in the back-to-front
@@ -810,6 +811,11 @@ void vtkCloudLayerPass::Render(const vtkRenderState* s)
         c.switchTime = in.clock;
       }
     }
+    for (DrawItem& item : items) // clouds fading in or out (SetCloudFade)
+    {
+      item.splatWeight *= in.clouds[item.cloud].fade;
+      item.impostorWeight *= in.clouds[item.cloud].fade;
+    }
     std::sort(items.begin(), items.end(), [](const DrawItem& a, const DrawItem& b) {
       return a.distance > b.distance || (a.distance == b.distance && a.cloud < b.cloud);
     });
@@ -1253,4 +1259,26 @@ void vtkCloudLayerPass::RemoveCloud(int index)
   in.clouds.erase(in.clouds.begin() + index);
   in.runOrders.clear();
   this->Modified();
+}
+
+void vtkCloudLayerPass::SetCloudFade(int index, double fade)
+{
+  Internals& in = *this->Internal;
+  in.checkIndex(index);
+  if (!(fade >= 0.0 && fade <= 1.0))
+  {
+    throw cloudlayer::InputError("cloud layer: cloud " + std::to_string(index) +
+      ": fade: expected a value in [0, 1], found " + std::to_string(fade));
+  }
+  if (in.clouds[std::size_t(index)].fade != float(fade))
+  {
+    in.clouds[std::size_t(index)].fade = float(fade);
+    this->Modified();
+  }
+}
+
+double vtkCloudLayerPass::GetCloudFade(int index) const
+{
+  this->Internal->checkIndex(index);
+  return this->Internal->clouds[std::size_t(index)].fade;
 }

@@ -1087,6 +1087,29 @@ TEST(CloudLayerPass, RebaseKeepsTheImpostorsAndThePictureRemoveCloudKeepsTheOthe
   EXPECT_EQ(scene.clouds->GetCounters().impostors_drawn, 1u);
   EXPECT_EQ(scene.clouds->GetNumberOfTextures(), textures); // the freed one stays pooled
   EXPECT_THROW(scene.clouds->RemoveCloud(1), cloudlayer::InputError);
+
+  // SetCloudFade (streamed clouds): 0 draws nothing, 0.5 half of the (premultiplied, on black)
+  // picture: mean within 3 % of half (8-bit rounding of the quad's colour), nothing captured.
+  const gltest::Image full = scene.render();
+  scene.clouds->SetCloudFade(0, 0.0);
+  const gltest::Image none = scene.render();
+  EXPECT_EQ(scene.clouds->GetCounters().impostors_drawn, 0u);
+  scene.clouds->SetCloudFade(0, 0.5);
+  const gltest::Image half = scene.render();
+  EXPECT_EQ(scene.clouds->GetCounters().impostors_regenerated, 0u);
+  const auto meanOf = [](const gltest::Image& im) {
+    double sum = 0.0;
+    for (const std::uint8_t v : im.rgb)
+    {
+      sum += v;
+    }
+    return sum / double(im.rgb.size());
+  };
+  std::cout << "fade: full " << meanOf(full) << ", half " << meanOf(half) << ", none "
+            << meanOf(none) << "\n";
+  EXPECT_EQ(meanOf(none), 0.0);
+  EXPECT_NEAR(meanOf(half), 0.5 * meanOf(full), 0.03 * 0.5 * meanOf(full));
+  EXPECT_THROW(scene.clouds->SetCloudFade(0, 1.5), cloudlayer::InputError);
 }
 
 int main(int argc, char** argv)

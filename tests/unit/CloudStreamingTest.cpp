@@ -206,3 +206,24 @@ TEST(CloudStreaming, BadKeepFactorOrBudgetIsRefused)
   none.maxClouds = 0;
   EXPECT_THROW(streamSceneClouds(fields, at, 0.0, none, {}), InputError);
 }
+
+// Fades: 30 frames from 0 to 1 while held, 30 back to 0 while leaving, clamped at both ends.
+TEST(CloudStreaming, FadesRampOverTheFadeFramesAndClamp)
+{
+  double fade = 0.0;
+  int frames = 0;
+  while (fade < 1.0)
+  {
+    fade = nextStreamFade(fade, false);
+    ++frames;
+    ASSERT_LE(frames, 100);
+  }
+  EXPECT_EQ(frames, DEFAULT_STREAM_FADE_FRAMES);
+  EXPECT_EQ(nextStreamFade(1.0, false), 1.0);
+  EXPECT_NEAR(nextStreamFade(1.0, true), 1.0 - 1.0 / DEFAULT_STREAM_FADE_FRAMES, 1e-15);
+  EXPECT_EQ(nextStreamFade(0.01, true), 0.0);
+  EXPECT_EQ(nextStreamFade(0.5, false, 1), 1.0);
+  EXPECT_THROW(nextStreamFade(0.5, false, 0), InputError);
+  EXPECT_THROW(nextStreamFade(1.5, false), InputError);
+  EXPECT_THROW(nextStreamFade(std::nan(""), false), InputError);
+}

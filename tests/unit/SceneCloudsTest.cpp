@@ -260,3 +260,39 @@ TEST(SceneClouds, ShadingUsesTheBudgetAndTheLightAtEachCloud)
 }
 
 } // namespace
+
+// shadeFrom (cloud streaming): the clouds after it come out exactly as the full call shades them
+// (the ones before still cast their shadows: same transmittance, same I_k), the ones before are
+// not returned; past the end is refused, at the end gives none.
+TEST(SceneClouds, ShadingFromAnIndexMatchesTheFullCallsTail)
+{
+  const auto fields = denseField();
+  SceneCloudBudget budget;
+  budget.drawRadiusM = 6000.0;
+  budget.maxClouds = 5;
+  budget.particlesPerCloud = 60;
+  const auto chosen =
+    selectSceneClouds(fields, { { ORIGIN.latitudeDeg, ORIGIN.longitudeDeg, 1500.0 } }, 0.0, budget);
+  ASSERT_EQ(chosen.size(), 5u);
+  const FloatingOrigin origin(ORIGIN);
+  SceneSun sun;
+  sun.sunDir = glm::normalize(glm::dvec3(0.6, -0.2, 0.3)); // low: clouds shade each other
+  const auto all = shadeSceneClouds(chosen, origin, sun, budget);
+  const auto tail =
+    shadeSceneClouds(chosen, origin, sun, budget, PhaseFunction::cloudDroplets(), 3);
+  ASSERT_EQ(tail.size(), 2u);
+  for (std::size_t i = 0; i < tail.size(); ++i)
+  {
+    EXPECT_EQ(tail[i].source.cloud.cellId, all[3 + i].source.cloud.cellId);
+    EXPECT_DOUBLE_EQ(tail[i].transmittance, all[3 + i].transmittance);
+    ASSERT_EQ(tail[i].incident.size(), all[3 + i].incident.size());
+    for (std::size_t k = 0; k < tail[i].incident.size(); ++k)
+    {
+      EXPECT_EQ(tail[i].incident[k], all[3 + i].incident[k]);
+    }
+  }
+  EXPECT_TRUE(
+    shadeSceneClouds(chosen, origin, sun, budget, PhaseFunction::cloudDroplets(), 5).empty());
+  EXPECT_THROW(shadeSceneClouds(chosen, origin, sun, budget, PhaseFunction::cloudDroplets(), 6),
+    InputError);
+}

@@ -5,7 +5,8 @@
 // enter, clouds beyond the keep radius (a little larger, so that a cloud at the edge does not
 // come and go with every step) leave, and the nearest budget.maxClouds of them are held. A
 // cloud is its field's cell (CloudField.h: seeded per cell), so a cell that enters again gives
-// the same cloud.
+// the same cloud. Entering and leaving clouds fade in and out over DEFAULT_STREAM_FADE_FRAMES
+// frames (nextStreamFade), so that the picture does not pop.
 #include <compare>
 #include <cstddef>
 #include <cstdint>
@@ -24,6 +25,16 @@ inline constexpr double DEFAULT_KEEP_RADIUS_FACTOR = 1.25;
 /// How far (metres) the aircraft moves between two streaming updates, by default: a tenth of
 /// the default draw radius, so a cloud enters within 1.5 km of the radius.
 inline constexpr double DEFAULT_STREAM_STEP_M = 1500.0;
+
+/// Frames over which a streamed cloud fades in when it enters and out when it leaves (1 s at
+/// 30 frames a second): a cloud that appears or vanishes at once is a pop the eye catches.
+inline constexpr int DEFAULT_STREAM_FADE_FRAMES = 30;
+
+/// The fade of a streamed cloud one frame later: up by 1 / fadeFrames while it is held, down
+/// while it is leaving, clamped to [0, 1] (within 1e-9 of an end: that end, so that fadeFrames
+/// steps reach it; a leaving cloud at 0 is removed). Throws InputError
+/// for fadeFrames < 1 or a fade outside [0, 1].
+double nextStreamFade(double fade, bool leaving, int fadeFrames = DEFAULT_STREAM_FADE_FRAMES);
 
 /// A cloud's identity in a scene: its layer (index into the fields) and its cell.
 struct CloudKey

@@ -116,11 +116,16 @@ EyeScatteringSettings sceneEyeSettings(
 
 /// Builds (budget.particlesPerCloud particles each), lights and shades `clouds` in `origin`'s
 /// render frame. The directions of `sun` are taken as the render frame's (the curvature over a
-/// draw radius of 15 km turns them by 0.13 degrees). Throws InputError as the steps do.
+/// draw radius of 15 km turns them by 0.13 degrees). With `shadeFrom` > 0 the clouds before it
+/// only cast their shadows (CloudShadowMap) on the others and are not returned: the result holds
+/// clouds[shadeFrom..], each shaded as the full call would shade it (cloud streaming adds clouds
+/// next to ones already shaded). Throws InputError as the steps do, and for shadeFrom past the
+/// end.
 std::vector<ShadedCloud> shadeSceneClouds(const std::vector<SceneCloud>& clouds,
   const FloatingOrigin& origin,
   const SceneSun& sun,
   const SceneCloudBudget& budget,
-  const PhaseFunction& phase = PhaseFunction::cloudDroplets());
+  const PhaseFunction& phase = PhaseFunction::cloudDroplets(),
+  std::size_t shadeFrom = 0);
 
 } // namespace cloudlayer

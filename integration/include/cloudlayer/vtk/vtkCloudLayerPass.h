@@ -118,6 +118,11 @@ public:
   /// Removes cloud `index` (its impostor texture goes back to the pool); the clouds after it
   /// move down one index. Throws cloudlayer::InputError for a bad index.
   void RemoveCloud(int index);
+  /// Scales cloud `index`'s drawing (impostor and splats, opacity and colour together) by `fade`
+  /// in [0, 1] (default 1): streamed clouds fade in and out (CloudStreaming.h). Nothing is
+  /// captured again. Throws cloudlayer::InputError for a bad index or a fade outside [0, 1].
+  void SetCloudFade(int index, double fade);
+  double GetCloudFade(int index) const;
 
   /// What the last Render did (CONTRACTS.md §7).
   cloudlayer::CloudPassCounters GetCounters() const;
