@@ -451,6 +451,16 @@ void FlownScene::update(double simTimeS)
   placeCamera(poseAt(simTimeS));
 }
 
+std::optional<cloudlayer::RenderRebase> FlownScene::recentreAround(const glm::dvec3& eyeRenderM)
+{
+  const auto r = mOrigin->update(mOrigin->frame().enuToEcef(eyeRenderM));
+  if (r)
+  {
+    rebase(*r);
+  }
+  return r;
+}
+
 void FlownScene::placeCamera(const CameraPose& pose)
 {
   mEye = pose.position;

@@ -110,6 +110,11 @@ public:
   /// The scene's camera (fixed, or on the path) at `simTimeS`; may re-centre a path's render
   /// frame as update() does.
   CameraPose cameraPose(double simTimeS) const { return poseAt(simTimeS); }
+  /// Re-centres the render frame when `eyeRenderM` (render frame, metres) is further than the
+  /// re-centre distance from its origin, carrying every actor into the new frame; returns the
+  /// old-to-new transform then, for a caller that keeps positions in render coordinates (a
+  /// free-flying camera: carry it before placeCamera). update() does this for the path.
+  std::optional<cloudlayer::RenderRebase> recentreAround(const glm::dvec3& eyeRenderM);
   /// Puts the camera at `pose` (a free-flying camera's), hazing for it as update() does, with
   /// update()'s view angle and clipping range.
   void placeCamera(const CameraPose& pose);

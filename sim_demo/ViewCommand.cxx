@@ -253,6 +253,13 @@ public:
       mCamera = cloudlayer::stepFreeFlight(mCamera, input, dt, mSettings);
     }
     mDrag[0] = mDrag[1] = 0;
+    // Far from the render origin: the scene re-centres, and the camera is carried with it.
+    if (const auto r = mScene.recentreAround(mCamera.positionM))
+    {
+      mCamera = cloudlayer::freeFlightFromPose(r->applyToPoint(mCamera.positionM),
+        r->applyToDirection(cloudlayer::freeFlightForward(mCamera)),
+        r->applyToDirection(cloudlayer::freeFlightUp(mCamera)), mCamera.speedMps);
+    }
     mScene.placeCamera({ mCamera.positionM, cloudlayer::freeFlightForward(mCamera),
       cloudlayer::freeFlightUp(mCamera) });
 
