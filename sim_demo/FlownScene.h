@@ -10,6 +10,14 @@
 // rendered frame (FrameMetering.h), starting from ToneMapping.h's autoExposure for the light at
 // the camera.
 //
+// Clouds are streamed around the camera (CloudStreaming.h): each DEFAULT_STREAM_STEP_M of travel
+// the cells entering the draw radius are built and shaded, those leaving the keep radius are
+// dropped. A flown path re-centres the render frame (FloatingOrigin.h, pinned at the ground's
+// height so that z stays the height above the ground) every recentreDistanceM; every actor is
+// carried into the new frame (clouds by vtkCloudLayerPass::RebaseClouds, keeping their
+// impostors; the objects; the ground, which lies on the ellipsoid so that it is the same surface
+// in every frame; the sun and moon of the sky), so the picture does not jump.
+//
 // Lighting is computed at the scene's UTC start (the sun moves 0.25 degrees a minute of
 // simulated time; the default runs fly 10 s), or again for another time by relight() (`sim_demo
 // view`'s time-of-day keys); the clouds are placed at the field's time 0 (they do not drift).
@@ -33,6 +41,7 @@
 #include "cloudlayer/AerialPerspective.h"
 #include "cloudlayer/Cloud.h"
 #include "cloudlayer/CloudLight.h"
+#include "cloudlayer/CloudStreaming.h"
 #include "cloudlayer/FlightPath.h"
 #include "cloudlayer/FlightSegments.h"
 #include "cloudlayer/FloatingOrigin.h"
@@ -60,8 +69,8 @@ struct FlownSceneOptions
   /// scattering orders and the sky's ambient are drawn by the eye pass (sceneEyeSettings), so no
   /// by-eye gain is needed.
   double cloudGain = 1.0;
-  /// Seconds of the scene that are flown (a run of fewer frames than the scene's duration): the
-  /// clouds are chosen along that part of the path only. Unset: the scene's duration.
+  /// Seconds of the scene that are flown (a run of fewer frames than the scene's duration).
+  /// Kept for callers; the clouds are streamed around the camera (CloudStreaming.h) instead.
   std::optional<double> flownSpanS;
   /// Meter the exposure from rendered frames (FrameMetering.h; two renders at construction).
   /// Off: autoExposure alone (the light at the camera), as before the sky work.
@@ -70,6 +79,11 @@ struct FlownSceneOptions
   /// pass's defaults): auto (impostors, splats near and in clouds), splats (every cloud as
   /// splats, the reference) or impostors.
   cloudlayer::CloudPassMode cloudMode = cloudlayer::CloudPassMode::Auto;
+  /// Distance (metres) from the render origin beyond which a flown path re-centres it
+  /// (FloatingOrigin.h; in (0, MAX_RECENTRE_DISTANCE_M]): float spacing at 20 km is 2 mm.
+  double recentreDistanceM = 20000.0;
+  /// Travel (metres) between two streaming updates of the clouds (> 0).
+  double streamStepM = cloudlayer::DEFAULT_STREAM_STEP_M;
 };
 
 /// The frame is linear (exposure x radiance, clamped, as vtkCloudLayerPass composites it); the
@@ -97,6 +111,11 @@ public:
   /// The scene's camera (fixed, or on the path) at `simTimeS`; may re-centre a path's render
   /// frame as update() does.
   CameraPose cameraPose(double simTimeS) const { return poseAt(simTimeS); }
+  /// Re-centres the render frame when `eyeRenderM` (render frame, metres) is further than the
+  /// re-centre distance from its origin, carrying every actor into the new frame; returns the
+  /// old-to-new transform then, for a caller that keeps positions in render coordinates (a
+  /// free-flying camera: carry it before placeCamera). update() does this for the path.
+  std::optional<cloudlayer::RenderRebase> recentreAround(const glm::dvec3& eyeRenderM);
   /// Puts the camera at `pose` (a free-flying camera's), hazing for it as update() does, with
   /// update()'s view angle and clipping range.
   void placeCamera(const CameraPose& pose);
@@ -139,7 +158,21 @@ public:
 
   vtkCloudLayerPass* clouds() const { return mClouds; }
   vtkRenderer* renderer() const { return mRenderer; }
-  std::size_t cloudCount() const { return mShaded; }
+  /// Clouds in the pass (held, and leaving ones still fading out).
+  std::size_t cloudCount() const { return mHeld.size(); }
+  /// How often the render frame re-centred, and the clouds streamed so far.
+  std::uint64_t rebaseCount() const { return mOrigin->rebaseCount(); }
+  std::size_t cloudsAdded() const { return mCloudsAdded; }
+  std::size_t cloudsDropped() const { return mCloudsDropped; }
+  /// The most clouds held at once so far.
+  std::size_t peakCloudCount() const { return mPeakClouds; }
+  /// Wall time (ms) of the last streaming update that built clouds, and of the last re-centre.
+  double lastStreamMs() const { return mStreamMs; }
+  /// The slowest streaming update after the first (the first is part of the construction).
+  double maxStreamMs() const { return mMaxStreamMs; }
+  double lastRebaseMs() const { return mRebaseMs; }
+  /// The held clouds' keys (CloudStreaming.h), in the pass's order, without the ones fading out.
+  std::vector<cloudlayer::CloudKey> heldCloudKeys() const;
   std::size_t particleCount() const;
   double exposure() const { return mExposure; }
   /// autoExposure for the light at the camera (times exposureScale): the metering's start.
@@ -155,9 +188,14 @@ private:
   using Pose = CameraPose;
   Pose poseAt(double simTimeS) const;
   void addClouds();
-  void addShadedCloud(const cloudlayer::ShadedCloud& cloud, std::size_t shadedIndex);
   void hazeClouds(const glm::dvec3& eye);
   void hazeGround(const glm::dvec3& eye);
+  void streamClouds(const glm::dvec3& eye);
+  void fadeClouds();
+  void rebase(const cloudlayer::RenderRebase& rebase);
+  void placeGround();
+  /// The scene's sun and moon (its origin's ENU) carried into the current render frame.
+  cloudlayer::SceneSun sunInRenderFrame() const;
 
   struct HazedObject
   {
@@ -165,6 +203,21 @@ private:
     glm::dvec3 albedo;
     glm::dvec3 centre;
     cloudlayer::AerialPerspective air;
+    vtkSmartPointer<vtkActor> actor;
+    glm::dmat3 rotation{ 1.0 }; // object axes in the render frame
+  };
+
+  // A cloud the scene holds (the pass's cloud of the same index while clouds are visible).
+  struct HeldCloud
+  {
+    cloudlayer::CloudKey key;
+    cloudlayer::ShadedCloud shaded; // particles in its own frame, at originM
+    glm::dvec3 originM{ 0.0 };      // render frame
+    cloudlayer::OrientedBox bounds; // render frame
+    cloudlayer::EyeScatteringSettings applied; // the air it was last given
+    bool airApplied = false;
+    double fade = 1.0;    // nextStreamFade: entering clouds fade in, leaving ones out
+    bool leaving = false; // dropped by the streaming; removed when faded out
   };
 
   cloudlayer::Scene mScene;
@@ -176,18 +229,19 @@ private:
   // Depth partitions around the renderer's steps: the far plane reaches past 100 km with a 1 m
   // near plane (vtkDepthPartitionPass.h).
   vtkSmartPointer<vtkDepthPartitionPass> mDepth;
-  std::vector<cloudlayer::OrientedBox> mBounds;
-  std::vector<cloudlayer::EyeScatteringSettings> mCloudEyes; // as shaded, before the air
-  // Per cloud of the pass (a sheet's tiles are several): the shaded cloud it came from and the
-  // centre its air is taken to (hazeClouds).
-  struct PassCloud
-  {
-    std::size_t shaded = 0;
-    glm::dvec3 centre{ 0.0 };
-  };
-  std::vector<PassCloud> mPassClouds;
-  // The air each cloud of the pass was last given (AirRefreshRule.h); empty: none yet.
-  std::vector<cloudlayer::EyeScatteringSettings> mAppliedEyes;
+  std::vector<HeldCloud> mHeld;
+  std::vector<cloudlayer::CloudField> mFields;
+  glm::dvec3 mStreamedFrom{ std::nan(""), 0.0, 0.0 }; // ECEF of the last streaming update
+  double mStreamStepM = cloudlayer::DEFAULT_STREAM_STEP_M;
+  std::size_t mCloudsAdded = 0;
+  std::size_t mCloudsDropped = 0;
+  std::size_t mPeakClouds = 0;
+  double mStreamMs = 0.0;
+  double mMaxStreamMs = 0.0;
+  int mStreamUpdates = 0;
+  double mRebaseMs = 0.0;
+  double mGroundHalfM = 0.0;
+  cloudlayer::SceneSun mSceneSun; // the scene origin's ENU
   cloudlayer::SkyDomeLights mLights;
   cloudlayer::CloudLight mLightAtCamera;
   std::unique_ptr<cloudlayer::SkyDome> mDome;
@@ -203,16 +257,11 @@ private:
   double mLightExposure = 1.0;
   double mSkyTableMs = 0.0;
   double mSkyFacesMs = 0.0;
-  std::size_t mShaded = 0;
   double mExposure = 1.0;
   double mSunElevationDeg = 0.0;
   double mFarM = 30000.0;
   std::string mLightSource;
-  // Lighting inputs kept for relight().
-  std::vector<cloudlayer::SceneCloud> mChosen;
-  std::vector<cloudlayer::ShadedCloud> mShadedClouds;
   cloudlayer::SceneCloudBudget mBudget;
-  std::unique_ptr<cloudlayer::FloatingOrigin> mShadeOrigin;
   vtkSmartPointer<vtkLight> mLight;
   cloudlayer::UtcTime mUtc;
   glm::dvec3 mLitSunDir{ 0.0, 0.0, 1.0 };

@@ -42,6 +42,7 @@
 #include "cloudlayer/ImpostorExposure.h"
 #include "cloudlayer/ImpostorPool.h"
 #include "cloudlayer/ImpostorRule.h"
+#include "cloudlayer/CloudRebase.h"
 #include "cloudlayer/NearSplatFade.h"
 #include "cloudlayer/SplatInstances.h"
 #include "cloudlayer/SplitImpostor.h"
@@ -94,6 +95,7 @@ struct LayerCloud
   cloudlayer::CloudDrawMode mode = cloudlayer::CloudDrawMode::Impostor;
   bool modeKnown = false;
   double switchTime = -1.0e9; // pass clock (s) of the last switch
+  float fade = 1.0f;          // SetCloudFade: both forms' weights scaled by it
 };
 
 // A splat run's kept order (clouds drawn as splats next to each other in the back-to-front
@@ -1271,6 +1273,11 @@ void vtkCloudLayerPass::Render(const vtkRenderState* s)
         c.switchTime = in.clock;
       }
     }
+    for (DrawItem& item : items) // clouds fading in or out (SetCloudFade)
+    {
+      item.splatWeight *= in.clouds[item.cloud].fade;
+      item.impostorWeight *= in.clouds[item.cloud].fade;
+    }
     std::sort(items.begin(), items.end(), [](const DrawItem& a, const DrawItem& b) {
       return a.distance > b.distance || (a.distance == b.distance && a.cloud < b.cloud);
     });
@@ -1817,4 +1824,85 @@ void vtkCloudLayerPass::Render(const vtkRenderState* s)
   counters.cloud_pass_ms += msSince(start);
   in.counters = counters;
   vtkOpenGLCheckErrorMacro("failed after Render");
+}
+
+void vtkCloudLayerPass::RebaseClouds(const cloudlayer::RenderRebase& rebase)
+{
+  Internals& in = *this->Internal;
+  if (!in.sheets.empty())
+  {
+    throw cloudlayer::InputError("vtkCloudLayerPass::RebaseClouds: the pass holds " +
+      std::to_string(in.sheets.size()) + " sheet(s); rebasing sheets is not supported");
+  }
+  in.resetFarField();
+  in.split.forget();
+  for (LayerCloud& c : in.clouds)
+  {
+    c.particles = cloudlayer::rebaseParticles(c.particles, rebase);
+    c.originM = rebase.applyToPoint(c.originM);
+    c.directionToSun = rebase.applyToDirection(c.directionToSun);
+    c.boundsWorld = cloudlayer::rebaseBox(c.boundsWorld, rebase);
+    c.centreWorld = rebase.applyToPoint(c.centreWorld);
+    for (std::size_t k = 0; k < c.particles.size(); ++k)
+    {
+      c.centresWorld[k] =
+        cloudlayer::makeSplatInstance(c.particles, k, glm::vec3(0.0f), c.originM).centre;
+    }
+    if (c.capture)
+    {
+      c.capture = cloudlayer::rebaseCapture(*c.capture, rebase);
+    }
+    c.quad.centre = rebase.applyToPoint(c.quad.centre);
+    c.quad.right = rebase.applyToDirection(c.quad.right);
+    c.quad.up = rebase.applyToDirection(c.quad.up);
+  }
+  // The kept orders stay right: the same particles, seen from the same (carried) viewpoint.
+  for (auto& [run, kept] : in.runOrders)
+  {
+    (void)run;
+    kept.viewpoint.eye = rebase.applyToPoint(kept.viewpoint.eye);
+    kept.viewpoint.viewDirection = rebase.applyToDirection(kept.viewpoint.viewDirection);
+  }
+  this->Modified();
+}
+
+void vtkCloudLayerPass::RemoveCloud(int index)
+{
+  Internals& in = *this->Internal;
+  in.checkIndex(index);
+  if (!in.sheets.empty())
+  {
+    throw cloudlayer::InputError("vtkCloudLayerPass::RemoveCloud: the pass holds " +
+      std::to_string(in.sheets.size()) + " sheet(s), whose tiles' indices would move");
+  }
+  in.resetFarField();
+  in.split.forget();
+  // Its GL texture stays with its handle on the pool's free list.
+  in.pool.removeCloud(std::size_t(index));
+  in.particleCount -= in.clouds[std::size_t(index)].particles.size();
+  in.clouds.erase(in.clouds.begin() + index);
+  in.runOrders.clear();
+  this->Modified();
+}
+
+void vtkCloudLayerPass::SetCloudFade(int index, double fade)
+{
+  Internals& in = *this->Internal;
+  in.checkIndex(index);
+  if (!(fade >= 0.0 && fade <= 1.0))
+  {
+    throw cloudlayer::InputError("cloud layer: cloud " + std::to_string(index) +
+      ": fade: expected a value in [0, 1], found " + std::to_string(fade));
+  }
+  if (in.clouds[std::size_t(index)].fade != float(fade))
+  {
+    in.clouds[std::size_t(index)].fade = float(fade);
+    this->Modified();
+  }
+}
+
+double vtkCloudLayerPass::GetCloudFade(int index) const
+{
+  this->Internal->checkIndex(index);
+  return this->Internal->clouds[std::size_t(index)].fade;
 }

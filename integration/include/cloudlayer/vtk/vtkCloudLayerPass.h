@@ -57,6 +57,7 @@
 #include "cloudlayer/DepthPartitions.h"
 #include "cloudlayer/CloudSheetTiles.h"
 #include "cloudlayer/EyeScattering.h"
+#include "cloudlayer/FloatingOrigin.h"
 #include "cloudlayer/PhaseFunction.h"
 #include "cloudlayer/SplatOrder.h"
 
@@ -125,6 +126,24 @@ public:
   vtkSetClampMacro(FrameSeconds, double, 0.0, 10.0);
   vtkGetMacro(FrameSeconds, double);
   ///@}
+
+  /// The floating origin re-centred (FloatingOrigin.h): carries every cloud into the new render
+  /// frame (its particles turned about its origin, the origin, sun direction and bounds moved;
+  /// CloudRebase.h). Impostors stay valid (their capture records and quads are carried too:
+  /// nothing moved in the world), and so are the kept particle orders. The far field is laid out
+  /// afresh around the eye (its sectors captured again) and split pairs are captured again.
+  /// Throws cloudlayer::InputError while the pass holds sheets (AddSheet: their bands are not
+  /// carried yet).
+  void RebaseClouds(const cloudlayer::RenderRebase& rebase);
+  /// Removes cloud `index` (its impostor texture goes back to the pool); the clouds after it
+  /// move down one index. Throws cloudlayer::InputError for a bad index, or while the pass holds
+  /// sheets (their tiles' indices would move).
+  void RemoveCloud(int index);
+  /// Scales cloud `index`'s drawing (impostor and splats, opacity and colour together) by `fade`
+  /// in [0, 1] (default 1): streamed clouds fade in and out (CloudStreaming.h). Nothing is
+  /// captured again. Throws cloudlayer::InputError for a bad index or a fade outside [0, 1].
+  void SetCloudFade(int index, double fade);
+  double GetCloudFade(int index) const;
 
   /// What the last Render did (CONTRACTS.md §7).
   cloudlayer::CloudPassCounters GetCounters() const;
