@@ -102,6 +102,7 @@ void validateCloudPassSettings(const CloudPassSettings& s)
   {
     bad("outOfViewFrames", "an integer in [1, 1000000]", std::to_string(s.outOfViewFrames));
   }
+  checkRange("impostorReplaceFadeSeconds", s.impostorReplaceFadeSeconds, 0.0, 10.0, false);
 }
 
 } // namespace cloudlayer

@@ -77,7 +77,7 @@ std::optional<ImpostorPool::Grant> ImpostorPool::acquire(
   // A free texture of that size?
   for (Texture& t : this->textures)
   {
-    if (!t.owner && t.resolution == resolution)
+    if (t.isFree() && t.resolution == resolution)
     {
       this->release(cloud);
       t.owner = cloud;
@@ -92,7 +92,7 @@ std::optional<ImpostorPool::Grant> ImpostorPool::acquire(
   std::uint64_t freeable = 0;
   for (const Texture& t : this->textures)
   {
-    if (!t.owner || *t.owner == cloud || t.lastUsed < frame)
+    if (t.isFree() || (t.owner && (*t.owner == cloud || t.lastUsed < frame)))
     {
       freeable += impostorTextureBytes(t.resolution);
     }
@@ -111,7 +111,7 @@ std::optional<ImpostorPool::Grant> ImpostorPool::acquire(
     for (std::size_t i = 0; i < this->textures.size(); ++i)
     {
       const Texture& t = this->textures[i];
-      if (!t.owner && (!victim || t.resolution > this->textures[*victim].resolution))
+      if (t.isFree() && (!victim || t.resolution > this->textures[*victim].resolution))
       {
         victim = i;
       }
@@ -216,7 +216,58 @@ std::vector<ImpostorPool::Handle> ImpostorPool::clear()
 std::size_t ImpostorPool::freeCount() const
 {
   return std::size_t(std::count_if(
-    this->textures.begin(), this->textures.end(), [](const Texture& t) { return !t.owner; }));
+    this->textures.begin(), this->textures.end(), [](const Texture& t) { return t.isFree(); }));
+}
+
+bool ImpostorPool::fitsWithoutEviction(int resolution) const
+{
+  if (resolution < 1)
+  {
+    throw InputError(
+      "impostor pool: resolution: expected >= 1, found " + std::to_string(resolution));
+  }
+  std::uint64_t kept = 0;
+  for (const Texture& t : this->textures)
+  {
+    if (t.isFree() && t.resolution == resolution)
+    {
+      return true;
+    }
+    if (!t.isFree())
+    {
+      kept += impostorTextureBytes(t.resolution);
+    }
+  }
+  return kept + impostorTextureBytes(resolution) <= this->cap;
+}
+
+std::optional<ImpostorPool::Handle> ImpostorPool::detach(std::size_t cloud)
+{
+  Texture* t = this->find(cloud);
+  if (!t)
+  {
+    return std::nullopt;
+  }
+  t->owner.reset();
+  t->detached = true;
+  return t->handle;
+}
+
+void ImpostorPool::releaseDetached(Handle handle)
+{
+  for (Texture& t : this->textures)
+  {
+    if (t.handle == handle)
+    {
+      t.detached = false;
+    }
+  }
+}
+
+std::size_t ImpostorPool::detachedCount() const
+{
+  return std::size_t(std::count_if(
+    this->textures.begin(), this->textures.end(), [](const Texture& t) { return t.detached; }));
 }
 
 } // namespace cloudlayer

@@ -64,6 +64,8 @@ TEST(CloudPassSettings, EachBadSettingIsNamed)
     { [](CloudPassSettings& s) { s.nearOffscreenScale = 0.3; }, "nearOffscreenScale" },
     { [](CloudPassSettings& s) { s.outOfViewFrames = 0; }, "outOfViewFrames" },
     { [](CloudPassSettings& s) { s.mode = CloudPassMode(7); }, "mode" },
+    { [](CloudPassSettings& s) { s.impostorReplaceFadeSeconds = -0.1; }, "impostorReplaceFadeSeconds" },
+    { [](CloudPassSettings& s) { s.impostorReplaceFadeSeconds = std::nan(""); }, "impostorReplaceFadeSeconds" },
   };
   for (const Case& c : cases)
   {

@@ -96,3 +96,83 @@ TEST(ImpostorPool, OutOfViewCloudsReturnTheirTextures)
   EXPECT_THROW(ImpostorPool(100, 0), InputError);
   EXPECT_THROW(pool.acquire(0, 0, 1), InputError);
 }
+
+TEST(ImpostorPool, ADetachedTextureIsKeptApartUntilReleasedAndNeverEvicted)
+{
+  // Room for exactly two 64^2 textures.
+  ImpostorPool pool(2 * impostorTextureBytes(64), 100);
+  ASSERT_TRUE(pool.acquire(0, 64, 1));
+  EXPECT_TRUE(pool.fitsWithoutEviction(64)); // 1 held + 1 new fit
+  const auto old = pool.detach(0);
+  ASSERT_TRUE(old);
+  EXPECT_FALSE(pool.textureOf(0));
+  EXPECT_EQ(pool.detachedCount(), 1u);
+  EXPECT_EQ(pool.freeCount(), 0u); // detached is not free: acquire must not hand it out
+  const auto fresh = pool.acquire(0, 64, 2);
+  ASSERT_TRUE(fresh);
+  EXPECT_TRUE(fresh->created);
+  EXPECT_NE(fresh->handle, *old);
+  EXPECT_EQ(pool.bytes(), 2 * impostorTextureBytes(64));
+  EXPECT_FALSE(pool.fitsWithoutEviction(64)); // full: held + detached
+  // Another cloud, in a later frame: the held texture of cloud 0 (not used in frame 3) may be
+  // evicted, the detached one never.
+  const auto other = pool.acquire(1, 64, 3);
+  ASSERT_TRUE(other);
+  EXPECT_EQ(other->evicted, (std::vector<std::size_t>{ 0 }));
+  EXPECT_EQ(other->destroyed, (std::vector<ImpostorPool::Handle>{ fresh->handle }));
+  EXPECT_EQ(pool.resolutionOf(*old), 64);
+  EXPECT_LE(pool.bytes(), pool.capBytes());
+  // A third cloud cannot get one: cloud 1 drew this frame, the detached is kept. Nothing changes.
+  EXPECT_FALSE(pool.acquire(2, 64, 3));
+  EXPECT_EQ(pool.detachedCount(), 1u);
+  // Released, it is free: the next acquire of that size reuses it without creating.
+  pool.releaseDetached(*old);
+  EXPECT_EQ(pool.detachedCount(), 0u);
+  EXPECT_EQ(pool.freeCount(), 1u);
+  EXPECT_TRUE(pool.fitsWithoutEviction(64));
+  const auto reused = pool.acquire(2, 64, 3);
+  ASSERT_TRUE(reused);
+  EXPECT_FALSE(reused->created);
+  EXPECT_EQ(reused->handle, *old);
+  EXPECT_FALSE(pool.detach(9)); // holds none
+  EXPECT_THROW(pool.fitsWithoutEviction(0), InputError);
+}
+
+TEST(ImpostorPool, DetachAndReleaseOverManyFadesStaysWithinTheCap)
+{
+  // A replacement fade on every capture (the pass's use): detach when the second texture fits,
+  // release the detached one a few frames later. The pool never grows past the cap, and after
+  // the last release nothing stays detached.
+  const std::uint64_t cap = 5 * impostorTextureBytes(64);
+  ImpostorPool pool(cap, 100);
+  std::vector<std::pair<ImpostorPool::Handle, std::uint64_t>> fading;
+  for (std::uint64_t frame = 1; frame <= 400; ++frame)
+  {
+    const std::size_t cloud = std::size_t(frame * 7 % 6);
+    const int res = 32 << (frame % 2);
+    if (pool.textureOf(cloud) && pool.fitsWithoutEviction(res))
+    {
+      fading.emplace_back(*pool.detach(cloud), frame + 3);
+    }
+    (void)pool.acquire(cloud, res, frame);
+    EXPECT_LE(pool.bytes(), cap) << frame;
+    for (auto it = fading.begin(); it != fading.end();)
+    {
+      if (it->second <= frame)
+      {
+        pool.releaseDetached(it->first);
+        it = fading.erase(it);
+      }
+      else
+      {
+        ++it;
+      }
+    }
+    EXPECT_EQ(pool.detachedCount(), fading.size());
+  }
+  for (const auto& [h, f] : fading)
+  {
+    pool.releaseDetached(h);
+  }
+  EXPECT_EQ(pool.detachedCount(), 0u);
+}

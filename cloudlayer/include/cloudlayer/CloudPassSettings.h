@@ -9,6 +9,7 @@
 
 #include "cloudlayer/CloudDrawMode.h"
 #include "cloudlayer/ImpostorPool.h"
+#include "cloudlayer/ImpostorReplacementFade.h"
 #include "cloudlayer/ImpostorRule.h"
 
 namespace cloudlayer
@@ -64,6 +65,9 @@ struct CloudPassSettings
   /// Frames out of view after which a cloud returns its impostor texture, in [1, 1e6]. Default
   /// 100 (SkyWorks).
   int outOfViewFrames = DEFAULT_OUT_OF_VIEW_FRAMES;
+  /// Cross-fade from a cloud's old impostor to its new capture (seconds), in [0, 10]; 0 = a hard
+  /// switch. Default 0.2 s (ImpostorReplacementFade.h).
+  double impostorReplaceFadeSeconds = DEFAULT_IMPOSTOR_REPLACE_FADE_SECONDS;
 
   DrawModeRule drawModeRule() const { return { this->switchDistanceM, this->hysteresisM }; }
 };

@@ -12,7 +12,12 @@
 //  - A cloud marks its texture used each frame it is drawn (markUsed); one not used for
 //    `outOfViewFrames` frames (SkyWorks: 100) returns its texture to the free list
 //    (releaseOutOfView).
-// The pool's bytes (held and free together) never exceed the cap.
+//  - A cloud whose impostor is being replaced keeps its old texture for the cross-fade
+//    (ImpostorReplacementFade.h): detach takes the texture from the cloud (the cloud's next
+//    acquire gets another one) but keeps it allocated, neither free nor evictable, until
+//    releaseDetached returns it to the free list. fitsWithoutEviction says whether a second
+//    texture can be had without taking another cloud's.
+// The pool's bytes (held, detached and free together) never exceed the cap.
 #include <cstddef>
 #include <cstdint>
 #include <optional>
@@ -60,6 +65,18 @@ public:
   std::vector<std::size_t> releaseOutOfView(std::uint64_t frame);
   /// `cloud` gives its texture back to the free list (no effect if it holds none).
   void release(std::size_t cloud);
+  /// Whether acquire(·, resolution, ·) can be served for a cloud that keeps what it holds, without
+  /// evicting any cloud: a free texture of that size exists, or the held and detached bytes plus
+  /// one texture of that size fit in the cap (free textures of other sizes can be destroyed).
+  /// Throws InputError for a resolution < 1.
+  bool fitsWithoutEviction(int resolution) const;
+  /// `cloud`'s texture is kept apart for a fade (see above): returns its handle, empty when the
+  /// cloud holds none. The cloud then holds none.
+  std::optional<Handle> detach(std::size_t cloud);
+  /// A detached texture returns to the free list (no effect for a handle that is not detached).
+  void releaseDetached(Handle handle);
+  std::size_t detachedCount() const;
+
   /// Forget everything; returns every handle (to delete).
   std::vector<Handle> clear();
 
@@ -75,6 +92,8 @@ private:
     int resolution = 0;
     std::optional<std::size_t> owner;
     std::uint64_t lastUsed = 0;
+    bool detached = false; ///< kept for a fade: neither held by a cloud nor free
+    bool isFree() const { return !this->owner && !this->detached; }
   };
   std::vector<Texture> textures;
   std::uint64_t cap = 0;
