@@ -443,6 +443,9 @@ ordered_json runSuite(const BenchSuite& suite, const cloudlayer::BackendChoice& 
     std::vector<double> psnrs;
     std::map<cloudlayer::FlightSegment, SegmentData> segments;
     CounterSums counterSums;
+    // Per measured rendered frame, a few counters (for finding frame-time spikes).
+    std::map<std::string, std::vector<double>> counterSeries;
+    std::vector<std::string> segmentSeries;
     // The frame as PSNR sees it: 8-bit sRGB (CONTRACTS.md §6), encoded here for a linear frame.
     const auto readComparable = [&] {
       Frame frame = cloudlayer::vtk::readFrame(context->renderWindow());
@@ -475,8 +478,19 @@ ordered_json runSuite(const BenchSuite& suite, const cloudlayer::BackendChoice& 
       }
       const cloudlayer::FlightSegment segment = scene->segmentAt(simTime);
       measuredMs.push_back(ms);
+      segmentSeries.emplace_back(cloudlayer::flightSegmentName(segment));
       segments[segment].ms.push_back(ms);
-      counterSums.add(scene->counters());
+      {
+        const ordered_json frameCounters = scene->counters();
+        counterSums.add(frameCounters);
+        for (const char* name : { "impostors_regenerated", "cloud_pass_ms", "splat_clouds", "sorts" })
+        {
+          if (frameCounters.contains(name) && frameCounters[name].is_number())
+          {
+            counterSeries[name].push_back(frameCounters[name].get<double>());
+          }
+        }
+      }
       if (!compared)
       {
         continue;
@@ -534,6 +548,12 @@ ordered_json runSuite(const BenchSuite& suite, const cloudlayer::BackendChoice& 
     c["warmup_frames"] = benchCase.warmupFrames;
     c["multisamples"] = benchCase.multiSamples;
     c["frame_ms_series"] = measuredMs;
+    c["segment_series"] = segmentSeries;
+    c["counter_series"] = ordered_json::object();
+    for (const auto& [name, values] : counterSeries)
+    {
+      c["counter_series"][name] = values;
+    }
     c["case_seconds"] = caseSeconds;
     c["scene"] = scene->describe();
     out["cases"].push_back(c);

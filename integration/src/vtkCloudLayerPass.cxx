@@ -37,6 +37,7 @@
 #include "cloudlayer/ImpostorBudget.h"
 #include "cloudlayer/ImpostorExposure.h"
 #include "cloudlayer/ImpostorPool.h"
+#include "cloudlayer/ImpostorReplacementFade.h"
 #include "cloudlayer/ImpostorRule.h"
 #include "cloudlayer/NearSplatFade.h"
 #include "cloudlayer/SplatInstances.h"
@@ -85,6 +86,14 @@ struct LayerCloud
   cloudlayer::CloudDrawMode mode = cloudlayer::CloudDrawMode::Impostor;
   bool modeKnown = false;
   double switchTime = -1.0e9; // pass clock (s) of the last switch
+
+  // The replacement fade (ImpostorReplacementFade.h): the previous capture, detached from the
+  // pool, drawn fading out under the new one.
+  std::optional<cloudlayer::ImpostorPool::Handle> fadeHandle;
+  GLuint fadeTexture = 0;
+  ImpostorQuad fadeQuad;
+  double fadeCaptureExposure = 0.0;
+  double fadeStart = 0.0; // pass clock (s) of the new capture
 };
 
 // A splat run's kept order (clouds drawn as splats next to each other in the back-to-front
@@ -94,6 +103,15 @@ struct RunOrder
   std::vector<std::uint32_t> order; // indices into the run's merged particles
   cloudlayer::SortViewpoint viewpoint;
   bool used = false;
+};
+
+// The old capture drawn under a new one during its replacement fade.
+struct FadingImpostor
+{
+  GLuint texture = 0;
+  glm::vec3 texCoords[4]; // homogeneous (u q, v q, q) at the new quad's corners
+  float newWeight = 1.0f;
+  float colourScale = 1.0f;
 };
 
 struct DrawItem
@@ -172,6 +190,18 @@ struct vtkCloudLayerPass::Internals
   {
     cloud.capture.reset();
     cloud.texture = 0;
+    this->endFade(cloud);
+  }
+
+  // The old texture of a replacement fade returns to the pool's free list.
+  void endFade(LayerCloud& cloud)
+  {
+    if (cloud.fadeHandle)
+    {
+      this->pool.releaseDetached(*cloud.fadeHandle);
+    }
+    cloud.fadeHandle.reset();
+    cloud.fadeTexture = 0;
   }
 
   void deleteGlTextures(const std::vector<cloudlayer::ImpostorPool::Handle>& handles)
@@ -558,6 +588,12 @@ void vtkCloudLayerPass::Render(const vtkRenderState* s)
     for (std::size_t i = 0; i < in.clouds.size(); ++i)
     {
       LayerCloud& c = in.clouds[i];
+      if (c.fadeHandle &&
+        cloudlayer::impostorReplacementWeights(in.clock - c.fadeStart, set.impostorReplaceFadeSeconds)
+          .finished)
+      {
+        in.endFade(c);
+      }
       const double d = glm::length(c.centreWorld - eye);
       cloudlayer::CloudDrawMode mode = cloudlayer::CloudDrawMode::Impostor;
       if (set.mode == cloudlayer::CloudPassMode::Splats)
@@ -615,7 +651,10 @@ void vtkCloudLayerPass::Render(const vtkRenderState* s)
           // A capture that cannot be shown at this exposure is as good as none.
           const bool drawable =
             c.capture && cloudlayer::impostorExposureScale(c.captureExposure, this->Exposure);
-          requests.push_back({ i, res, decision.urgency, drawable });
+          if (!cloudlayer::impostorCaptureWaitsForFade(c.fadeHandle.has_value(), drawable))
+          {
+            requests.push_back({ i, res, decision.urgency, drawable });
+          }
         }
       }
       if (c.capture)
@@ -651,6 +690,8 @@ void vtkCloudLayerPass::Render(const vtkRenderState* s)
     vtkErrorMacro(<< "no free texture unit for the cloud impostors");
     return;
   }
+  // The old capture of a replacement fade (none free: the fades are not drawn, hard switches).
+  const int oldUnit = units->Allocate();
   {
     vtkOpenGLState::ScopedglEnableDisable blendSaver(state, GL_BLEND);
     vtkOpenGLState::ScopedglEnableDisable depthTestSaver(state, GL_DEPTH_TEST);
@@ -660,6 +701,12 @@ void vtkCloudLayerPass::Render(const vtkRenderState* s)
     vtkOpenGLState::ScopedglDepthMask depthMaskSaver(state);
     vtkOpenGLState::ScopedglDepthFunc depthFuncSaver(state);
     vtkOpenGLState::ScopedglActiveTexture activeTextureSaver(state);
+    GLint savedOldTexture = 0;
+    if (oldUnit >= 0)
+    {
+      state->vtkglActiveTexture(GL_TEXTURE0 + GLenum(oldUnit));
+      glGetIntegerv(GL_TEXTURE_BINDING_2D, &savedOldTexture);
+    }
     state->vtkglActiveTexture(GL_TEXTURE0 + GLenum(unit));
     glGetIntegerv(GL_TEXTURE_BINDING_2D, &savedTexture);
     state->vtkglEnable(GL_BLEND);
@@ -675,9 +722,22 @@ void vtkCloudLayerPass::Render(const vtkRenderState* s)
     {
       const cloudlayer::ImpostorRequest& request = requests[r];
       LayerCloud& c = in.clouds[request.cloud];
+      // Replacing a drawable impostor: keep the old texture for the fade when the pool holds it
+      // beside the new one without evicting another cloud's (ImpostorReplacementFade.h).
+      std::optional<cloudlayer::ImpostorPool::Handle> detached;
+      if (set.impostorReplaceFadeSeconds > 0.0 && request.hasImpostor && c.capture &&
+        c.texture && !c.fadeHandle && in.pool.fitsWithoutEviction(request.resolution))
+      {
+        detached = in.pool.detach(request.cloud);
+      }
       const auto grant = in.pool.acquire(request.cloud, request.resolution, in.frame);
       if (!grant)
       {
+        if (detached)
+        {
+          in.pool.releaseDetached(*detached); // cannot happen (it fitted); no fade then
+          in.dropTexture(c);
+        }
         continue; // no room: stale impostor or splats this frame
       }
       in.deleteGlTextures(grant->destroyed);
@@ -764,8 +824,20 @@ void vtkCloudLayerPass::Render(const vtkRenderState* s)
       {
         vtkErrorMacro(<< error);
         in.pool.release(request.cloud);
+        if (detached)
+        {
+          in.pool.releaseDetached(*detached);
+        }
         in.dropTexture(c);
         continue;
+      }
+      if (detached)
+      {
+        c.fadeHandle = detached;
+        c.fadeTexture = c.texture;
+        c.fadeQuad = c.quad;
+        c.fadeCaptureExposure = c.captureExposure;
+        c.fadeStart = in.clock;
       }
       c.capture = cloudlayer::makeImpostorCapture(
         eye, c.centreWorld, c.radiusM, request.resolution, c.shadingVersion);
@@ -793,6 +865,47 @@ void vtkCloudLayerPass::Render(const vtkRenderState* s)
         cloudlayer::impostorExposureScale(c.captureExposure, this->Exposure);
       return scale ? std::optional<float>(float(*scale)) : std::nullopt;
     };
+    // A replacement fade's old capture, for the quad `corners` of the new one: its texture
+    // coordinates projected from the eye onto the old quad's plane, per corner as homogeneous
+    // (u q, v q, q) so that the interpolation over the new quad is exact (a plane-to-plane
+    // central projection is a homography); empty without a fade or when it cannot be shown.
+    const auto fadingImpostorOf = [&](const LayerCloud& c,
+                                    const glm::dvec3 (&corners)[4]) -> std::optional<FadingImpostor> {
+      if (!c.fadeHandle || !c.fadeTexture)
+      {
+        return std::nullopt;
+      }
+      const std::optional<double> scale =
+        cloudlayer::impostorExposureScale(c.fadeCaptureExposure, this->Exposure);
+      const cloudlayer::ImpostorReplacementWeights w =
+        cloudlayer::impostorReplacementWeights(in.clock - c.fadeStart, set.impostorReplaceFadeSeconds);
+      if (!scale || w.finished)
+      {
+        return std::nullopt;
+      }
+      const ImpostorQuad& q = c.fadeQuad;
+      const glm::dvec3 n = glm::cross(q.right, q.up);
+      const double k = glm::dot(n, q.centre - eye);
+      if (!(std::abs(k) > 1.0e-9))
+      {
+        return std::nullopt; // the eye on the old quad's plane
+      }
+      FadingImpostor f;
+      f.texture = c.fadeTexture;
+      f.newWeight = float(w.newWeight);
+      f.colourScale = float(*scale);
+      const double twoH = 2.0 * q.halfSizeM;
+      const double cu = 0.5 - glm::dot(q.centre - eye, q.right) / twoH;
+      const double cv = 0.5 - glm::dot(q.centre - eye, q.up) / twoH;
+      for (int i = 0; i < 4; ++i)
+      {
+        const glm::dvec3 p = corners[i] - eye;
+        const double qh = glm::dot(n, p) / k; // 1 on the old plane's line through the centre
+        f.texCoords[i] = glm::vec3(float(glm::dot(p, q.right) / twoH + cu * qh),
+          float(glm::dot(p, q.up) / twoH + cv * qh), float(qh));
+      }
+      return f;
+    };
     for (DrawItem& item : items)
     {
       LayerCloud& c = in.clouds[item.cloud];
@@ -817,9 +930,11 @@ void vtkCloudLayerPass::Render(const vtkRenderState* s)
     state->vtkglDepthFunc(GL_LEQUAL);
     state->vtkglDepthMask(GL_FALSE);
     vtkOpenGLShaderCache* cache = win->GetShaderCache();
-    // A textured quad (premultiplied RGBA times weight) with the given matrices.
+    // A textured quad (premultiplied RGBA times weight) with the given matrices; with `old`, the
+    // old capture of a replacement fade blended in under it (ImpostorReplacementFade.h).
     auto drawQuad = [&](const glm::dvec3 (&corners)[4], GLuint texture, float weight,
-                      const glm::mat4& quadWcvc, const glm::mat4& quadVcdc, float colourScale) {
+                      const glm::mat4& quadWcvc, const glm::mat4& quadVcdc, float colourScale,
+                      const FadingImpostor* old = nullptr) {
       bool drawn = false;
       const float tex[4][2] = { { 0, 0 }, { 1, 0 }, { 0, 1 }, { 1, 1 } };
       in.quadVertices.clear();
@@ -830,6 +945,10 @@ void vtkCloudLayerPass::Render(const vtkRenderState* s)
         in.quadVertices.push_back(float(corners[k].z));
         in.quadVertices.push_back(tex[k][0]);
         in.quadVertices.push_back(tex[k][1]);
+        const glm::vec3 oldTex = old ? old->texCoords[k] : glm::vec3(0.0f, 0.0f, 1.0f);
+        in.quadVertices.push_back(oldTex.x);
+        in.quadVertices.push_back(oldTex.y);
+        in.quadVertices.push_back(oldTex.z);
       }
       const cloudlayer::vtk::ScopedProgramBindings bindings(win); // restored on return
       vtkShaderProgram* program =
@@ -858,9 +977,11 @@ void vtkCloudLayerPass::Render(const vtkRenderState* s)
         if (newProgram)
         {
           ok = in.quadVao->AddAttributeArray(program, in.quadBuffer, "positionWC", 0,
-                 5 * sizeof(float), VTK_FLOAT, 3, false) &&
+                 8 * sizeof(float), VTK_FLOAT, 3, false) &&
             in.quadVao->AddAttributeArray(program, in.quadBuffer, "texCoordIn",
-              3 * sizeof(float), 5 * sizeof(float), VTK_FLOAT, 2, false);
+              3 * sizeof(float), 8 * sizeof(float), VTK_FLOAT, 2, false) &&
+            in.quadVao->AddAttributeArray(program, in.quadBuffer, "oldTexCoordIn",
+              5 * sizeof(float), 8 * sizeof(float), VTK_FLOAT, 3, false);
           in.quadAttributesForProgram = ok ? program->GetHandle() : 0;
         }
         if (!ok)
@@ -876,6 +997,16 @@ void vtkCloudLayerPass::Render(const vtkRenderState* s)
           program->SetUniformi("impostor", unit);
           program->SetUniformf("weight", weight);
           program->SetUniformf("colourScale", colourScale);
+          const bool blendOld = old && oldUnit >= 0;
+          program->SetUniformi("oldImpostor", blendOld ? oldUnit : unit);
+          program->SetUniformf("newWeight", blendOld ? old->newWeight : 1.0f);
+          program->SetUniformf("oldColourScale", blendOld ? old->colourScale : 1.0f);
+          if (blendOld)
+          {
+            state->vtkglActiveTexture(GL_TEXTURE0 + GLenum(oldUnit));
+            glBindTexture(GL_TEXTURE_2D, old->texture);
+            state->vtkglActiveTexture(GL_TEXTURE0 + GLenum(unit));
+          }
           glBindTexture(GL_TEXTURE_2D, texture);
           glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
           drawn = true;
@@ -1173,8 +1304,9 @@ void vtkCloudLayerPass::Render(const vtkRenderState* s)
         const glm::dvec3 u = q.up * q.halfSizeM;
         const glm::dvec3 corners[4] = { q.centre - r - u, q.centre + r - u, q.centre - r + u,
           q.centre + r + u };
+        const std::optional<FadingImpostor> old = fadingImpostorOf(c, corners);
         if (drawQuad(corners, c.texture, item.impostorWeight, worldToView, viewToClip,
-              colourScaleOf(c).value_or(1.0f)))
+              colourScaleOf(c).value_or(1.0f), old ? &*old : nullptr))
         {
           ++counters.impostors_drawn;
         }
@@ -1186,10 +1318,20 @@ void vtkCloudLayerPass::Render(const vtkRenderState* s)
     {
       vtkErrorMacro(<< e.what());
     }
+    if (oldUnit >= 0)
+    {
+      state->vtkglActiveTexture(GL_TEXTURE0 + GLenum(oldUnit));
+      glBindTexture(GL_TEXTURE_2D, GLuint(savedOldTexture));
+      state->vtkglActiveTexture(GL_TEXTURE0 + GLenum(unit));
+    }
     glBindTexture(GL_TEXTURE_2D, GLuint(savedTexture));
     state->vtkglBlendEquationSeparate(GLenum(savedEquationRgb), GLenum(savedEquationAlpha));
   } // the scoped savers restore blend, depth, culling, scissor and the active texture unit
   units->Free(unit);
+  if (oldUnit >= 0)
+  {
+    units->Free(oldUnit);
+  }
   for (auto it = in.runOrders.begin(); it != in.runOrders.end();)
   {
     if (!it->second.used)

@@ -118,6 +118,7 @@ cloudlayer::CloudPassSettings pinned(cloudlayer::CloudPassMode mode)
   s.nearFadeDistanceM = 0.0;
   s.nearOffscreenScale = 1.0; // (default 0.25) full resolution: the tests compare with splats
   s.outOfViewFrames = 100;
+  s.impostorReplaceFadeSeconds = 0.0; // hard replacement (default 0.2): counters per frame
   return s;
 }
 
@@ -969,6 +970,7 @@ TEST(CloudLayerPassSlow, FiveThousandFramesDoNotGrow)
   s.textureMemoryCapBytes = 6 * 128 * 128 * 4;
   s.maxImpostorResolution = 128;
   s.outOfViewFrames = 20;
+  s.impostorReplaceFadeSeconds = 0.2; // replacement fades hold a second texture for a while
   scene.clouds->SetSettings(s);
   scene.clouds->SetExposure(EXPOSURE);
   const int ring = 12;
@@ -1072,4 +1074,135 @@ int main(int argc, char** argv)
   const int result = RUN_ALL_TESTS();
   gContext = nullptr;
   return result;
+}
+
+// (g) The cross-fade when an impostor is replaced (ImpostorReplacementFade.h). A re-capture
+// after a shading change (the incident light 1.5 times brighter: a large, known change) switches
+// the frame in one step without the fade; with a fade of 0.2 s (6 frames at 1/30 s) the
+// smoothstep's largest step between frames is 0.241 of the change (weights 0, .074, .259, .5,
+// .741, .926, 1), so the largest frame-to-frame change is bounded by 0.35 of the hard switch's
+// (0.241 plus margin for the 8-bit rounding of both captures). The fade ends on the new capture
+// (the same frame as the hard switch's within 0.05 levels mean), and the pool stays bounded:
+// two textures while a fade runs, the old one back to the free list after it (reused by the next
+// replacement: never more than two over five replacements).
+constexpr double MAX_FADE_STEP_OF_HARD_SWITCH = 0.35;
+
+TEST(CloudLayerPass, ReplacingAnImpostorCrossFadesAndReturnsTheOldTexture)
+{
+  const TestCloud& c = testCloud();
+  const double d = cameraDistance(c.camera);
+  std::vector<glm::vec3> brighter = c.incident;
+  for (glm::vec3& v : brighter)
+  {
+    v *= 1.5f;
+  }
+  struct Run
+  {
+    std::vector<gltest::Image> frames; // after the change
+    double largestStep = 0.0;
+    std::size_t maxTextures = 0;
+    std::uint64_t maxBytes = 0;
+    std::size_t texturesAfter = 0;
+  };
+  auto fly = [&](double fadeSeconds) {
+    Run run;
+    Scene scene(cloudlayer::CloudPassMode::Impostors);
+    cloudlayer::CloudPassSettings s = pinned(cloudlayer::CloudPassMode::Impostors);
+    s.impostorReplaceFadeSeconds = fadeSeconds;
+    scene.clouds->SetSettings(s);
+    scene.clouds->SetExposure(EXPOSURE);
+    scene.clouds->AddCloud(c.particles, c.incident, c.phase, c.toSun);
+    applyCamera(scene.renderer, c.camera, 0.05 * d, 3.0 * d);
+    gltest::Image previous = scene.render();
+    previous = scene.render();
+    for (int replacement = 0; replacement < 5; ++replacement)
+    {
+      scene.clouds->SetCloudIncident(0, replacement % 2 == 0 ? brighter : c.incident);
+      for (int f = 0; f < 10; ++f)
+      {
+        gltest::Image frame = scene.render();
+        if (f == 0)
+        {
+          EXPECT_EQ(scene.clouds->GetCounters().impostors_regenerated, 1u) << replacement;
+        }
+        if (replacement == 0)
+        {
+          run.largestStep = std::max(run.largestStep, meanAbs(frame, previous));
+          run.frames.push_back(frame);
+        }
+        run.maxTextures = std::max(run.maxTextures, scene.clouds->GetNumberOfTextures());
+        run.maxBytes = std::max(run.maxBytes, scene.clouds->GetCounters().texture_bytes);
+        previous = frame;
+      }
+    }
+    run.texturesAfter = scene.clouds->GetNumberOfTextures();
+    return run;
+  };
+  const Run hard = fly(0.0);
+  const Run fade = fly(0.2);
+  const int res = 512; // the cloud framed at 256 px needs 256 (rounded up): at most 512
+  std::cout << "replacement: hard switch " << hard.largestStep << " levels mean, fade (0.2 s) "
+            << fade.largestStep << " at most between frames; textures at most " << hard.maxTextures
+            << " / " << fade.maxTextures << "\n";
+  save(hard.frames.front(), "cloud_layer_replace_hard.png");
+  save(fade.frames[3], "cloud_layer_replace_fade_mid.png");
+  EXPECT_GT(hard.largestStep, 1.0); // the change is visible
+  EXPECT_LE(fade.largestStep, MAX_FADE_STEP_OF_HARD_SWITCH * hard.largestStep);
+  EXPECT_LE(meanAbs(fade.frames.back(), hard.frames.back()), 0.05);
+  EXPECT_EQ(hard.maxTextures, 1u);
+  EXPECT_EQ(fade.maxTextures, 2u);
+  EXPECT_EQ(fade.texturesAfter, 2u); // the old one free in the pool, not a third
+  EXPECT_LE(fade.maxBytes, 2u * std::uint64_t(res) * std::uint64_t(res) * 4u);
+}
+
+// (h) During a replacement fade the old capture is projected onto the new quad from the eye:
+// at the re-capture after a sideways move (16 times the move that makes the tolerance), the
+// fade's first frame (weight 0 on the new capture) shows what the old quad shows from that eye (a
+// pass whose tolerance keeps the old impostor). Both look the old texture up along the same rays:
+// measured identical on llvmpipe (EGL and OSMesa: max 0, mean 0); bounds max 2 levels, mean 0.02
+// (float rounding of the two lookups). Sampling the old texture with the new quad's coordinates
+// instead (no projection) measured max 13, mean 0.15 here: it fails both.
+TEST(CloudLayerPass, AFadingOldCaptureIsDrawnWhereItsQuadWas)
+{
+  const TestCloud& c = testCloud();
+  const double d = cameraDistance(c.camera);
+  const cloudlayer::CameraBasis basis = cloudlayer::cameraBasis(c.camera);
+  const cloudlayer::ImpostorCapture capture = cloudlayer::makeImpostorCapture(
+    c.camera.eye, c.bounds.centre, c.bounds.boundingRadiusM(), 64, 0);
+  double move = 0.01;
+  while (cloudlayer::impostorAngularErrorDeg(capture, c.camera.eye + basis.right * move) < 0.125)
+  {
+    move *= 1.05;
+  }
+  auto render = [&](double toleranceDeg, std::uint64_t* regenerated) {
+    Scene scene(cloudlayer::CloudPassMode::Impostors);
+    cloudlayer::CloudPassSettings s = pinned(cloudlayer::CloudPassMode::Impostors);
+    s.impostorToleranceDeg = toleranceDeg;
+    s.impostorReplaceFadeSeconds = 0.2;
+    scene.clouds->SetSettings(s);
+    scene.clouds->SetExposure(EXPOSURE);
+    scene.clouds->AddCloud(c.particles, c.incident, c.phase, c.toSun);
+    applyCamera(scene.renderer, c.camera, 0.05 * d, 3.0 * d);
+    scene.render();
+    cloudlayer::PinholeCamera moved = c.camera;
+    moved.eye += basis.right * (16.0 * move);
+    moved.target += basis.right * (16.0 * move);
+    applyCamera(scene.renderer, moved, 0.05 * d, 3.0 * d);
+    gltest::Image image = scene.render();
+    *regenerated = scene.clouds->GetCounters().impostors_regenerated;
+    return image;
+  };
+  std::uint64_t regeneratedFade = 0, regeneratedKept = 0;
+  const gltest::Image fading = render(0.125, &regeneratedFade);
+  const gltest::Image kept = render(10.0, &regeneratedKept);
+  EXPECT_EQ(regeneratedFade, 1u);
+  EXPECT_EQ(regeneratedKept, 0u);
+  const auto diff = cloudlayer::compareImages(fading.view(), kept.view(), 0);
+  std::cout << "fade's first frame vs the old quad: max " << diff.maxAbs << ", mean " << diff.meanAbs
+            << "\n";
+  save(fading, "cloud_layer_replace_projected.png");
+  EXPECT_LE(diff.meanAbs, 0.02);
+  EXPECT_LE(diff.maxAbs, 2.0);
+  const std::uint8_t black[3] = { 0, 0, 0 };
+  EXPECT_GT(cloudlayer::nonBackgroundFraction(fading.view(), black, 2), 0.10);
 }
