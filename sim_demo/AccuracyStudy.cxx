@@ -1185,8 +1185,8 @@ void cloudPassGroups(Study& study, const Plan& plan)
       false,
       defaults.maxImpostorResolution,
       "CloudPassSettings::maxImpostorResolution",
-      "CloudPassSettings.h: 512 texels, one maximal capture a frame within the default pixel "
-      "budget" },
+      "CloudPassSettings.h: 256 texels, one maximal capture a frame within the default pixel "
+      "budget (512 made the standard flyby's frame-time spikes)" },
     { "near_offscreen_scale",
       "Offscreen resolution scale of the near (fly-through) clouds' splats",
       true,

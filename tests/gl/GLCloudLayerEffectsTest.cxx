@@ -493,7 +493,10 @@ TEST(CloudLayerEffects, PlanMadeWithTheSplatReachMeansZeroSplats)
     }
     return frames;
   };
-  auto splatFrames = [](const CloudPassSettings& s, const std::vector<Frame>& frames) {
+  auto splatFrames = [](CloudPassSettings s, const std::vector<Frame>& frames) {
+    // Every cloud's first capture in the first frame (the default budget, 256^2, defers some to
+    // the next frames, drawn as splats meanwhile): splats here come from the fly-through only.
+    s.regenerationPixelBudget = 512ull * 512ull;
     PassScene scene(s);
     int n = 0;
     for (const Frame& f : frames)

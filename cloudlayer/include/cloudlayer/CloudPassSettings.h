@@ -32,15 +32,21 @@ struct CloudPassSettings
   CloudPassMode mode = CloudPassMode::Auto;
   /// Angular error tolerance of impostors (degrees), in (0, 10]. Default 0.125 (SkyWorks).
   double impostorToleranceDeg = DEFAULT_IMPOSTOR_TOLERANCE_DEG;
-  /// Impostor texture sides (texels): powers of two, 4 <= min <= max <= 4096.
+  /// Impostor texture sides (texels): powers of two, 4 <= min <= max <= 4096. Default max 256:
+  /// a capture's cost grows with its texels (a cloud's particles each cover much of its
+  /// texture), and one 512^2 capture of a near cloud was the standard flyby's frame-time spikes
+  /// (one capture a frame, 130-190 ms at load 5 on llvmpipe against a 50 ms median frame). Flyby
+  /// frames 300-599 (outside), medians of the same run at load 11: max 256 9.6x -> 13.5x faster
+  /// than splats, p99/p50 2.75 -> 2.01, PSNR 49.3 -> 49.2 dB (the near clouds' textures a little
+  /// softer: the clouds are soft).
   int minImpostorResolution = 16;
-  int maxImpostorResolution = 512;
+  int maxImpostorResolution = 256;
   /// Texture pool cap (bytes), at least one texture of maxImpostorResolution (RGBA8). Default
   /// 256 MiB.
   std::uint64_t textureMemoryCapBytes = 256ull << 20;
   /// Impostor captures per frame by pixel cost (texels, resolution^2), >= 1 (ImpostorBudget.h).
-  /// Default 512^2: one maximal capture or 16 of 128^2 a frame.
-  std::uint64_t regenerationPixelBudget = 512ull * 512ull;
+  /// Default 256^2: one maximal capture or 16 of 64^2 a frame.
+  std::uint64_t regenerationPixelBudget = 256ull * 256ull;
   /// Fly-through switch distance to a cloud's bounds (metres), in [0, 1e6]. Default 200 m.
   double switchDistanceM = DEFAULT_SWITCH_DISTANCE_M;
   /// Hysteresis band above the switch distance (metres), in [0, 1e6]. Default 50 m.
