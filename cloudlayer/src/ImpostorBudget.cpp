@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <string>
 
@@ -57,6 +58,44 @@ std::vector<std::size_t> chooseImpostorRegenerations(
       break;
     }
     served.push_back(i);
+    spent += cost;
+  }
+  return served;
+}
+
+std::vector<std::size_t> chooseImpostorRegenerations(std::span<const ImpostorRequest> requests,
+  std::uint64_t pixelBudget, std::uint64_t firstCaptureBudget)
+{
+  // The order and the checks of the shared budget, then the two groups served apart.
+  const std::vector<std::size_t> order =
+    chooseImpostorRegenerations(requests, std::numeric_limits<std::uint64_t>::max());
+  std::vector<std::size_t> served;
+  std::uint64_t spentFirst = 0;
+  std::size_t k = 0;
+  for (; k < order.size() && !requests[order[k]].hasImpostor; ++k)
+  {
+    const std::uint64_t cost = impostorPixelCost(requests[order[k]].resolution);
+    if (!served.empty() && cost > firstCaptureBudget - std::min(spentFirst, firstCaptureBudget))
+    {
+      break;
+    }
+    served.push_back(order[k]);
+    spentFirst += cost;
+  }
+  while (k < order.size() && !requests[order[k]].hasImpostor)
+  {
+    ++k; // first captures past their budget: not this frame
+  }
+  const bool progressMade = !served.empty();
+  std::uint64_t spent = 0;
+  for (; k < order.size(); ++k)
+  {
+    const std::uint64_t cost = impostorPixelCost(requests[order[k]].resolution);
+    if ((progressMade || spent > 0) && cost > pixelBudget - std::min(spent, pixelBudget))
+    {
+      break;
+    }
+    served.push_back(order[k]);
     spent += cost;
   }
   return served;

@@ -674,8 +674,10 @@ void vtkCloudLayerPass::Render(const vtkRenderState* s)
     vtkErrorMacro(<< e.what());
     return;
   }
-  const std::vector<std::size_t> served =
-    cloudlayer::chooseImpostorRegenerations(requests, set.regenerationPixelBudget);
+  const std::vector<std::size_t> served = set.firstCapturePixelBudget > 0
+    ? cloudlayer::chooseImpostorRegenerations(
+        requests, set.regenerationPixelBudget, set.firstCapturePixelBudget)
+    : cloudlayer::chooseImpostorRegenerations(requests, set.regenerationPixelBudget);
 
   vtkOpenGLState* state = win->GetState();
   GLint savedEquationRgb = GL_FUNC_ADD;

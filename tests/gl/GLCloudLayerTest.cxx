@@ -119,6 +119,7 @@ cloudlayer::CloudPassSettings pinned(cloudlayer::CloudPassMode mode)
   s.nearOffscreenScale = 1.0; // (default 0.25) full resolution: the tests compare with splats
   s.outOfViewFrames = 100;
   s.impostorReplaceFadeSeconds = 0.0; // hard replacement (default 0.2): counters per frame
+  s.firstCapturePixelBudget = 0; // first captures share regenerationPixelBudget (default 2048^2)
   return s;
 }
 
@@ -970,7 +971,6 @@ TEST(CloudLayerPassSlow, FiveThousandFramesDoNotGrow)
   s.textureMemoryCapBytes = 6 * 128 * 128 * 4;
   s.maxImpostorResolution = 128;
   s.outOfViewFrames = 20;
-  s.impostorReplaceFadeSeconds = 0.2; // replacement fades hold a second texture for a while
   scene.clouds->SetSettings(s);
   scene.clouds->SetExposure(EXPOSURE);
   const int ring = 12;

@@ -92,3 +92,32 @@ TEST(ImpostorBudget, RefusesBadRequests)
   const std::vector<ImpostorRequest> inf = { { 0, 16, std::numeric_limits<double>::infinity(), false } };
   EXPECT_EQ(chooseImpostorRegenerations(inf, 100).size(), 1u);
 }
+
+TEST(ImpostorBudget, FirstCapturesHaveABudgetOfTheirOwn)
+{
+  const std::vector<ImpostorRequest> r = {
+    { 0, 64, 1.5, true },
+    { 1, 32, INFINITY, false },
+    { 2, 32, INFINITY, false },
+    { 3, 64, 3.0, true },
+    { 4, 32, INFINITY, false },
+  };
+  // The shared budget of one 64^2: the three first captures of 32^2 (3/4 of it), no stale one.
+  EXPECT_EQ(chooseImpostorRegenerations(r, 64 * 64), (std::vector<std::size_t>{ 1, 2, 4 }));
+  // Apart: all three first captures in a budget of three 32^2, and the most urgent stale one in
+  // the regeneration budget of one 64^2.
+  EXPECT_EQ(chooseImpostorRegenerations(r, 64 * 64, 3 * 32 * 32),
+    (std::vector<std::size_t>{ 1, 2, 4, 3 }));
+  // A first-capture budget of two: two of them (by cloud index), the stale ones as before.
+  EXPECT_EQ(chooseImpostorRegenerations(r, 64 * 64, 2 * 32 * 32),
+    (std::vector<std::size_t>{ 1, 2, 3 }));
+  // Progress: below one capture, the first of the first captures alone (no stale one is needed
+  // for progress then).
+  EXPECT_EQ(chooseImpostorRegenerations(r, 1, 1), (std::vector<std::size_t>{ 1 }));
+  // Only stale ones: the first served even above the budget.
+  const std::vector<ImpostorRequest> stale = { { 0, 512, 2.0, true }, { 1, 16, 1.0, true } };
+  EXPECT_EQ(chooseImpostorRegenerations(stale, 1000, 1000), (std::vector<std::size_t>{ 0 }));
+  EXPECT_TRUE(chooseImpostorRegenerations({}, 1000, 1000).empty());
+  const std::vector<ImpostorRequest> bad = { { 0, 0, 1.0, true } };
+  EXPECT_THROW(chooseImpostorRegenerations(bad, 100, 100), InputError);
+}

@@ -74,6 +74,12 @@ struct CloudPassSettings
   /// Cross-fade from a cloud's old impostor to its new capture (seconds), in [0, 10]; 0 = a hard
   /// switch. Default 0.2 s (ImpostorReplacementFade.h).
   double impostorReplaceFadeSeconds = DEFAULT_IMPOSTOR_REPLACE_FADE_SECONDS;
+  /// Pixel budget (texels) of the first captures, clouds with no impostor (ImpostorBudget.h),
+  /// apart from regenerationPixelBudget; 0 = they share regenerationPixelBudget. Default 2048^2
+  /// (4096 captures of 32^2): a cloud not served is drawn as splats, at about its capture's
+  /// cost, each frame until served; the far field's 2,000+ clouds took 30-50 frames of 3.6-4 s
+  /// to be captured within the shared budget.
+  std::uint64_t firstCapturePixelBudget = 2048ull * 2048ull;
 
   DrawModeRule drawModeRule() const { return { this->switchDistanceM, this->hysteresisM }; }
 };

@@ -37,4 +37,15 @@ std::uint64_t impostorPixelCost(int resolution);
 std::vector<std::size_t> chooseImpostorRegenerations(
   std::span<const ImpostorRequest> requests, std::uint64_t pixelBudget);
 
+/// As above, with a budget of its own for the clouds that have no impostor (hasImpostor false):
+/// such a cloud not served is drawn as splats, whose fill costs about what its capture would (its
+/// particles cover about its projected area, the capture a texture of about that side), every
+/// frame until it is served; so the first captures (a scene's first frame, a field coming into
+/// view) are better paid at once, up to `firstCaptureBudget`, than as splats for many frames.
+/// Served: the clouds without impostor in the order above while their costs fit in
+/// firstCaptureBudget (the first always), then the stale ones while theirs fit in pixelBudget
+/// (the first stale one always when no first capture was served). Throws as above.
+std::vector<std::size_t> chooseImpostorRegenerations(std::span<const ImpostorRequest> requests,
+  std::uint64_t pixelBudget, std::uint64_t firstCaptureBudget);
+
 } // namespace cloudlayer
