@@ -227,9 +227,9 @@ Plan makePlan(bool quick)
   p.passFrames = 20;
   p.passWarmup = 10;
   p.passRepeats = 1;
-  p.passTolerances = { 0.125, 1.0 };
-  p.passBudgets = { 1024ull * 1024ull, 512ull * 512ull };
-  p.passResolutions = { 512, 128 };
+  p.passTolerances = { 0.25, 1.0 }; // each list holds its default (check_accuracy_json)
+  p.passBudgets = { 512ull * 512ull, 256ull * 256ull };
+  p.passResolutions = { 512, 256 };
   p.passScales = { 0.5, 0.25 }; // 1 (the costliest: every pixel of the near splats) left out
   return p;
 }
@@ -1205,9 +1205,9 @@ void cloudPassGroups(Study& study, const Plan& plan)
       false,
       defaults.maxImpostorResolution,
       "CloudPassSettings::maxImpostorResolution",
-      "CloudPassSettings.h: 512 texels, one maximal capture a frame within the default pixel "
-      "budget; a lower cap makes each capture cheaper in texels, so the budget serves more of "
-      "them a frame and the flight costs more (256) or stutters (128, 64)" },
+      "CloudPassSettings.h: 256 texels, one maximal capture a frame within the default pixel "
+      "budget; chosen on the standard flyby (1280x720), where single 512-texel captures of near "
+      "clouds made the frame-time spikes (p99/p50 2.75 -> 2.01 at 512 -> 256)" },
     { "near_offscreen_scale",
       "Offscreen resolution scale of the near (fly-through) clouds' splats",
       true,

@@ -117,6 +117,7 @@ void validateCloudPassSettings(const CloudPassSettings& s)
     bad("farFieldAzimuthSectors", "an integer in [1, 360]", std::to_string(s.farFieldAzimuthSectors));
   }
   checkRange("farFieldRingRatio", s.farFieldRingRatio, 1.05, 100.0, false);
+  checkRange("impostorReplaceFadeSeconds", s.impostorReplaceFadeSeconds, 0.0, 10.0, false);
 }
 
 std::optional<FarFieldSettings> CloudPassSettings::farFieldSettings() const

@@ -178,6 +178,8 @@ CloudPassSettings pinnedSettings(CloudPassMode mode)
   s.nearOffscreenScale = 1.0;
   s.outOfViewFrames = 100;
   s.splitToleranceM = 5.0;
+  s.impostorReplaceFadeSeconds = 0.0; // a re-capture replaces at once (counted per frame here)
+  s.firstCapturePixelBudget = 0;      // one budget for every capture
   return s;
 }
 

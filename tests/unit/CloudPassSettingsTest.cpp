@@ -66,6 +66,8 @@ TEST(CloudPassSettings, EachBadSettingIsNamed)
     { [](CloudPassSettings& s) { s.mode = CloudPassMode(7); }, "mode" },
     { [](CloudPassSettings& s) { s.splitToleranceM = -0.5; }, "splitToleranceM" },
     { [](CloudPassSettings& s) { s.splitToleranceM = std::nan(""); }, "splitToleranceM" },
+    { [](CloudPassSettings& s) { s.impostorReplaceFadeSeconds = -0.1; }, "impostorReplaceFadeSeconds" },
+    { [](CloudPassSettings& s) { s.impostorReplaceFadeSeconds = std::nan(""); }, "impostorReplaceFadeSeconds" },
   };
   for (const Case& c : cases)
   {

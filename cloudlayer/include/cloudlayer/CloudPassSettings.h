@@ -10,6 +10,7 @@
 #include "cloudlayer/CloudDrawMode.h"
 #include "cloudlayer/FarFieldImpostors.h"
 #include "cloudlayer/ImpostorPool.h"
+#include "cloudlayer/ImpostorReplacementFade.h"
 #include "cloudlayer/ImpostorRule.h"
 #include "cloudlayer/SplitImpostor.h"
 
@@ -59,15 +60,21 @@ struct CloudPassSettings
   /// Angular error tolerance of impostors (degrees), in (0, 10]. Default
   /// DEFAULT_PASS_IMPOSTOR_TOLERANCE_DEG (0.25), chosen from `sim_demo accuracy`'s front.
   double impostorToleranceDeg = DEFAULT_PASS_IMPOSTOR_TOLERANCE_DEG;
-  /// Impostor texture sides (texels): powers of two, 4 <= min <= max <= 4096.
+  /// Impostor texture sides (texels): powers of two, 4 <= min <= max <= 4096. Default max 256:
+  /// a capture's cost grows with its texels (a cloud's particles each cover much of its
+  /// texture), and one 512^2 capture of a near cloud was the standard flyby's frame-time spikes
+  /// (one capture a frame, 130-190 ms at load 5 on llvmpipe against a 50 ms median frame). Flyby
+  /// frames 300-599 (outside), medians of the same run at load 11: max 256 9.6x -> 13.5x faster
+  /// than splats, p99/p50 2.75 -> 2.01, PSNR 49.3 -> 49.2 dB (the near clouds' textures a little
+  /// softer: the clouds are soft).
   int minImpostorResolution = 16;
-  int maxImpostorResolution = 512;
+  int maxImpostorResolution = 256;
   /// Texture pool cap (bytes), at least one texture of maxImpostorResolution (RGBA8). Default
   /// 256 MiB.
   std::uint64_t textureMemoryCapBytes = 256ull << 20;
   /// Impostor captures per frame by pixel cost (texels, resolution^2), >= 1 (ImpostorBudget.h).
-  /// Default 512^2: one maximal capture or 16 of 128^2 a frame.
-  std::uint64_t regenerationPixelBudget = 512ull * 512ull;
+  /// Default 256^2: one maximal capture or 16 of 64^2 a frame.
+  std::uint64_t regenerationPixelBudget = 256ull * 256ull;
   /// Fly-through switch distance to a cloud's bounds (metres), in [0, 1e6]. Default 200 m.
   double switchDistanceM = DEFAULT_SWITCH_DISTANCE_M;
   /// Hysteresis band above the switch distance (metres), in [0, 1e6]. Default 50 m.
@@ -116,6 +123,15 @@ struct CloudPassSettings
   /// Ratio of a ring's outer to inner distance, in [1.05, 100] (FarFieldSettings::ringRatio).
   /// Default 1.5.
   double farFieldRingRatio = DEFAULT_FAR_FIELD_RING_RATIO;
+  /// Cross-fade from a cloud's old impostor to its new capture (seconds), in [0, 10]; 0 = a hard
+  /// switch. Default 0.2 s (ImpostorReplacementFade.h).
+  double impostorReplaceFadeSeconds = DEFAULT_IMPOSTOR_REPLACE_FADE_SECONDS;
+  /// Pixel budget (texels) of the first captures, clouds with no impostor (ImpostorBudget.h),
+  /// apart from regenerationPixelBudget; 0 = they share regenerationPixelBudget. Default 2048^2
+  /// (4096 captures of 32^2): a cloud not served is drawn as splats, at about its capture's
+  /// cost, each frame until served; the far field's 2,000+ clouds took 30-50 frames of 3.6-4 s
+  /// to be captured within the shared budget.
+  std::uint64_t firstCapturePixelBudget = 2048ull * 2048ull;
 
   DrawModeRule drawModeRule() const { return { this->switchDistanceM, this->hysteresisM }; }
   /// The far field's settings (farFieldDistanceM, sectors, ring ratio; its tolerance the
