@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(cloudlayer VERSION 0.3.0 LANGUAGES C CXX
+project(cloudlayer VERSION 0.4.0 LANGUAGES C CXX
   DESCRIPTION "Real-time cloud rendering after Harris & Lastra (2001) for VTK scenes")
 
 set(CMAKE_CXX_STANDARD 20)

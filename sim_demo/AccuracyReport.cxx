@@ -79,8 +79,11 @@ constexpr double MAX_P99_OVER_P50 = 2.5;
 
 bool pacedWithinTarget(const ordered_json& group, const ordered_json& row)
 {
+  // Inside a cloud there is no pacing target; with the capture budget lifted (the tolerance
+  // group) the budget that paces the captures is not in force.
   const bool inside = group.contains("camera") && group["camera"].contains("inside_frames");
-  if (inside || !row.contains("p99_ms") || !row.contains("p50_ms"))
+  const bool lifted = group.value("budget_lifted", false);
+  if (inside || lifted || !row.contains("p99_ms") || !row.contains("p50_ms"))
   {
     return true;
   }
@@ -437,7 +440,7 @@ std::string accuracyReportMarkdown(const ordered_json& study,
      << TOLERANCE.absoluteError
      << " of the group's best (1% of the image's RMS radiance), for the psnr_db groups within "
      << PSNR_TOLERANCE.absoluteError << " dB of the best PSNR and only among values whose "
-        "flight outside the clouds keeps p99 within "
+        "flight outside the clouds with the budget in force keeps p99 within "
      << MAX_P99_OVER_P50 << "x p50 (issue #7's pacing target: a value that saves time by "
         "bunching its captures into a few frames stutters); the references "
         "themselves are not candidates. Where a group's error has a floor that no value of the "

@@ -227,7 +227,7 @@ Plan makePlan(bool quick)
   p.passFrames = 20;
   p.passWarmup = 10;
   p.passRepeats = 1;
-  p.passTolerances = { 0.25, 1.0 }; // each list holds its default (check_accuracy_json)
+  p.passTolerances = { 0.125, 1.0 }; // each list holds its default (check_accuracy_json)
   p.passBudgets = { 512ull * 512ull, 256ull * 256ull };
   p.passResolutions = { 512, 256 };
   p.passScales = { 0.5, 0.25 }; // 1 (the costliest: every pixel of the near splats) left out
@@ -1189,17 +1189,18 @@ void cloudPassGroups(Study& study, const Plan& plan)
       false,
       defaults.impostorToleranceDeg,
       "CloudPassSettings::impostorToleranceDeg (DEFAULT_PASS_IMPOSTOR_TOLERANCE_DEG)",
-      "CloudPassSettings.h: twice SkyWorks' 0.125 degrees, from this study's front: the cheapest "
-      "value within 1 dB of the best PSNR whose flight keeps p99 within 2.5x p50 (a larger "
-      "tolerance captures less often but in bursts)" },
+      "CloudPassSettings.h: SkyWorks' 0.125 degrees, about 1.4 px of parallax at 1280x720 and "
+      "60 degrees, where the standard flyby meets its targets; at this study's 480x270 the "
+      "impostors' own PSNR floor hides the staleness, so this front takes the largest tolerance "
+      "(2 degrees: 22 px of parallax at 1280x720)" },
     { "regeneration_pixel_budget",
       "Impostor captures a frame by pixel cost (texels, resolution^2)",
       false,
       defaults.regenerationPixelBudget,
       "CloudPassSettings::regenerationPixelBudget",
-      "CloudPassSettings.h: 512^2, one maximal capture or 16 of 128^2 a frame; on this study's "
-      "front the cheapest budget whose flight keeps p99 within 2.5x p50 (a quarter of it is "
-      "cheaper but, waiting longer, captures in bursts)" },
+      "CloudPassSettings.h: 256^2 texels a frame (one capture at the 256 cap), with a budget "
+      "of its own for first captures; chosen on the standard flyby at 1280x720, where captures "
+      "need up to 256 texels: here, at 480x270, a smaller budget is as good" },
     { "impostor_max_resolution",
       "Impostor texture resolution cap (texels a side)",
       false,
@@ -1207,7 +1208,8 @@ void cloudPassGroups(Study& study, const Plan& plan)
       "CloudPassSettings::maxImpostorResolution",
       "CloudPassSettings.h: 256 texels, one maximal capture a frame within the default pixel "
       "budget; chosen on the standard flyby (1280x720), where single 512-texel captures of near "
-      "clouds made the frame-time spikes (p99/p50 2.75 -> 2.01 at 512 -> 256)" },
+      "clouds made the frame-time spikes (p99/p50 2.75 -> 2.01 at 512 -> 256); at this study's "
+      "480x270 the clouds need fewer texels, so a lower cap is as good here" },
     { "near_offscreen_scale",
       "Offscreen resolution scale of the near (fly-through) clouds' splats",
       true,
@@ -1293,7 +1295,9 @@ void cloudPassGroups(Study& study, const Plan& plan)
     { "inside_frames", insideFrames } };
   const std::string msMeasures =
     "mean frame time of the measured frames: Render + glFinish, wall time (llvmpipe's threads), "
-    "one flight per value (fresh pass, its warm-up excluded); p50_ms the median; process_cpu_ms "
+    "the median over the value's flights (flight_ms: each a fresh pass, its warm-up excluded, "
+    "the values flown in shuffled rounds); p50_ms and p99_ms of its first flight's frames; "
+    "process_cpu_ms "
     "the mean CPU time of the whole process a frame (llvmpipe's threads included: the work, free "
     "of the shared machine's preemptions, which the wall time of one flight is not); "
     "captures_per_frame the impostor captures (the work the tolerance and cap change, bounded by "
@@ -1323,6 +1327,7 @@ void cloudPassGroups(Study& study, const Plan& plan)
           "Pareto front uses -psnr_db)" },
       { "default", g.defaultValue },
       { "default_of", g.defaultOf },
+      { "budget_lifted", g.setting == "impostor_tolerance_deg" },
       { "other_settings",
         g.setting == "impostor_tolerance_deg"
           ? "the defaults, but regeneration_pixel_budget lifted to " +

@@ -185,13 +185,14 @@ int runCommand(const Args& args)
             << "); sky update " << scene.skyTableMs() << " ms table + " << scene.skyFacesMs()
             << " ms faces\n";
   std::ostringstream csv;
-  // The cloud pass's counters of each frame (CONTRACTS.md §7), as columns after the frame's.
-  csv << "frame,sim_time_s,frame_ms,segment,camera_x_m,camera_y_m,camera_z_m,png,rebases,clouds_held";
+  // The cloud pass's counters of each frame (CONTRACTS.md §7), as columns after the frame's
+  // (right after png, as since 0.3.0), then the floating origin's re-centres and the clouds held.
+  csv << "frame,sim_time_s,frame_ms,segment,camera_x_m,camera_y_m,camera_z_m,png";
   for (const auto& [name, value] : cloudlayer::CloudPassCounters{}.fields())
   {
     csv << ',' << name;
   }
-  csv << '\n';
+  csv << ",rebases,clouds_held\n";
   std::map<std::string, double, std::less<>> counterSums;
   cloudlayer::CloudPassCounters lastCounters;
   std::vector<double> allMs;
@@ -260,14 +261,14 @@ int runCommand(const Args& args)
     segmentMs[segment].push_back(ms);
     const auto eye = scene.cameraPosition(t);
     csv << i << ',' << t << ',' << ms << ',' << segment << ',' << eye.x << ',' << eye.y << ','
-        << eye.z << ',' << png << ',' << scene.rebaseCount() << ',' << scene.cloudCount();
+        << eye.z << ',' << png;
     lastCounters = scene.clouds()->GetCounters();
     for (const auto& [name, value] : lastCounters.fields())
     {
       csv << ',' << value;
       counterSums[std::string(name)] += value;
     }
-    csv << '\n';
+    csv << ',' << scene.rebaseCount() << ',' << scene.cloudCount() << '\n';
   }
   writeText((out / "frames.csv").string(), csv.str());
   if (video)

@@ -54,7 +54,7 @@ endforeach()
 
 # The sky behind the scene (SkyBackground: SkyDome's cube map through vtkSkybox).
 add_executable(gl_sky_background_test GLSkyBackgroundTest.cxx)
-target_link_libraries(gl_sky_background_test PRIVATE cloudlayer::vtk GTest::gtest
+target_link_libraries(gl_sky_background_test PRIVATE cloudlayer::vtk gl_test_images GTest::gtest
   VTK::RenderingCore VTK::RenderingOpenGL2 cloudlayer_warnings)
 vtk_module_autoinit(TARGETS gl_sky_background_test MODULES VTK::RenderingOpenGL2)
 foreach(backend egl osmesa)

@@ -26,6 +26,7 @@
 //      capture; inside a cloud: on, split_clouds 1.
 //
 //   gl_cloud_layer_effects_test --backend egl|osmesa
+#include <filesystem>
 #include <algorithm>
 #include <cmath>
 #include <iostream>
@@ -731,30 +732,6 @@ TEST(CloudLayerEffects, FarFieldOffByPlanCapturesNoSector)
 
 int main(int argc, char** argv)
 {
-  testing::InitGoogleTest(&argc, argv);
-  std::unique_ptr<cloudlayer::vtk::RenderContext> context;
-  try
-  {
-    const BackendChoice choice = cloudlayer::vtk::selectBackend(argc, argv);
-    if (choice.candidates.size() != 1)
-    {
-      std::cerr << "gl_cloud_layer_effects_test: pass --backend egl or --backend osmesa\n";
-      return 2;
-    }
-    cloudlayer::vtk::RenderContextOptions options;
-    options.width = SIZE;
-    options.height = SIZE;
-    options.forceSoftware = true;
-    context = cloudlayer::vtk::RenderContext::open(choice, options);
-    std::cout << "renderer: " << context->glInfo().renderer << "\n";
-  }
-  catch (const std::exception& e)
-  {
-    std::cerr << e.what() << "\n";
-    return 1;
-  }
-  gContext = context.get();
-  const int result = RUN_ALL_TESTS();
-  gContext = nullptr;
-  return result;
+  std::filesystem::path out; // these tests write no images
+  return gltest::runGlTests(argc, argv, "gl_cloud_layer_effects_test", SIZE, SIZE, gContext, out);
 }

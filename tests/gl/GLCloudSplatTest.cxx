@@ -574,41 +574,5 @@ TEST(CloudSplatPass, InstallIntoChainsVtksTranslucentPassOnce)
 
 int main(int argc, char** argv)
 {
-  testing::InitGoogleTest(&argc, argv);
-  for (int i = 1; i < argc; ++i)
-  {
-    if (std::string(argv[i]) == "--out" && i + 1 < argc)
-    {
-      gOut = argv[i + 1];
-    }
-  }
-  std::unique_ptr<cloudlayer::vtk::RenderContext> context;
-  try
-  {
-    const cloudlayer::BackendChoice choice = cloudlayer::vtk::selectBackend(argc, argv);
-    if (choice.candidates.size() != 1)
-    {
-      std::cerr << "gl_cloud_splat_test: pass --backend egl or --backend osmesa\n";
-      return 2;
-    }
-    cloudlayer::vtk::RenderContextOptions options;
-    options.width = SIZE;
-    options.height = SIZE;
-    options.forceSoftware = true;
-    context = cloudlayer::vtk::RenderContext::open(choice, options);
-    std::cout << "renderer: " << context->glInfo().renderer << "\n";
-  }
-  catch (const std::exception& e)
-  {
-    std::cerr << e.what() << "\n";
-    return 1;
-  }
-  if (!gOut.empty())
-  {
-    std::filesystem::create_directories(gOut);
-  }
-  gContext = context.get();
-  const int result = RUN_ALL_TESTS();
-  gContext = nullptr;
-  return result;
+  return gltest::runGlTests(argc, argv, "gl_cloud_splat_test", SIZE, SIZE, gContext, gOut);
 }

@@ -7,6 +7,7 @@
 //      8-bit levels, above and below the horizon.
 //
 //   gl_sky_background_test --backend egl|osmesa
+#include <filesystem>
 #include <cmath>
 #include <iostream>
 #include <memory>
@@ -26,6 +27,8 @@
 #include "cloudlayer/vtk/ImageIO.h"
 #include "cloudlayer/vtk/RenderContext.h"
 #include "cloudlayer/vtk/SkyBackground.h"
+
+#include "GLTestImages.h"
 
 namespace
 {
@@ -178,30 +181,6 @@ TEST(GLSkyBackground, PixelsAreTheDomesRadiance)
 
 int main(int argc, char** argv)
 {
-  testing::InitGoogleTest(&argc, argv);
-  std::unique_ptr<cloudlayer::vtk::RenderContext> context;
-  try
-  {
-    const cloudlayer::BackendChoice choice = cloudlayer::vtk::selectBackend(argc, argv);
-    if (choice.candidates.size() != 1)
-    {
-      std::cerr << "gl_sky_background_test: pass --backend egl or --backend osmesa\n";
-      return 2;
-    }
-    cloudlayer::vtk::RenderContextOptions options;
-    options.width = SIZE;
-    options.height = SIZE;
-    options.forceSoftware = true;
-    context = cloudlayer::vtk::RenderContext::open(choice, options);
-    std::cout << "renderer: " << context->glInfo().renderer << "\n";
-  }
-  catch (const std::exception& e)
-  {
-    std::cerr << e.what() << "\n";
-    return 1;
-  }
-  gContext = context.get();
-  const int result = RUN_ALL_TESTS();
-  gContext = nullptr;
-  return result;
+  std::filesystem::path out; // these tests write no images
+  return gltest::runGlTests(argc, argv, "gl_sky_background_test", SIZE, SIZE, gContext, out);
 }

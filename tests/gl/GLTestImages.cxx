@@ -3,9 +3,11 @@
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
+#include <memory>
 #include <string_view>
 
 #include "cloudlayer/ImageMetrics.h"
+#include "cloudlayer/vtk/RenderContext.h"
 
 namespace gltest
 {
@@ -23,6 +25,48 @@ int countColoursNear(const Image& image, std::array<double, 3> rgb, double toler
     count += near ? 1 : 0;
   }
   return count;
+}
+
+int runGlTests(int argc, char** argv, const char* program, int width, int height,
+  cloudlayer::vtk::RenderContext*& context, std::filesystem::path& outDir)
+{
+  testing::InitGoogleTest(&argc, argv);
+  for (int i = 1; i < argc; ++i)
+  {
+    if (std::string_view(argv[i]) == "--out" && i + 1 < argc)
+    {
+      outDir = argv[i + 1];
+    }
+  }
+  std::unique_ptr<cloudlayer::vtk::RenderContext> owned;
+  try
+  {
+    const cloudlayer::BackendChoice choice = cloudlayer::vtk::selectBackend(argc, argv);
+    if (choice.candidates.size() != 1)
+    {
+      std::cerr << program << ": pass --backend egl or --backend osmesa\n";
+      return 2;
+    }
+    cloudlayer::vtk::RenderContextOptions options;
+    options.width = width;
+    options.height = height;
+    options.forceSoftware = true;
+    owned = cloudlayer::vtk::RenderContext::open(choice, options);
+    std::cout << "renderer: " << owned->glInfo().renderer << "\n";
+  }
+  catch (const std::exception& e)
+  {
+    std::cerr << e.what() << "\n";
+    return 1;
+  }
+  if (!outDir.empty())
+  {
+    std::filesystem::create_directories(outDir);
+  }
+  context = owned.get();
+  const int result = RUN_ALL_TESTS();
+  context = nullptr;
+  return result;
 }
 
 std::filesystem::path goldenDirectory()

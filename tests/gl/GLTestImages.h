@@ -8,8 +8,20 @@
 
 #include "cloudlayer/vtk/ImageIO.h"
 
+namespace cloudlayer::vtk
+{
+class RenderContext;
+}
+
 namespace gltest
 {
+
+/// The main of a gl test: gtest's flags; `--out DIR` (kept in `outDir` and created); `--backend
+/// egl|osmesa` (exactly one: exit 2 otherwise, with `program` named); a context of width x height
+/// forced to Mesa's software renderer (its renderer printed; exit 1 when it cannot start), kept
+/// in `context` while the tests run. Returns RUN_ALL_TESTS()'s result.
+int runGlTests(int argc, char** argv, const char* program, int width, int height,
+  cloudlayer::vtk::RenderContext*& context, std::filesystem::path& outDir);
 
 using Image = cloudlayer::vtk::RgbImage;
 

@@ -14,7 +14,7 @@ TEST(CloudPassSettings, DefaultsAreValidAndDocumented)
   const CloudPassSettings s;
   EXPECT_NO_THROW(validateCloudPassSettings(s));
   EXPECT_EQ(s.mode, CloudPassMode::Auto);
-  EXPECT_EQ(s.impostorToleranceDeg, 0.25);
+  EXPECT_EQ(s.impostorToleranceDeg, 0.125);
   EXPECT_EQ(s.switchDistanceM, 200.0);
   EXPECT_EQ(s.outOfViewFrames, 100);
   EXPECT_EQ(s.nearOffscreenScale, 0.25);

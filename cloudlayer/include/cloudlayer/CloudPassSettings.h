@@ -44,21 +44,21 @@ std::optional<CloudPassMode> parseCloudPassMode(std::string_view name);
 /// (fewer near clouds) but its nearest ring goes stale every 55 m of travel.
 inline constexpr double DEFAULT_PASS_FAR_FIELD_DISTANCE_M = 10000.0;
 
-/// The pass's impostor tolerance (degrees): twice SkyWorks' 0.125 (ImpostorRule.h's
-/// DEFAULT_IMPOSTOR_TOLERANCE_DEG), chosen from `sim_demo accuracy`'s front (16 humilis, 480x270,
-/// 80 m/s, 700 m from the field, budget lifted so the tolerance alone decides; llvmpipe, load
-/// 10): 0.03 / 0.125 / 0.25 / 0.5 / 2 degrees capture 10.9 / 4.9 / 3.1 / 1.6 / 0.3 impostors a
-/// frame at 523 / 381 / 285 / 170 / 45 ms, all within 0.4 dB of each other against splats (40.7
-/// dB, the impostors' own floor) and 100 / 62.5 / 60.2 / 56.6 / 51.6 dB against the finest; 0.25
-/// is the cheapest whose flight keeps p99 within 2.5x p50 (2.05; 0.5 gives 2.73, 2 gives 7.0:
-/// fewer captures bunch into stutters).
-inline constexpr double DEFAULT_PASS_IMPOSTOR_TOLERANCE_DEG = 0.25;
+/// The pass's impostor tolerance (degrees): SkyWorks' 0.125 (ImpostorRule.h), about 1.4 px of
+/// parallax between a cloud's front and back at 1280x720 and a 60-degree view, where the standard
+/// flyby meets issue #7's targets with it (11.9x faster than splats outside, p99/p50 1.71). On
+/// `sim_demo accuracy`'s smaller frames (480x270, budget lifted; llvmpipe, load 1.5) the
+/// tolerance trades 23.4 ms (0.03) / 22.1 (0.125) / 21.0 (0.25) / 17.7 (0.5) / 9.7 (2) for a
+/// PSNR against splats that moves only from 40.48 to 40.18 dB (the impostors' own floor hides
+/// the staleness: 100 / 60.8 / 58.7 / 56.6 / 53.6 dB against the finest), so its front would
+/// take 2 degrees; at 1280x720 that is 22 px of parallax, swimming visible between captures.
+inline constexpr double DEFAULT_PASS_IMPOSTOR_TOLERANCE_DEG = DEFAULT_IMPOSTOR_TOLERANCE_DEG;
 
 struct CloudPassSettings
 {
   CloudPassMode mode = CloudPassMode::Auto;
   /// Angular error tolerance of impostors (degrees), in (0, 10]. Default
-  /// DEFAULT_PASS_IMPOSTOR_TOLERANCE_DEG (0.25), chosen from `sim_demo accuracy`'s front.
+  /// DEFAULT_PASS_IMPOSTOR_TOLERANCE_DEG (0.125, SkyWorks; see there).
   double impostorToleranceDeg = DEFAULT_PASS_IMPOSTOR_TOLERANCE_DEG;
   /// Impostor texture sides (texels): powers of two, 4 <= min <= max <= 4096. Default max 256:
   /// a capture's cost grows with its texels (a cloud's particles each cover much of its

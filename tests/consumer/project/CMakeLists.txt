@@ -3,7 +3,7 @@
 cmake_minimum_required(VERSION 3.25)
 project(cloudlayer_consumer LANGUAGES C CXX)
 
-find_package(cloudlayer 0.3 REQUIRED)
+find_package(cloudlayer 0.4 REQUIRED)
 # For this program's own use of VTK (cloudlayer::vtk brings in what it needs itself).
 find_package(VTK REQUIRED COMPONENTS RenderingCore RenderingOpenGL2)
 
