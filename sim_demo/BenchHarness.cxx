@@ -305,6 +305,9 @@ std::optional<BenchSuite> makeSuite(const std::string& name)
       cloudlayer::FLYBY_FRAME_S, FAR_FRAMES, 100));
     suite.cases.push_back(flybyCase("farfield_impostors", "farfield_splats", far,
       FlybyRenderer::Layer, cloudlayer::FLYBY_FRAME_S, FAR_FRAMES, 100));
+    // The far-field case draws its clouds beyond 10 km as shared sector impostors (the pass's
+    // default is off: see CloudPassSettings::farFieldDistanceM).
+    suite.cases.back().passSettings.farFieldDistanceM = cloudlayer::FAR_FIELD_CASE_DISTANCE_M;
     return suite;
   }
   return std::nullopt;

@@ -140,7 +140,7 @@ TEST(CloudPassSettings, FarFieldSettingsAreValidatedAndZeroTurnsItOff)
   }
   CloudPassSettings s;
   EXPECT_EQ(s.farFieldDistanceM, DEFAULT_PASS_FAR_FIELD_DISTANCE_M);
-  ASSERT_TRUE(s.farFieldSettings());
+  EXPECT_FALSE(s.farFieldSettings()); // off by default
   s.farFieldDistanceM = 8000.0;
   s.farFieldAzimuthSectors = 24;
   s.farFieldRingRatio = 2.0;

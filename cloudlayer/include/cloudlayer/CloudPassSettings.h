@@ -42,7 +42,13 @@ std::optional<CloudPassMode> parseCloudPassMode(std::string_view name);
 ///             (the 400-odd near clouds' first captures wait for the budget), p99 1,708.
 /// 10 km: the best ratio to splats and PSNR of those measured; 5 km's first frames are faster
 /// (fewer near clouds) but its nearest ring goes stale every 55 m of travel.
-inline constexpr double DEFAULT_PASS_FAR_FIELD_DISTANCE_M = 10000.0;
+/// The far-field distance a field of thousands of clouds wants (the bench's farfield_impostors).
+inline constexpr double FAR_FIELD_CASE_DISTANCE_M = 10000.0;
+/// The pass's default: off. In the standard flyby (213 clouds over 20 km, all near) sectors at
+/// 10 km made the outside segment's p99 2.93x its p50 (mandatory sector captures as clouds cross
+/// the ring), against 1.56x with the far field off (1280x720, llvmpipe, load 1.5, 11.1x and 10.8x
+/// faster than splats); a scene with thousands of clouds to 50 km turns it on (10 km).
+inline constexpr double DEFAULT_PASS_FAR_FIELD_DISTANCE_M = 0.0;
 
 /// The pass's impostor tolerance (degrees): SkyWorks' 0.125 (ImpostorRule.h), about 1.4 px of
 /// parallax between a cloud's front and back at 1280x720 and a 60-degree view, where the standard
