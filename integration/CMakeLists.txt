@@ -51,6 +51,14 @@ add_custom_command(OUTPUT ${CLOUDLAYER_VTK_GENERATED}/CloudSheetFogFS.h
   DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/glsl/vtkCloudSheetFogFS.glsl ${CLOUDLAYER_EMBED}
   COMMENT "Embedding vtkCloudSheetFogFS.glsl")
 list(APPEND CLOUD_SPLAT_SHADERS ${CLOUDLAYER_VTK_GENERATED}/CloudSheetFogFS.h)
+# The soft depth's functions, shared by the splat and impostor fragment shaders (withSoftDepth).
+add_custom_command(OUTPUT ${CLOUDLAYER_VTK_GENERATED}/CloudSoftDepth.h
+  COMMAND ${CMAKE_COMMAND} -DINPUT=${CMAKE_CURRENT_SOURCE_DIR}/glsl/vtkCloudSoftDepth.glsl
+    -DOUTPUT=${CLOUDLAYER_VTK_GENERATED}/CloudSoftDepth.h -DNAME=CLOUD_SOFT_DEPTH_GLSL
+    -P ${CLOUDLAYER_EMBED}
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/glsl/vtkCloudSoftDepth.glsl ${CLOUDLAYER_EMBED}
+  COMMENT "Embedding vtkCloudSoftDepth.glsl")
+list(APPEND CLOUD_SPLAT_SHADERS ${CLOUDLAYER_VTK_GENERATED}/CloudSoftDepth.h)
 target_sources(cloudlayer_vtk PRIVATE ${CLOUD_SPLAT_SHADERS})
 target_include_directories(cloudlayer_vtk PRIVATE ${CLOUDLAYER_VTK_GENERATED})
 set_target_properties(cloudlayer_vtk PROPERTIES EXPORT_NAME vtk)

@@ -3,6 +3,10 @@
 #include <vtkOpenGLState.h>
 #include <vtkShaderProgram.h>
 
+#include "cloudlayer/Errors.h"
+
+#include "CloudSoftDepth.h" // generated from integration/glsl/
+
 namespace cloudlayer::vtk
 {
 
@@ -20,13 +24,18 @@ void SoftDepthUniforms::apply(vtkShaderProgram* program) const
   program->SetUniform3f("softDepthRange", range);
 }
 
-std::string withSoftDepth(const char* fragmentShader)
+std::string withSoftDepth(const char* fragmentShader, bool on)
 {
   std::string fs = fragmentShader;
-  const std::string marker = "//VTK::System::Dec";
+  const std::string marker = "//CLOUD::SoftDepth::Dec";
   const std::size_t at = fs.find(marker);
-  const std::size_t insert = at == std::string::npos ? 0 : at + marker.size();
-  fs.insert(insert, "\n#define CLOUD_SOFT_DEPTH\n");
+  if (at == std::string::npos)
+  {
+    throw cloudlayer::RuntimeFailure("withSoftDepth: the fragment shader has no " + marker);
+  }
+  const std::size_t end = fs.find('\n', at);
+  fs.replace(at, (end == std::string::npos ? fs.size() : end) - at,
+    std::string(on ? "#define CLOUD_SOFT_DEPTH\n" : "") + CLOUD_SOFT_DEPTH_GLSL);
   return fs;
 }
 

@@ -5,8 +5,9 @@
 // with which the splat and impostor fragment shaders evaluate SoftDepth.h (1) per fragment:
 //   sceneDepth (sampler2D), softDepthTexel (vec4: texel = gl_FragCoord.xy * zw + xy),
 //   softDepthRange (vec3: near, far, 1 / fade distance).
-// Those shaders compile the soft depth in only when CLOUD_SOFT_DEPTH is defined (withSoftDepth):
-// off, the program is the plain one (a branch on a uniform cost llvmpipe ~2x on splat fill).
+// Both shaders take the soft depth's functions (glsl/vtkCloudSoftDepth.glsl) from withSoftDepth,
+// which compiles them in only when on (CLOUD_SOFT_DEPTH defined): off, softDepthWeight() is 1
+// and the program the plain one (a branch on a uniform cost llvmpipe ~2x on splat fill).
 #include <string>
 
 #include <vtk_glew.h>
@@ -31,8 +32,10 @@ struct SoftDepthUniforms
   void apply(vtkShaderProgram* program) const;
 };
 
-/// `fragmentShader` (with a //VTK::System::Dec line) with CLOUD_SOFT_DEPTH defined after it.
-std::string withSoftDepth(const char* fragmentShader);
+/// `fragmentShader` with its //CLOUD::SoftDepth::Dec line replaced by the soft depth's functions
+/// (vtkCloudSoftDepth.glsl), CLOUD_SOFT_DEPTH defined before them when `on`. Throws
+/// cloudlayer::RuntimeFailure when the shader has no such line.
+std::string withSoftDepth(const char* fragmentShader, bool on);
 
 class SoftDepthTexture
 {

@@ -88,9 +88,10 @@ bool SplatDrawer::draw(vtkOpenGLRenderWindow* win, std::span<const SplatInstance
   vtkOpenGLShaderCache* cache = win->GetShaderCache();
   const ScopedProgramBindings bindings(win); // restored when draw() returns
   bool ok = true;
-  static const std::string softFs = withSoftDepth(CLOUD_SPLAT_FS);
+  static const std::string plainFs = withSoftDepth(CLOUD_SPLAT_FS, false);
+  static const std::string softFs = withSoftDepth(CLOUD_SPLAT_FS, true);
   vtkShaderProgram* program = cache->ReadyShaderProgram(
-    CLOUD_SPLAT_VS, softDepth.on ? softFs.c_str() : CLOUD_SPLAT_FS, "");
+    CLOUD_SPLAT_VS, (softDepth.on ? softFs : plainFs).c_str(), "");
   if (!program)
   {
     error = "the cloud splat shaders failed to compile or link";

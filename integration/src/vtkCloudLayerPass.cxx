@@ -1471,9 +1471,10 @@ void vtkCloudLayerPass::Render(const vtkRenderState* s)
         in.quadVertices.push_back(oldTex.z);
       }
       const cloudlayer::vtk::ScopedProgramBindings bindings(win); // restored on return
-      static const std::string softFs = cloudlayer::vtk::withSoftDepth(CLOUD_IMPOSTOR_FS);
+      static const std::string plainFs = cloudlayer::vtk::withSoftDepth(CLOUD_IMPOSTOR_FS, false);
+      static const std::string softFs = cloudlayer::vtk::withSoftDepth(CLOUD_IMPOSTOR_FS, true);
       vtkShaderProgram* program = cache->ReadyShaderProgram(
-        CLOUD_IMPOSTOR_VS, quadSoft.on ? softFs.c_str() : CLOUD_IMPOSTOR_FS, "");
+        CLOUD_IMPOSTOR_VS, (quadSoft.on ? softFs : plainFs).c_str(), "");
       if (!program)
       {
         vtkErrorMacro(<< "the cloud impostor shaders failed to compile or link");
