@@ -512,6 +512,40 @@ protected:
 };
 vtkStandardNewMacro(StateProbePass);
 
+// The GL state after a Render (`a`) is the one before it (`b`), VTK's state cache agrees with
+// it, and no GL error is pending.
+void expectStateAsFound(const GLStateSnapshot& b, const GLStateSnapshot& a)
+{
+  EXPECT_EQ(a.blend, b.blend);
+  EXPECT_EQ(a.depthTest, b.depthTest);
+  EXPECT_EQ(a.cull, b.cull);
+  EXPECT_EQ(a.scissor, b.scissor);
+  EXPECT_EQ(a.depthMask, b.depthMask);
+  EXPECT_EQ(a.depthFunc, b.depthFunc);
+  EXPECT_EQ(a.srcRgb, b.srcRgb);
+  EXPECT_EQ(a.dstRgb, b.dstRgb);
+  EXPECT_EQ(a.srcAlpha, b.srcAlpha);
+  EXPECT_EQ(a.dstAlpha, b.dstAlpha);
+  EXPECT_EQ(a.eqRgb, b.eqRgb);
+  EXPECT_EQ(a.eqAlpha, b.eqAlpha);
+  EXPECT_EQ(a.program, b.program);
+  EXPECT_EQ(a.vao, b.vao);
+  EXPECT_EQ(a.arrayBuffer, b.arrayBuffer);
+  EXPECT_EQ(a.drawFbo, b.drawFbo);
+  EXPECT_EQ(a.readFbo, b.readFbo);
+  EXPECT_EQ(a.activeTexture, b.activeTexture);
+  for (int i = 0; i < 4; ++i)
+  {
+    EXPECT_EQ(a.viewport[i], b.viewport[i]);
+    EXPECT_EQ(a.clear[i], b.clear[i]);
+  }
+  EXPECT_EQ(a.cacheProgram, b.cacheProgram);
+  EXPECT_EQ(a.cacheBlend, a.blend == GL_TRUE);
+  EXPECT_EQ(a.cacheDepthTest, a.depthTest == GL_TRUE);
+  EXPECT_EQ(a.cacheCull, a.cull == GL_TRUE);
+  EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+}
+
 vtkSmartPointer<vtkActor> plate(const glm::dvec3& centre, double width, double height)
 {
   vtkNew<vtkCubeSource> cube;
@@ -562,36 +596,7 @@ TEST(CloudLayerPass, LeavesTheGLStateAsFound)
     EXPECT_EQ(k.impostors_drawn, 1u);
     EXPECT_EQ(k.splat_clouds, 1u);
     EXPECT_EQ(k.impostors_regenerated, frame == 0 ? 1u : 0u);
-    const GLStateSnapshot& b = probe->before;
-    const GLStateSnapshot& a = probe->after;
-    EXPECT_EQ(a.blend, b.blend);
-    EXPECT_EQ(a.depthTest, b.depthTest);
-    EXPECT_EQ(a.cull, b.cull);
-    EXPECT_EQ(a.scissor, b.scissor);
-    EXPECT_EQ(a.depthMask, b.depthMask);
-    EXPECT_EQ(a.depthFunc, b.depthFunc);
-    EXPECT_EQ(a.srcRgb, b.srcRgb);
-    EXPECT_EQ(a.dstRgb, b.dstRgb);
-    EXPECT_EQ(a.srcAlpha, b.srcAlpha);
-    EXPECT_EQ(a.dstAlpha, b.dstAlpha);
-    EXPECT_EQ(a.eqRgb, b.eqRgb);
-    EXPECT_EQ(a.eqAlpha, b.eqAlpha);
-    EXPECT_EQ(a.program, b.program);
-    EXPECT_EQ(a.vao, b.vao);
-    EXPECT_EQ(a.arrayBuffer, b.arrayBuffer);
-    EXPECT_EQ(a.drawFbo, b.drawFbo);
-    EXPECT_EQ(a.readFbo, b.readFbo);
-    EXPECT_EQ(a.activeTexture, b.activeTexture);
-    for (int i = 0; i < 4; ++i)
-    {
-      EXPECT_EQ(a.viewport[i], b.viewport[i]);
-      EXPECT_EQ(a.clear[i], b.clear[i]);
-    }
-    EXPECT_EQ(a.cacheProgram, b.cacheProgram);
-    EXPECT_EQ(a.cacheBlend, a.blend == GL_TRUE);
-    EXPECT_EQ(a.cacheDepthTest, a.depthTest == GL_TRUE);
-    EXPECT_EQ(a.cacheCull, a.cull == GL_TRUE);
-    EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+    expectStateAsFound(probe->before, probe->after);
   }
   gContext->renderWindow()->RemoveRenderer(renderer);
   }
@@ -1196,36 +1201,7 @@ TEST(CloudLayerPass, SheetFogLeavesTheGLStateAsFound)
       gContext->finish();
       ASSERT_EQ(probe->renders, frame + 1);
       EXPECT_EQ(clouds->GetSheetFogDraws(), 1);
-      const GLStateSnapshot& b = probe->before;
-      const GLStateSnapshot& a = probe->after;
-      EXPECT_EQ(a.blend, b.blend);
-      EXPECT_EQ(a.depthTest, b.depthTest);
-      EXPECT_EQ(a.cull, b.cull);
-      EXPECT_EQ(a.scissor, b.scissor);
-      EXPECT_EQ(a.depthMask, b.depthMask);
-      EXPECT_EQ(a.depthFunc, b.depthFunc);
-      EXPECT_EQ(a.srcRgb, b.srcRgb);
-      EXPECT_EQ(a.dstRgb, b.dstRgb);
-      EXPECT_EQ(a.srcAlpha, b.srcAlpha);
-      EXPECT_EQ(a.dstAlpha, b.dstAlpha);
-      EXPECT_EQ(a.eqRgb, b.eqRgb);
-      EXPECT_EQ(a.eqAlpha, b.eqAlpha);
-      EXPECT_EQ(a.program, b.program);
-      EXPECT_EQ(a.vao, b.vao);
-      EXPECT_EQ(a.arrayBuffer, b.arrayBuffer);
-      EXPECT_EQ(a.drawFbo, b.drawFbo);
-      EXPECT_EQ(a.readFbo, b.readFbo);
-      EXPECT_EQ(a.activeTexture, b.activeTexture);
-      for (int i = 0; i < 4; ++i)
-      {
-        EXPECT_EQ(a.viewport[i], b.viewport[i]);
-        EXPECT_EQ(a.clear[i], b.clear[i]);
-      }
-      EXPECT_EQ(a.cacheProgram, b.cacheProgram);
-      EXPECT_EQ(a.cacheBlend, a.blend == GL_TRUE);
-      EXPECT_EQ(a.cacheDepthTest, a.depthTest == GL_TRUE);
-      EXPECT_EQ(a.cacheCull, a.cull == GL_TRUE);
-      EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+      expectStateAsFound(probe->before, probe->after);
     }
     gContext->renderWindow()->RemoveRenderer(renderer);
   }
